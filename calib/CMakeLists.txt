@@ -1,0 +1,1 @@
+# calib: filled in by its issue.
