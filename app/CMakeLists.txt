@@ -1,1 +1,21 @@
-# app: filled in by its issue.
+# The edge of the system: configuration and scenario loading (yaml-cpp), the walk loop that
+# connects simulator, controller and recorder, and the `biped` command (CLI11).
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 QUIET)
+
+set(APP_SOURCES)
+foreach(src config.cpp scenario.cpp params.cpp walk_loop.cpp summary.cpp)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
+    list(APPEND APP_SOURCES ${src})
+  endif()
+endforeach()
+if(APP_SOURCES)
+  set(APP_LIBS)
+  foreach(t biped_sim biped_controller biped_recorder)
+    if(TARGET ${t})
+      list(APPEND APP_LIBS ${t})
+    endif()
+  endforeach()
+  biped_library(app SOURCES ${APP_SOURCES} PUBLIC_LIBS biped::robot_urdf ${APP_LIBS} yaml-cpp nlohmann_json::nlohmann_json)
+endif()
