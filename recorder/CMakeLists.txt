@@ -1,1 +1,20 @@
-# recorder: filled in by its issue.
+# recorder: MCAP writer/reader (zstd chunks, ros1msg schemas), message layouts and log tools.
+# Knows message layouts, not controllers: depends on the shared robot types only.
+find_package(zstd CONFIG QUIET)
+if(TARGET zstd::libzstd_shared)
+  set(BIPED_ZSTD zstd::libzstd_shared)
+elseif(TARGET zstd::libzstd_static)
+  set(BIPED_ZSTD zstd::libzstd_static)
+else()
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(BIPED_ZSTD_PC REQUIRED IMPORTED_TARGET libzstd)
+  set(BIPED_ZSTD PkgConfig::BIPED_ZSTD_PC)
+endif()
+find_package(nlohmann_json 3 REQUIRED)
+
+set(BIPED_RECORDER_SOURCES message.cpp mcap_format.cpp mcap_writer.cpp mcap_reader.cpp)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/log_tools.cpp)
+  list(APPEND BIPED_RECORDER_SOURCES log_tools.cpp)
+endif()
+biped_library(recorder SOURCES ${BIPED_RECORDER_SOURCES}
+              LIBS ${BIPED_ZSTD} nlohmann_json::nlohmann_json)
