@@ -1,1 +1,10 @@
-# controller: filled in by its issue.
+# The walking controller: pure computation on Eigen and the shared robot types (no files, no
+# urdfdom, no ODE). Sources other than kinematics.cpp are added by their own issues; they are
+# listed only when present so that the tree configures at every moment.
+set(CONTROLLER_SOURCES kinematics.cpp)
+foreach(src pattern_generator.cpp swing_trajectory.cpp foot_admittance.cpp contact_detector.cpp)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
+    list(APPEND CONTROLLER_SOURCES ${src})
+  endif()
+endforeach()
+biped_library(controller SOURCES ${CONTROLLER_SOURCES} PUBLIC_LIBS biped::robot)

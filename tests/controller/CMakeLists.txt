@@ -1,0 +1,24 @@
+# Controller tests: one executable per source file of controller/.
+
+# Kinematics is cross-checked against orocos KDL + kdl_parser (tests only). kdl_parser's CMake
+# config needs ROS outside ROS, so its library is found directly.
+find_package(orocos_kdl REQUIRED)
+find_package(urdfdom REQUIRED)
+find_library(KDL_PARSER_LIB kdl_parser REQUIRED)
+find_library(TINYXML2_LIB tinyxml2 REQUIRED)
+find_path(KDL_PARSER_INCLUDE_DIR kdl_parser.hpp PATHS /usr/include/kdl_parser REQUIRED)
+find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
+
+biped_test(kinematics_test SOURCES kinematics_test.cpp
+           LIBS biped::controller biped::robot_urdf ${KDL_PARSER_LIB} ${orocos_kdl_LIBRARIES}
+                ${TINYXML2_LIB} ${urdfdom_LIBRARIES})
+# kdl_parser.hpp includes <kdl_parser/visibility_control.hpp>, <tinyxml.h>, <tinyxml2.h>, <urdf_model/...>.
+target_include_directories(kinematics_test SYSTEM PRIVATE ${KDL_PARSER_INCLUDE_DIR} ${TINYXML_INCLUDE_DIR}
+                           ${orocos_kdl_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
+
+# Tests of the other controller sources, registered when their files exist.
+foreach(src pattern_generator swing_trajectory foot_admittance contact_detector)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src}_test.cpp)
+    biped_test(${src}_test SOURCES ${src}_test.cpp LIBS biped::controller biped::robot_urdf)
+  endif()
+endforeach()
