@@ -38,13 +38,13 @@
     <child link="R_HIP_Y_LINK"/>
     <origin xyz="0 -0.06 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.785398163" upper="0.523598776" effort="200" velocity="5"/>
+    <limit lower="-0.785398163397448" upper="0.523598775598299" effort="200" velocity="5"/>
   </joint>
   <link name="R_HIP_Y_LINK">
     <inertial>
       <origin xyz="0 -0.0175 0.025" rpy="0 0 0"/>
       <mass value="1.235"/>
-      <inertia ixx="0.000915958333" ixy="0" ixz="0" iyy="0.00128645833" iyz="0" izz="0.00168783333"/>
+      <inertia ixx="0.000915958333333334" ixy="0" ixz="0" iyy="0.00128645833333333" iyz="0" izz="0.00168783333333333"/>
     </inertial>
     <visual>
       <origin xyz="0 -0.0175 0.025" rpy="0 0 0"/>
@@ -60,20 +60,20 @@
     <child link="R_HIP_R_LINK"/>
     <origin xyz="0 -0.035 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.610865238" upper="0.34906585" effort="250" velocity="5"/>
+    <limit lower="-0.610865238198015" upper="0.349065850398866" effort="250" velocity="5"/>
   </joint>
   <link name="R_HIP_R_LINK">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.806"/>
-      <inertia ixx="0.000816075" ixy="0" ixz="0" iyy="0.00107970417" iyz="0" izz="0.00107970417"/>
+      <inertia ixx="0.000816075" ixy="0" ixz="0" iyy="0.00107970416666667" iyz="0" izz="0.00107970416666667"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 1.57079633 0"/>
+      <origin xyz="0 0 0" rpy="0 1.5707963267949 0"/>
       <geometry><cylinder radius="0.045" length="0.1"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 1.57079633 0"/>
+      <origin xyz="0 0 0" rpy="0 1.5707963267949 0"/>
       <geometry><cylinder radius="0.045" length="0.1"/></geometry>
     </collision>
   </link>
@@ -82,7 +82,7 @@
     <child link="R_HIP_P_LINK"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.18166156" upper="0.733038286" effort="300" velocity="5"/>
+    <limit lower="-2.18166156499291" upper="0.733038285837618" effort="300" velocity="5"/>
   </joint>
   <link name="R_HIP_P_LINK">
     <inertial>
@@ -104,13 +104,13 @@
     <child link="R_KNEE_LINK"/>
     <origin xyz="0 0 -0.3" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="2.61799388" effort="300" velocity="5"/>
+    <limit lower="0" upper="2.61799387799149" effort="300" velocity="5"/>
   </joint>
   <link name="R_KNEE_LINK">
     <inertial>
       <origin xyz="0 0 -0.15" rpy="0 0 0"/>
       <mass value="1.748"/>
-      <inertia ixx="0.00850693333" ixy="0" ixz="0" iyy="0.00881283333" iyz="0" izz="0.00321923333"/>
+      <inertia ixx="0.00850693333333333" ixy="0" ixz="0" iyy="0.00881283333333333" iyz="0" izz="0.00321923333333333"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.15" rpy="0 0 0"/>
@@ -126,7 +126,7 @@
     <child link="R_ANKLE_P_LINK"/>
     <origin xyz="0 0 -0.3" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.30899694" upper="0.733038286" effort="250" velocity="5"/>
+    <limit lower="-1.30899693899575" upper="0.733038285837618" effort="250" velocity="5"/>
   </joint>
   <link name="R_ANKLE_P_LINK">
     <inertial>
@@ -135,11 +135,11 @@
       <inertia ixx="0.00070305" ixy="0" ixz="0" iyy="0.0005232" iyz="0" izz="0.00070305"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267949 0 0"/>
       <geometry><cylinder radius="0.04" length="0.09"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267949 0 0"/>
       <geometry><cylinder radius="0.04" length="0.09"/></geometry>
     </collision>
   </link>
@@ -148,13 +148,13 @@
     <child link="R_ANKLE_R_LINK"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.34906585" upper="0.610865238" effort="200" velocity="5"/>
+    <limit lower="-0.349065850398866" upper="0.610865238198015" effort="200" velocity="5"/>
   </joint>
   <link name="R_ANKLE_R_LINK">
     <inertial>
       <origin xyz="0.0153 -0.01 -0.065" rpy="0 0 0"/>
       <mass value="1.639"/>
-      <inertia ixx="0.00347522633" ixy="0" ixz="0" iyy="0.00731756681" iyz="0" izz="0.00904452648"/>
+      <inertia ixx="0.00347522633333333" ixy="0" ixz="0" iyy="0.00731756681333333" iyz="0" izz="0.00904452648"/>
     </inertial>
     <visual>
       <origin xyz="0.0153 -0.01 -0.09" rpy="0 0 0"/>
@@ -184,13 +184,13 @@
     <child link="L_HIP_Y_LINK"/>
     <origin xyz="0 0.06 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.523598776" upper="0.785398163" effort="200" velocity="5"/>
+    <limit lower="-0.523598775598299" upper="0.785398163397448" effort="200" velocity="5"/>
   </joint>
   <link name="L_HIP_Y_LINK">
     <inertial>
       <origin xyz="0 0.0175 0.025" rpy="0 0 0"/>
       <mass value="1.235"/>
-      <inertia ixx="0.000915958333" ixy="0" ixz="0" iyy="0.00128645833" iyz="0" izz="0.00168783333"/>
+      <inertia ixx="0.000915958333333334" ixy="0" ixz="0" iyy="0.00128645833333333" iyz="0" izz="0.00168783333333333"/>
     </inertial>
     <visual>
       <origin xyz="0 0.0175 0.025" rpy="0 0 0"/>
@@ -206,20 +206,20 @@
     <child link="L_HIP_R_LINK"/>
     <origin xyz="0 0.035 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.34906585" upper="0.610865238" effort="250" velocity="5"/>
+    <limit lower="-0.349065850398866" upper="0.610865238198015" effort="250" velocity="5"/>
   </joint>
   <link name="L_HIP_R_LINK">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.806"/>
-      <inertia ixx="0.000816075" ixy="0" ixz="0" iyy="0.00107970417" iyz="0" izz="0.00107970417"/>
+      <inertia ixx="0.000816075" ixy="0" ixz="0" iyy="0.00107970416666667" iyz="0" izz="0.00107970416666667"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 1.57079633 0"/>
+      <origin xyz="0 0 0" rpy="0 1.5707963267949 0"/>
       <geometry><cylinder radius="0.045" length="0.1"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 1.57079633 0"/>
+      <origin xyz="0 0 0" rpy="0 1.5707963267949 0"/>
       <geometry><cylinder radius="0.045" length="0.1"/></geometry>
     </collision>
   </link>
@@ -228,7 +228,7 @@
     <child link="L_HIP_P_LINK"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.18166156" upper="0.733038286" effort="300" velocity="5"/>
+    <limit lower="-2.18166156499291" upper="0.733038285837618" effort="300" velocity="5"/>
   </joint>
   <link name="L_HIP_P_LINK">
     <inertial>
@@ -250,13 +250,13 @@
     <child link="L_KNEE_LINK"/>
     <origin xyz="0 0 -0.3" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="2.61799388" effort="300" velocity="5"/>
+    <limit lower="0" upper="2.61799387799149" effort="300" velocity="5"/>
   </joint>
   <link name="L_KNEE_LINK">
     <inertial>
       <origin xyz="0 0 -0.15" rpy="0 0 0"/>
       <mass value="1.748"/>
-      <inertia ixx="0.00850693333" ixy="0" ixz="0" iyy="0.00881283333" iyz="0" izz="0.00321923333"/>
+      <inertia ixx="0.00850693333333333" ixy="0" ixz="0" iyy="0.00881283333333333" iyz="0" izz="0.00321923333333333"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.15" rpy="0 0 0"/>
@@ -272,7 +272,7 @@
     <child link="L_ANKLE_P_LINK"/>
     <origin xyz="0 0 -0.3" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.30899694" upper="0.733038286" effort="250" velocity="5"/>
+    <limit lower="-1.30899693899575" upper="0.733038285837618" effort="250" velocity="5"/>
   </joint>
   <link name="L_ANKLE_P_LINK">
     <inertial>
@@ -281,11 +281,11 @@
       <inertia ixx="0.00070305" ixy="0" ixz="0" iyy="0.0005232" iyz="0" izz="0.00070305"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267949 0 0"/>
       <geometry><cylinder radius="0.04" length="0.09"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267949 0 0"/>
       <geometry><cylinder radius="0.04" length="0.09"/></geometry>
     </collision>
   </link>
@@ -294,13 +294,13 @@
     <child link="L_ANKLE_R_LINK"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.610865238" upper="0.34906585" effort="200" velocity="5"/>
+    <limit lower="-0.610865238198015" upper="0.349065850398866" effort="200" velocity="5"/>
   </joint>
   <link name="L_ANKLE_R_LINK">
     <inertial>
       <origin xyz="0.0153 0.01 -0.065" rpy="0 0 0"/>
       <mass value="1.639"/>
-      <inertia ixx="0.00347522633" ixy="0" ixz="0" iyy="0.00731756681" iyz="0" izz="0.00904452648"/>
+      <inertia ixx="0.00347522633333333" ixy="0" ixz="0" iyy="0.00731756681333333" iyz="0" izz="0.00904452648"/>
     </inertial>
     <visual>
       <origin xyz="0.0153 0.01 -0.09" rpy="0 0 0"/>
@@ -330,7 +330,7 @@
     <child link="CHEST_Y_LINK"/>
     <origin xyz="0.032 0 0.35" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.785398163" upper="0.785398163" effort="200" velocity="4"/>
+    <limit lower="-0.785398163397448" upper="0.785398163397448" effort="200" velocity="4"/>
   </joint>
   <link name="CHEST_Y_LINK">
     <inertial>
@@ -352,7 +352,7 @@
     <child link="CHEST_P_LINK"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.0872664626" upper="1.04719755" effort="250" velocity="4"/>
+    <limit lower="-0.0872664625997165" upper="1.0471975511966" effort="250" velocity="4"/>
   </joint>
   <link name="CHEST_P_LINK">
     <inertial>
@@ -374,7 +374,7 @@
     <child link="HEAD_Y_LINK"/>
     <origin xyz="0 0 0.27" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.785398163" upper="0.785398163" effort="20" velocity="6"/>
+    <limit lower="-0.785398163397448" upper="0.785398163397448" effort="20" velocity="6"/>
   </joint>
   <link name="HEAD_Y_LINK">
     <inertial>
@@ -396,7 +396,7 @@
     <child link="HEAD_P_LINK"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.523598776" upper="0.785398163" effort="20" velocity="6"/>
+    <limit lower="-0.523598775598299" upper="0.785398163397448" effort="20" velocity="6"/>
   </joint>
   <link name="HEAD_P_LINK">
     <inertial>
@@ -418,7 +418,7 @@
     <child link="R_SHOULDER_P_LINK"/>
     <origin xyz="0 -0.25 0.2" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-3.14159265" upper="1.04719755" effort="100" velocity="6"/>
+    <limit lower="-3.14159265358979" upper="1.0471975511966" effort="100" velocity="6"/>
   </joint>
   <link name="R_SHOULDER_P_LINK">
     <inertial>
@@ -427,11 +427,11 @@
       <inertia ixx="0.00093825" ixy="0" ixz="0" iyy="0.0010125" iyz="0" izz="0.00093825"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267949 0 0"/>
       <geometry><cylinder radius="0.05" length="0.08"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267949 0 0"/>
       <geometry><cylinder radius="0.05" length="0.08"/></geometry>
     </collision>
   </link>
@@ -440,20 +440,20 @@
     <child link="R_SHOULDER_R_LINK"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-1.65806279" upper="0.296705973" effort="100" velocity="6"/>
+    <limit lower="-1.65806278939461" upper="0.296705972839036" effort="100" velocity="6"/>
   </joint>
   <link name="R_SHOULDER_R_LINK">
     <inertial>
       <origin xyz="0 0 -0.03" rpy="0 0 0"/>
       <mass value="1.034"/>
-      <inertia ixx="0.0012925" ixy="0" ixz="0" iyy="0.00150791667" iyz="0" izz="0.00150791667"/>
+      <inertia ixx="0.0012925" ixy="0" ixz="0" iyy="0.00150791666666667" iyz="0" izz="0.00150791666666667"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 -0.03" rpy="0 1.57079633 0"/>
+      <origin xyz="0 0 -0.03" rpy="0 1.5707963267949 0"/>
       <geometry><cylinder radius="0.05" length="0.1"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.03" rpy="0 1.57079633 0"/>
+      <origin xyz="0 0 -0.03" rpy="0 1.5707963267949 0"/>
       <geometry><cylinder radius="0.05" length="0.1"/></geometry>
     </collision>
   </link>
@@ -462,7 +462,7 @@
     <child link="R_SHOULDER_Y_LINK"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.57079633" upper="1.57079633" effort="60" velocity="6"/>
+    <limit lower="-1.5707963267949" upper="1.5707963267949" effort="60" velocity="6"/>
   </joint>
   <link name="R_SHOULDER_Y_LINK">
     <inertial>
@@ -484,7 +484,7 @@
     <child link="R_ELBOW_LINK"/>
     <origin xyz="0 0 -0.25" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.35619449" upper="0" effort="80" velocity="6"/>
+    <limit lower="-2.35619449019234" upper="0" effort="80" velocity="6"/>
   </joint>
   <link name="R_ELBOW_LINK">
     <inertial>
@@ -506,7 +506,7 @@
     <child link="R_WRIST_Y_LINK"/>
     <origin xyz="0 0 -0.1" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.57079633" upper="1.57079633" effort="50" velocity="6"/>
+    <limit lower="-1.5707963267949" upper="1.5707963267949" effort="50" velocity="6"/>
   </joint>
   <link name="R_WRIST_Y_LINK">
     <inertial>
@@ -528,13 +528,13 @@
     <child link="R_WRIST_P_LINK"/>
     <origin xyz="0 0 -0.15" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.57079633" upper="1.57079633" effort="50" velocity="6"/>
+    <limit lower="-1.5707963267949" upper="1.5707963267949" effort="50" velocity="6"/>
   </joint>
   <link name="R_WRIST_P_LINK">
     <inertial>
       <origin xyz="0 0 -0.03" rpy="0 0 0"/>
       <mass value="0.574"/>
-      <inertia ixx="0.0003444" ixy="0" ixz="0" iyy="0.000406583333" iyz="0" izz="0.000406583333"/>
+      <inertia ixx="0.0003444" ixy="0" ixz="0" iyy="0.000406583333333333" iyz="0" izz="0.000406583333333333"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.03" rpy="0 0 0"/>
@@ -550,7 +550,7 @@
     <child link="R_HAND_LINK"/>
     <origin xyz="0 0 -0.06" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.296705973" upper="0.994837674" effort="20" velocity="6"/>
+    <limit lower="-0.296705972839036" upper="0.994837673636768" effort="20" velocity="6"/>
   </joint>
   <link name="R_HAND_LINK">
     <inertial>
@@ -572,7 +572,7 @@
     <child link="L_SHOULDER_P_LINK"/>
     <origin xyz="0 0.25 0.2" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-3.14159265" upper="1.04719755" effort="100" velocity="6"/>
+    <limit lower="-3.14159265358979" upper="1.0471975511966" effort="100" velocity="6"/>
   </joint>
   <link name="L_SHOULDER_P_LINK">
     <inertial>
@@ -581,11 +581,11 @@
       <inertia ixx="0.00093825" ixy="0" ixz="0" iyy="0.0010125" iyz="0" izz="0.00093825"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267949 0 0"/>
       <geometry><cylinder radius="0.05" length="0.08"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267949 0 0"/>
       <geometry><cylinder radius="0.05" length="0.08"/></geometry>
     </collision>
   </link>
@@ -594,20 +594,20 @@
     <child link="L_SHOULDER_R_LINK"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.296705973" upper="1.65806279" effort="100" velocity="6"/>
+    <limit lower="-0.296705972839036" upper="1.65806278939461" effort="100" velocity="6"/>
   </joint>
   <link name="L_SHOULDER_R_LINK">
     <inertial>
       <origin xyz="0 0 -0.03" rpy="0 0 0"/>
       <mass value="1.034"/>
-      <inertia ixx="0.0012925" ixy="0" ixz="0" iyy="0.00150791667" iyz="0" izz="0.00150791667"/>
+      <inertia ixx="0.0012925" ixy="0" ixz="0" iyy="0.00150791666666667" iyz="0" izz="0.00150791666666667"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 -0.03" rpy="0 1.57079633 0"/>
+      <origin xyz="0 0 -0.03" rpy="0 1.5707963267949 0"/>
       <geometry><cylinder radius="0.05" length="0.1"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.03" rpy="0 1.57079633 0"/>
+      <origin xyz="0 0 -0.03" rpy="0 1.5707963267949 0"/>
       <geometry><cylinder radius="0.05" length="0.1"/></geometry>
     </collision>
   </link>
@@ -616,7 +616,7 @@
     <child link="L_SHOULDER_Y_LINK"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.57079633" upper="1.57079633" effort="60" velocity="6"/>
+    <limit lower="-1.5707963267949" upper="1.5707963267949" effort="60" velocity="6"/>
   </joint>
   <link name="L_SHOULDER_Y_LINK">
     <inertial>
@@ -638,7 +638,7 @@
     <child link="L_ELBOW_LINK"/>
     <origin xyz="0 0 -0.25" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.35619449" upper="0" effort="80" velocity="6"/>
+    <limit lower="-2.35619449019234" upper="0" effort="80" velocity="6"/>
   </joint>
   <link name="L_ELBOW_LINK">
     <inertial>
@@ -660,7 +660,7 @@
     <child link="L_WRIST_Y_LINK"/>
     <origin xyz="0 0 -0.1" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.57079633" upper="1.57079633" effort="50" velocity="6"/>
+    <limit lower="-1.5707963267949" upper="1.5707963267949" effort="50" velocity="6"/>
   </joint>
   <link name="L_WRIST_Y_LINK">
     <inertial>
@@ -682,13 +682,13 @@
     <child link="L_WRIST_P_LINK"/>
     <origin xyz="0 0 -0.15" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.57079633" upper="1.57079633" effort="50" velocity="6"/>
+    <limit lower="-1.5707963267949" upper="1.5707963267949" effort="50" velocity="6"/>
   </joint>
   <link name="L_WRIST_P_LINK">
     <inertial>
       <origin xyz="0 0 -0.03" rpy="0 0 0"/>
       <mass value="0.574"/>
-      <inertia ixx="0.0003444" ixy="0" ixz="0" iyy="0.000406583333" iyz="0" izz="0.000406583333"/>
+      <inertia ixx="0.0003444" ixy="0" ixz="0" iyy="0.000406583333333333" iyz="0" izz="0.000406583333333333"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.03" rpy="0 0 0"/>
@@ -704,7 +704,7 @@
     <child link="L_HAND_LINK"/>
     <origin xyz="0 0 -0.06" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.296705973" upper="0.994837674" effort="20" velocity="6"/>
+    <limit lower="-0.296705972839036" upper="0.994837673636768" effort="20" velocity="6"/>
   </joint>
   <link name="L_HAND_LINK">
     <inertial>

@@ -316,7 +316,7 @@ def collision_overlaps(m, q):
 # URDF text.
 
 def num(v):
-    t = "%.9g" % v
+    t = "%.15g" % v
     return "0" if t in ("-0", "0") else t
 
 
