@@ -38,6 +38,25 @@ double RobotModel::total_mass_kg() const {
   return m;
 }
 
+std::vector<Eigen::Isometry3d> link_poses(const RobotModel& model, const Eigen::Isometry3d& X_WB,
+                                          const std::array<double, kNumJoints>& q) {
+  std::vector<Eigen::Isometry3d> X(model.links.size(), Eigen::Isometry3d::Identity());
+  for (std::size_t i = 0; i < model.links.size(); ++i) {
+    const int pj = model.links[i].parent_joint;
+    if (pj < 0) {
+      X[i] = X_WB;
+      continue;
+    }
+    const Joint& j = model.joints[static_cast<std::size_t>(pj)];
+    Eigen::Isometry3d X_PC = j.X_PJ;
+    if (j.type == Joint::Type::kRevolute) {
+      X_PC.rotate(Eigen::AngleAxisd(q[static_cast<std::size_t>(j.actuated_index)], j.axis));
+    }
+    X[i] = X[static_cast<std::size_t>(j.parent_link)] * X_PC;
+  }
+  return X;
+}
+
 std::array<double, kNumJoints> half_sitting_posture() {
   std::array<double, kNumJoints> q{};
   const double leg[6] = {0.0, 0.0, -0.4538, 0.8727, -0.4189, 0.0};

@@ -104,6 +104,12 @@ struct RobotModel {
   double total_mass_kg() const;
 };
 
+/// Reference forward kinematics: the world pose of every link (index as model.links) for the
+/// waist pose X_WB and actuated angles q. Simple and allocating; for setup and tests, not for
+/// the control loop (the controller has its own allocation-free kinematics).
+std::vector<Eigen::Isometry3d> link_poses(const RobotModel& model, const Eigen::Isometry3d& X_WB,
+                                          const std::array<double, kNumJoints>& q);
+
 /// The standard initial posture (half-sitting), in kJointNames order, in rad.
 std::array<double, kNumJoints> half_sitting_posture();
 

@@ -1,0 +1,604 @@
+#include "sim/simulation.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <mutex>
+#include <sstream>
+
+#include "robot/input_error.h"
+
+namespace biped::sim {
+namespace {
+
+// ODE must be initialised once per process and its per-thread data allocated in every thread
+// that steps a world (so simulations on several threads do not interfere).
+void ensure_ode_ready() {
+  static std::once_flag once;
+  std::call_once(once, [] { dInitODE2(0); });
+  thread_local bool allocated = false;
+  if (!allocated) {
+    dAllocateODEDataForThread(dAllocateMaskAll);
+    allocated = true;
+  }
+}
+
+Eigen::Isometry3d body_pose(dBodyID b) {
+  const dReal* p = dBodyGetPosition(b);
+  const dReal* r = dBodyGetRotation(b);  // 3x4 row-major
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  Eigen::Matrix3d R;
+  R << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
+  X.linear() = R;
+  return X;
+}
+
+void set_body_pose(dBodyID b, const Eigen::Isometry3d& X) {
+  dBodySetPosition(b, X.translation().x(), X.translation().y(), X.translation().z());
+  dMatrix3 R;
+  const Eigen::Matrix3d& m = X.linear();
+  for (int i = 0; i < 3; ++i) {
+    R[4 * i + 0] = m(i, 0);
+    R[4 * i + 1] = m(i, 1);
+    R[4 * i + 2] = m(i, 2);
+    R[4 * i + 3] = 0.0;
+  }
+  dBodySetRotation(b, R);
+  dBodySetLinearVel(b, 0, 0, 0);
+  dBodySetAngularVel(b, 0, 0, 0);
+}
+
+Eigen::Vector3d vec(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+bool is_upper_body_link(const RobotModel& model, int link) {
+  int l = link;
+  while (l >= 0) {
+    const int pj = model.links[static_cast<std::size_t>(l)].parent_joint;
+    if (pj < 0) return false;
+    const Joint& j = model.joints[static_cast<std::size_t>(pj)];
+    if (j.actuated_index >= JointIndex::kChest) return true;
+    l = j.parent_link;
+  }
+  return false;
+}
+
+}  // namespace
+
+void ContactParams::validate() const {
+  auto bad = [](const std::string& key, double v, const std::string& range) {
+    std::ostringstream os;
+    os << "sim.contact." << key << " = " << v << ": expected " << range;
+    throw InputError(os.str());
+  };
+  if (!(friction_mu >= 0.0 && friction_mu <= 10.0)) bad("friction_mu", friction_mu, "a number in [0, 10]");
+  if (!(stiffness_n_m > 0.0)) bad("stiffness_n_m", stiffness_n_m, "a positive number");
+  if (!(damping_ns_m >= 0.0)) bad("damping_ns_m", damping_ns_m, "a non-negative number");
+  if (!(surface_layer_m >= 0.0 && surface_layer_m <= 0.01)) bad("surface_layer_m", surface_layer_m, "a number in [0, 0.01]");
+  if (!(max_correcting_vel_m_s > 0.0)) bad("max_correcting_vel_m_s", max_correcting_vel_m_s, "a positive number");
+  if (!(max_contacts_per_pair >= 1 && max_contacts_per_pair <= 64)) {
+    bad("max_contacts_per_pair", max_contacts_per_pair, "an integer in [1, 64]");
+  }
+}
+
+void ServoParams::validate() const {
+  if (!(position_gain_1_s > 0.0 && position_gain_1_s <= 2000.0)) {
+    std::ostringstream os;
+    os << "sim.servo.position_gain_1_s = " << position_gain_1_s << ": expected a number in (0, 2000]";
+    throw InputError(os.str());
+  }
+  if (!(effort_scale > 0.0 && effort_scale <= 10.0)) {
+    std::ostringstream os;
+    os << "sim.servo.effort_scale = " << effort_scale << ": expected a number in (0, 10]";
+    throw InputError(os.str());
+  }
+}
+
+void NoiseParams::validate() const {
+  const std::pair<const char*, double> all[] = {{"encoder_rad", encoder_rad},
+                                                {"encoder_velocity_rad_s", encoder_velocity_rad_s},
+                                                {"force_n", force_n},
+                                                {"torque_nm", torque_nm},
+                                                {"gyro_rad_s", gyro_rad_s},
+                                                {"accel_m_s2", accel_m_s2}};
+  for (const auto& [key, v] : all) {
+    if (!(v >= 0.0 && std::isfinite(v))) {
+      std::ostringstream os;
+      os << "sim.noise." << key << " = " << v << ": expected a non-negative number";
+      throw InputError(os.str());
+    }
+  }
+}
+
+void SimParams::validate() const {
+  if (!(physics_step_s >= 1e-4 && physics_step_s <= kControlPeriod_s)) {
+    std::ostringstream os;
+    os << "sim.physics_step_s = " << physics_step_s << ": expected a number in [0.0001, 0.005]";
+    throw InputError(os.str());
+  }
+  const double n = kControlPeriod_s / physics_step_s;
+  if (std::fabs(n - std::round(n)) > 1e-9) {
+    std::ostringstream os;
+    os << "sim.physics_step_s = " << physics_step_s << ": the control period 0.005 s must be a whole multiple of it";
+    throw InputError(os.str());
+  }
+  if (stepper != "world_step" && stepper != "quick_step") {
+    throw InputError("sim.stepper = " + stepper + ": expected world_step or quick_step");
+  }
+  if (!(quick_step_iterations >= 1 && quick_step_iterations <= 1000)) {
+    throw InputError("sim.quick_step_iterations = " + std::to_string(quick_step_iterations) +
+                     ": expected an integer in [1, 1000]");
+  }
+  if (!(gravity_m_s2 >= 0.0 && gravity_m_s2 <= 100.0)) {
+    throw InputError("sim.gravity_m_s2: expected a number in [0, 100]");
+  }
+  if (!(spawn_clearance_m >= 0.0 && spawn_clearance_m <= 0.1)) {
+    throw InputError("sim.spawn_clearance_m: expected a number in [0, 0.1]");
+  }
+  contact.validate();
+  servo.validate();
+  noise.validate();
+}
+
+Simulation::Simulation(const RobotModel& model, const SimSetup& setup)
+    : model_(model), setup_(setup), rng_(setup.seed) {
+  setup_.params.validate();
+  ensure_ode_ready();
+  dRandSetSeed(static_cast<unsigned long>(setup_.seed));
+  substeps_ = static_cast<int>(std::lround(kControlPeriod_s / setup_.params.physics_step_s));
+
+  foot_link_ = {model_.frame(FrameNames::kRightSole).link, model_.frame(FrameNames::kLeftSole).link};
+  ft_frame_ = {model_.frame_index(FrameNames::kRightAnkleFt), model_.frame_index(FrameNames::kLeftAnkleFt)};
+  sole_frame_ = {model_.frame_index(FrameNames::kRightSole), model_.frame_index(FrameNames::kLeftSole)};
+  imu_frame_ = model_.frame_index(FrameNames::kImu);
+  locked_q_ = setup_.initial_q_rad;
+  command_.q_des_rad = setup_.initial_q_rad;
+  previous_command_ = command_;
+
+  world_ = dWorldCreate();
+  dWorldSetGravity(world_, 0, 0, -setup_.params.gravity_m_s2);
+  dWorldSetContactSurfaceLayer(world_, setup_.params.contact.surface_layer_m);
+  dWorldSetContactMaxCorrectingVel(world_, setup_.params.contact.max_correcting_vel_m_s);
+  dWorldSetQuickStepNumIterations(world_, setup_.params.quick_step_iterations);
+  dWorldSetAutoDisableFlag(world_, 0);
+  robot_space_ = dSimpleSpaceCreate(nullptr);
+  env_space_ = dSimpleSpaceCreate(nullptr);
+  contact_group_ = dJointGroupCreate(0);
+  terrain_ = std::make_unique<Terrain>(env_space_, setup_.terrain);
+
+  build_bodies();
+  place_initial();
+  sample_sensors();
+  sample_truth();
+}
+
+Simulation::~Simulation() {
+  ensure_ode_ready();
+  dJointGroupDestroy(contact_group_);
+  terrain_.reset();
+  for (dGeomID g : robot_geoms_) dGeomDestroy(g);
+  dSpaceDestroy(robot_space_);
+  dSpaceDestroy(env_space_);
+  dWorldDestroy(world_);
+}
+
+double Simulation::time_s() const {
+  return static_cast<double>(tick_ * kControlPeriod_ns) * 1e-9;
+}
+
+void Simulation::build_bodies() {
+  const std::size_t nl = model_.links.size();
+  const bool locked = setup_.upper_body == UpperBody::kLocked;
+  body_of_link_.assign(nl, -1);
+  X_body_link_fixed_.assign(nl, Eigen::Isometry3d::Identity());
+
+  // Which body each link belongs to: its own, or the waist's when the upper body is locked.
+  for (std::size_t l = 0; l < nl; ++l) {
+    if (locked && is_upper_body_link(model_, static_cast<int>(l))) {
+      body_of_link_[l] = body_of_link_[0];
+      continue;
+    }
+    body_of_link_[l] = static_cast<int>(bodies_.size());
+    BodyInfo b;
+    b.link = static_cast<int>(l);
+    bodies_.push_back(b);
+  }
+
+  // Relative link poses in the initial posture (used for fusing and for fused links' poses).
+  const std::vector<Eigen::Isometry3d> X0 =
+      link_poses(model_, Eigen::Isometry3d::Identity(), setup_.initial_q_rad);
+
+  for (std::size_t bi = 0; bi < bodies_.size(); ++bi) {
+    BodyInfo& b = bodies_[bi];
+    const Eigen::Isometry3d X_W_owner_inv = X0[static_cast<std::size_t>(b.link)].inverse();
+    // Combined mass, centre of mass and inertia in the owner link frame.
+    double mass = 0.0;
+    Eigen::Vector3d mc = Eigen::Vector3d::Zero();
+    for (std::size_t l = 0; l < nl; ++l) {
+      if (body_of_link_[l] != static_cast<int>(bi)) continue;
+      X_body_link_fixed_[l] = X_W_owner_inv * X0[l];
+      mass += model_.links[l].mass_kg;
+      mc += model_.links[l].mass_kg * (X_body_link_fixed_[l] * model_.links[l].com_m);
+    }
+    const Eigen::Vector3d com = mc / mass;
+    Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+    for (std::size_t l = 0; l < nl; ++l) {
+      if (body_of_link_[l] != static_cast<int>(bi)) continue;
+      const Link& lk = model_.links[l];
+      const Eigen::Matrix3d R = X_body_link_fixed_[l].linear();
+      const Eigen::Vector3d d = X_body_link_fixed_[l] * lk.com_m - com;
+      I += R * lk.inertia_kgm2 * R.transpose() +
+           lk.mass_kg * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+    }
+    b.com_in_link = com;
+    b.body = dBodyCreate(world_);
+    dMass m;
+    dMassSetParameters(&m, mass, 0, 0, 0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
+    dBodySetMass(b.body, &m);
+    dBodySetGyroscopicMode(b.body, 1);
+  }
+
+  // Collision geometry, attached with its offset from the body's centre of mass.
+  geom_tags_.reserve(64);
+  for (std::size_t l = 0; l < nl; ++l) {
+    const int bi = body_of_link_[l];
+    int foot = -1;
+    if (static_cast<int>(l) == foot_link_[kRight]) foot = kRight;
+    if (static_cast<int>(l) == foot_link_[kLeft]) foot = kLeft;
+    for (const Geometry& g : model_.links[l].collisions) {
+      dGeomID geom = nullptr;
+      switch (g.type) {
+        case Geometry::Type::kBox:
+          geom = dCreateBox(robot_space_, g.box_size_m.x(), g.box_size_m.y(), g.box_size_m.z());
+          break;
+        case Geometry::Type::kCylinder:
+          geom = dCreateCylinder(robot_space_, g.radius_m, g.length_m);
+          break;
+        case Geometry::Type::kCapsule:
+          geom = dCreateCapsule(robot_space_, g.radius_m, g.length_m);
+          break;
+        case Geometry::Type::kSphere:
+          geom = dCreateSphere(robot_space_, g.radius_m);
+          break;
+      }
+      dGeomSetBody(geom, bodies_[static_cast<std::size_t>(bi)].body);
+      Eigen::Isometry3d X_B_G = Eigen::Isometry3d::Identity();
+      X_B_G.translation() = -bodies_[static_cast<std::size_t>(bi)].com_in_link;
+      X_B_G = X_B_G * X_body_link_fixed_[l] * g.X_LG;
+      dGeomSetOffsetPosition(geom, X_B_G.translation().x(), X_B_G.translation().y(), X_B_G.translation().z());
+      dMatrix3 R;
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) R[4 * i + j] = X_B_G.linear()(i, j);
+        R[4 * i + 3] = 0.0;
+      }
+      dGeomSetOffsetRotation(geom, R);
+      robot_geoms_.push_back(geom);
+      geom_tags_.push_back(GeomTag{foot, bi});
+    }
+  }
+  for (std::size_t i = 0; i < robot_geoms_.size(); ++i) dGeomSetData(robot_geoms_[i], &geom_tags_[i]);
+  const std::size_t capacity = robot_geoms_.size() * static_cast<std::size_t>(setup_.params.contact.max_contacts_per_pair) * 4;
+  feedback_.resize(capacity);
+  feedback_foot_.resize(capacity);
+  feedback_point_.resize(capacity);
+  feedback_body_.resize(capacity);
+}
+
+Eigen::Isometry3d Simulation::body_link_pose(int body) const {
+  const BodyInfo& b = bodies_[static_cast<std::size_t>(body)];
+  Eigen::Isometry3d X = body_pose(b.body);
+  X.translation() -= X.linear() * b.com_in_link;
+  return X;
+}
+
+void Simulation::place_initial() {
+  // Spawn height: lift the robot so that the lowest point of either sole box rests on the
+  // terrain below it (plus the configured clearance).
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() << setup_.initial_waist_xy_m.x(), setup_.initial_waist_xy_m.y(), 0.0;
+  const std::vector<Eigen::Isometry3d> Xq = link_poses(model_, X_WB, setup_.initial_q_rad);
+  double lift = -1e9;
+  for (int f = 0; f < 2; ++f) {
+    const int l = foot_link_[static_cast<std::size_t>(f)];
+    for (const Geometry& g : model_.links[static_cast<std::size_t>(l)].collisions) {
+      if (g.type != Geometry::Type::kBox) continue;
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d corner(((c & 1) ? 0.5 : -0.5) * g.box_size_m.x(),
+                                     ((c & 2) ? 0.5 : -0.5) * g.box_size_m.y(),
+                                     ((c & 4) ? 0.5 : -0.5) * g.box_size_m.z());
+        const Eigen::Vector3d p = Xq[static_cast<std::size_t>(l)] * (g.X_LG * corner);
+        lift = std::max(lift, terrain_height_at(setup_.terrain, p.x(), p.y()) - p.z());
+      }
+    }
+  }
+  X_WB.translation().z() = lift + setup_.params.spawn_clearance_m;
+
+  // Hinges are created with the bodies at zero joint angles (ODE measures hinge angles from the
+  // relative orientation at creation), then the bodies are moved to the initial posture once,
+  // before time starts.
+  std::array<double, kNumJoints> zero{};
+  const std::vector<Eigen::Isometry3d> X0 = link_poses(model_, X_WB, zero);
+  for (std::size_t bi = 0; bi < bodies_.size(); ++bi) {
+    Eigen::Isometry3d X = X0[static_cast<std::size_t>(bodies_[bi].link)];
+    X.translation() += X.linear() * bodies_[bi].com_in_link;
+    set_body_pose(bodies_[bi].body, X);
+  }
+  hinge_of_actuated_.fill(-1);
+  for (std::size_t ji = 0; ji < model_.joints.size(); ++ji) {
+    const Joint& j = model_.joints[ji];
+    const int child_body = body_of_link_[static_cast<std::size_t>(j.child_link)];
+    const int parent_body = body_of_link_[static_cast<std::size_t>(j.parent_link)];
+    if (child_body == parent_body) continue;  // fused (locked upper body)
+    const Eigen::Isometry3d& Xc = X0[static_cast<std::size_t>(j.child_link)];
+    dJointID h = nullptr;
+    if (j.type == Joint::Type::kFixed) {
+      h = dJointCreateFixed(world_, nullptr);
+      dJointAttach(h, bodies_[static_cast<std::size_t>(parent_body)].body, bodies_[static_cast<std::size_t>(child_body)].body);
+      dJointSetFixed(h);
+      continue;
+    }
+    h = dJointCreateHinge(world_, nullptr);
+    dJointAttach(h, bodies_[static_cast<std::size_t>(parent_body)].body, bodies_[static_cast<std::size_t>(child_body)].body);
+    dJointSetHingeAnchor(h, Xc.translation().x(), Xc.translation().y(), Xc.translation().z());
+    // ODE measures the hinge angle of body1 (the parent) relative to body2 about the axis, the
+    // opposite of the URDF convention: give it the negated axis so that angles, rates, stops and
+    // motor velocities all read in URDF sign.
+    const Eigen::Vector3d axis = -(Xc.linear() * j.axis);
+    dJointSetHingeAxis(h, axis.x(), axis.y(), axis.z());
+    dJointSetHingeParam(h, dParamLoStop, j.lower_rad);
+    dJointSetHingeParam(h, dParamHiStop, j.upper_rad);
+    dJointSetHingeParam(h, dParamFMax, j.effort_nm * setup_.params.servo.effort_scale);
+    dJointSetHingeParam(h, dParamVel, 0.0);
+    for (int f = 0; f < 2; ++f) {
+      if (j.child_link == foot_link_[static_cast<std::size_t>(f)]) {
+        ankle_hinge_[static_cast<std::size_t>(f)] = h;
+        dJointSetFeedback(h, &ankle_feedback_[static_cast<std::size_t>(f)]);
+      }
+    }
+    HingeInfo info;
+    info.joint = h;
+    info.actuated = j.actuated_index;
+    info.effort_nm = j.effort_nm * setup_.params.servo.effort_scale;
+    info.velocity_limit_rad_s = j.velocity_rad_s;
+    hinge_of_actuated_[static_cast<std::size_t>(j.actuated_index)] = static_cast<int>(hinges_.size());
+    hinges_.push_back(info);
+  }
+  const std::vector<Eigen::Isometry3d> Xi = link_poses(model_, X_WB, setup_.initial_q_rad);
+  for (std::size_t bi = 0; bi < bodies_.size(); ++bi) {
+    Eigen::Isometry3d X = Xi[static_cast<std::size_t>(bodies_[bi].link)];
+    X.translation() += X.linear() * bodies_[bi].com_in_link;
+    set_body_pose(bodies_[bi].body, X);
+  }
+  imu_velocity_start_ = imu_velocity_world();
+}
+
+Eigen::Vector3d Simulation::imu_velocity_world() const {
+  const Frame& f = model_.frames[static_cast<std::size_t>(imu_frame_)];
+  const int bi = body_of_link_[static_cast<std::size_t>(f.link)];
+  const Eigen::Isometry3d X = body_link_pose(bi) * X_body_link_fixed_[static_cast<std::size_t>(f.link)] * f.X_LF;
+  dVector3 v;
+  dBodyGetPointVel(bodies_[static_cast<std::size_t>(bi)].body, X.translation().x(), X.translation().y(),
+                   X.translation().z(), v);
+  return vec(v);
+}
+
+void Simulation::set_test_push_on_waist(const Eigen::Vector3d& force_W_n, const Eigen::Vector3d& point_W_m) {
+  push_active_ = true;
+  push_force_ = force_W_n;
+  push_point_ = point_W_m;
+}
+
+void Simulation::near_callback(void* data, dGeomID o1, dGeomID o2) {
+  auto* self = static_cast<Simulation*>(data);
+  dGeomID robot = o1, env = o2;
+  if (dGeomGetBody(robot) == nullptr) std::swap(robot, env);
+  if (dGeomGetBody(robot) == nullptr) return;
+  const GeomTag* tag = static_cast<const GeomTag*>(dGeomGetData(robot));
+  const ContactParams& cp = self->setup_.params.contact;
+  dContactGeom cg[64];
+  const int n = dCollide(robot, env, cp.max_contacts_per_pair, cg, sizeof(dContactGeom));
+  const double h = self->setup_.params.physics_step_s;
+  const double erp = h * cp.stiffness_n_m / (h * cp.stiffness_n_m + cp.damping_ns_m);
+  const double cfm = 1.0 / (h * cp.stiffness_n_m + cp.damping_ns_m);
+  for (int i = 0; i < n; ++i) {
+    if (self->feedback_used_ >= static_cast<int>(self->feedback_.size())) return;  // capacity sized generously
+    dContact c{};
+    c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+    c.surface.mu = cp.friction_mu;
+    c.surface.soft_erp = erp;
+    c.surface.soft_cfm = cfm;
+    c.geom = cg[i];
+    // dCollide's normal points from its second argument into its first; keep body1 = robot.
+    dJointID j = dJointCreateContact(self->world_, self->contact_group_, &c);
+    dJointAttach(j, dGeomGetBody(robot), nullptr);
+    const int k = self->feedback_used_++;
+    dJointSetFeedback(j, &self->feedback_[static_cast<std::size_t>(k)]);
+    self->feedback_foot_[static_cast<std::size_t>(k)] = tag->foot;
+    self->feedback_body_[static_cast<std::size_t>(k)] = tag->body;
+    self->feedback_point_[static_cast<std::size_t>(k)] = Eigen::Vector3d(cg[i].pos[0], cg[i].pos[1], cg[i].pos[2]);
+  }
+}
+
+void Simulation::physics_step(double alpha) {
+  // Servos: velocity motors tracking the interpolated command, torque limited by the URDF.
+  const double gain = setup_.params.servo.position_gain_1_s;
+  for (const HingeInfo& h : hinges_) {
+    const std::size_t a = static_cast<std::size_t>(h.actuated);
+    const double q_prev = previous_command_.q_des_rad[a];
+    const double q_cmd = command_.q_des_rad[a];
+    const double q_target = q_prev + alpha * (q_cmd - q_prev);
+    const double dq_ff = (q_cmd - q_prev) / kControlPeriod_s;
+    double vel = gain * (q_target - dJointGetHingeAngle(h.joint)) + dq_ff;
+    vel = std::clamp(vel, -h.velocity_limit_rad_s, h.velocity_limit_rad_s);
+    dJointSetHingeParam(h.joint, dParamVel, vel);
+  }
+  if (push_active_) {
+    dBodyAddForceAtPos(bodies_[0].body, push_force_.x(), push_force_.y(), push_force_.z(), push_point_.x(),
+                       push_point_.y(), push_point_.z());
+  }
+  feedback_used_ = 0;
+  dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space_), reinterpret_cast<dGeomID>(env_space_), this,
+                 &Simulation::near_callback);
+  if (setup_.params.stepper == "quick_step") {
+    dWorldQuickStep(world_, setup_.params.physics_step_s);
+  } else {
+    dWorldStep(world_, setup_.params.physics_step_s);
+  }
+  // The ankle force sensors: the wrench the foot side transmits to the leg side through the
+  // ankle hinge (constraint and motor rows together), as torque about the world origin.
+  for (int f = 0; f < 2; ++f) {
+    const dJointFeedback& fb = ankle_feedback_[static_cast<std::size_t>(f)];
+    const Eigen::Vector3d force = vec(fb.f1);
+    const Eigen::Vector3d c1 = vec(dBodyGetPosition(dJointGetBody(ankle_hinge_[static_cast<std::size_t>(f)], 0)));
+    acc_ft_force_[static_cast<std::size_t>(f)] += force;
+    acc_ft_torque_origin_[static_cast<std::size_t>(f)] += vec(fb.t1) + c1.cross(force);
+  }
+  // Contact forces the solver applied, per foot, as torque about the world origin.
+  for (int k = 0; k < feedback_used_; ++k) {
+    const int foot = feedback_foot_[static_cast<std::size_t>(k)];
+    if (foot < 0) continue;
+    const dJointFeedback& fb = feedback_[static_cast<std::size_t>(k)];
+    const Eigen::Vector3d f = vec(fb.f1);
+    const Eigen::Vector3d com = vec(dBodyGetPosition(bodies_[static_cast<std::size_t>(feedback_body_[static_cast<std::size_t>(k)])].body));
+    acc_force_[static_cast<std::size_t>(foot)] += f;
+    acc_torque_origin_[static_cast<std::size_t>(foot)] += vec(fb.t1) + com.cross(f);
+  }
+  dJointGroupEmpty(contact_group_);
+}
+
+const SensorFrame& Simulation::step(const JointCommand& command) {
+  ensure_ode_ready();
+  previous_command_ = command_;
+  command_ = command;
+  for (int f = 0; f < 2; ++f) {
+    acc_force_[static_cast<std::size_t>(f)].setZero();
+    acc_torque_origin_[static_cast<std::size_t>(f)].setZero();
+    acc_ft_force_[static_cast<std::size_t>(f)].setZero();
+    acc_ft_torque_origin_[static_cast<std::size_t>(f)].setZero();
+  }
+  for (int s = 1; s <= substeps_; ++s) physics_step(static_cast<double>(s) / substeps_);
+  for (int f = 0; f < 2; ++f) {
+    acc_force_[static_cast<std::size_t>(f)] /= substeps_;
+    acc_torque_origin_[static_cast<std::size_t>(f)] /= substeps_;
+    acc_ft_force_[static_cast<std::size_t>(f)] /= substeps_;
+    acc_ft_torque_origin_[static_cast<std::size_t>(f)] /= substeps_;
+  }
+  ++tick_;
+  sample_sensors();
+  sample_truth();
+  return sensors_;
+}
+
+void Simulation::sample_sensors() {
+  SensorFrame& s = sensors_;
+  s.tick = tick_;
+  s.time_s = time_s();
+  for (int a = 0; a < kNumJoints; ++a) {
+    const int h = hinge_of_actuated_[static_cast<std::size_t>(a)];
+    if (h < 0) {
+      s.q_rad[static_cast<std::size_t>(a)] = locked_q_[static_cast<std::size_t>(a)];
+      s.dq_rad_s[static_cast<std::size_t>(a)] = 0.0;
+    } else {
+      s.q_rad[static_cast<std::size_t>(a)] = dJointGetHingeAngle(hinges_[static_cast<std::size_t>(h)].joint);
+      s.dq_rad_s[static_cast<std::size_t>(a)] = dJointGetHingeAngleRate(hinges_[static_cast<std::size_t>(h)].joint);
+    }
+  }
+  for (int f = 0; f < 2; ++f) {
+    const Frame& fr = model_.frames[static_cast<std::size_t>(ft_frame_[static_cast<std::size_t>(f)])];
+    const int bi = body_of_link_[static_cast<std::size_t>(fr.link)];
+    const Eigen::Isometry3d X_WS = body_link_pose(bi) * X_body_link_fixed_[static_cast<std::size_t>(fr.link)] * fr.X_LF;
+    const Eigen::Vector3d& F = acc_ft_force_[static_cast<std::size_t>(f)];
+    const Eigen::Vector3d tau_s = acc_ft_torque_origin_[static_cast<std::size_t>(f)] - X_WS.translation().cross(F);
+    const Eigen::Vector3d fs = X_WS.linear().transpose() * F;
+    const Eigen::Vector3d ts = X_WS.linear().transpose() * tau_s;
+    for (int i = 0; i < 3; ++i) {
+      s.ankle_ft[static_cast<std::size_t>(f)].force_n[static_cast<std::size_t>(i)] = fs[i];
+      s.ankle_ft[static_cast<std::size_t>(f)].torque_nm[static_cast<std::size_t>(i)] = ts[i];
+    }
+  }
+  {
+    const Frame& fr = model_.frames[static_cast<std::size_t>(imu_frame_)];
+    const int bi = body_of_link_[static_cast<std::size_t>(fr.link)];
+    const Eigen::Isometry3d X_WI = body_link_pose(bi) * X_body_link_fixed_[static_cast<std::size_t>(fr.link)] * fr.X_LF;
+    const Eigen::Vector3d w = vec(dBodyGetAngularVel(bodies_[static_cast<std::size_t>(bi)].body));
+    const Eigen::Vector3d v_end = imu_velocity_world();
+    const Eigen::Vector3d a = tick_ == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d((v_end - imu_velocity_start_) / kControlPeriod_s);
+    imu_velocity_start_ = v_end;
+    const Eigen::Vector3d g(0, 0, -setup_.params.gravity_m_s2);
+    const Eigen::Vector3d gyro = X_WI.linear().transpose() * w;
+    const Eigen::Vector3d acc = X_WI.linear().transpose() * (a - g);
+    const Eigen::Quaterniond q(X_WI.linear());
+    for (int i = 0; i < 3; ++i) {
+      s.imu.gyro_rad_s[static_cast<std::size_t>(i)] = gyro[i];
+      s.imu.accel_m_s2[static_cast<std::size_t>(i)] = acc[i];
+    }
+    s.imu.attitude_truth_wxyz = {q.w(), q.x(), q.y(), q.z()};
+  }
+  if (setup_.params.sensor_noise) {
+    const NoiseParams& n = setup_.params.noise;
+    std::normal_distribution<double> unit(0.0, 1.0);
+    for (int a = 0; a < kNumJoints; ++a) {
+      if (hinge_of_actuated_[static_cast<std::size_t>(a)] < 0) continue;
+      s.q_rad[static_cast<std::size_t>(a)] += n.encoder_rad * unit(rng_);
+      s.dq_rad_s[static_cast<std::size_t>(a)] += n.encoder_velocity_rad_s * unit(rng_);
+    }
+    for (auto& w : s.ankle_ft) {
+      for (double& v : w.force_n) v += n.force_n * unit(rng_);
+      for (double& v : w.torque_nm) v += n.torque_nm * unit(rng_);
+    }
+    for (double& v : s.imu.gyro_rad_s) v += n.gyro_rad_s * unit(rng_);
+    for (double& v : s.imu.accel_m_s2) v += n.accel_m_s2 * unit(rng_);
+  }
+}
+
+void Simulation::sample_truth() {
+  GroundTruth& t = truth_;
+  t.tick = tick_;
+  t.time_s = time_s();
+  t.link_poses.resize(model_.links.size());
+  for (std::size_t l = 0; l < model_.links.size(); ++l) {
+    t.link_poses[l] = body_link_pose(body_of_link_[l]) * X_body_link_fixed_[l];
+  }
+  t.X_W_waist = t.link_poses[0];
+  t.waist_angular_velocity_rad_s = vec(dBodyGetAngularVel(bodies_[0].body));
+  {
+    dVector3 v;
+    const Eigen::Vector3d p = t.X_W_waist.translation();
+    dBodyGetPointVel(bodies_[0].body, p.x(), p.y(), p.z(), v);
+    t.waist_velocity_m_s = vec(v);
+  }
+  double mass = 0.0;
+  Eigen::Vector3d mc = Eigen::Vector3d::Zero(), mv = Eigen::Vector3d::Zero();
+  for (const BodyInfo& b : bodies_) {
+    dMass dm;
+    dBodyGetMass(b.body, &dm);
+    mass += dm.mass;
+    mc += dm.mass * vec(dBodyGetPosition(b.body));
+    mv += dm.mass * vec(dBodyGetLinearVel(b.body));
+  }
+  t.com_m = mc / mass;
+  t.com_velocity_m_s = mv / mass;
+  Eigen::Vector3d F = Eigen::Vector3d::Zero(), T = Eigen::Vector3d::Zero();
+  for (int f = 0; f < 2; ++f) {
+    t.contact_force_n[static_cast<std::size_t>(f)] = acc_force_[static_cast<std::size_t>(f)];
+    t.contact_torque_origin_nm[static_cast<std::size_t>(f)] = acc_torque_origin_[static_cast<std::size_t>(f)];
+    F += acc_force_[static_cast<std::size_t>(f)];
+    T += acc_torque_origin_[static_cast<std::size_t>(f)];
+    t.contact_count[static_cast<std::size_t>(f)] = 0;
+    const Frame& sole = model_.frames[static_cast<std::size_t>(sole_frame_[static_cast<std::size_t>(f)])];
+    t.X_W_sole[static_cast<std::size_t>(f)] = t.link_poses[static_cast<std::size_t>(sole.link)] * sole.X_LF;
+  }
+  for (int k = 0; k < feedback_used_; ++k) {
+    const int foot = feedback_foot_[static_cast<std::size_t>(k)];
+    if (foot < 0) continue;
+    int& n = t.contact_count[static_cast<std::size_t>(foot)];
+    if (n < kMaxTruthContacts) t.contact_points_m[static_cast<std::size_t>(foot)][static_cast<std::size_t>(n++)] = feedback_point_[static_cast<std::size_t>(k)];
+  }
+  if (F.z() > 1e-6) {
+    t.zmp_m = Eigen::Vector2d(-T.y() / F.z(), T.x() / F.z());
+  } else {
+    t.zmp_m = Eigen::Vector2d(std::nan(""), std::nan(""));
+  }
+}
+
+}  // namespace biped::sim

@@ -1,0 +1,167 @@
+// The ODE simulation of the HRP-2-like robot. A controller drives it only with JointCommands
+// and reads it only through SensorFrames; GroundTruth is for logs and evaluation.
+#pragma once
+
+#include <ode/ode.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "robot/robot_model.h"
+#include "robot/sensor_frame.h"
+#include "sim/sim_params.h"
+#include "sim/terrain.h"
+
+namespace biped::sim {
+
+/// Which joints are simulated. kLocked fuses the chest, head and arms into the waist body at
+/// their initial posture (combined mass and inertia); their encoders then read that posture.
+enum class UpperBody { kLocked, kFull };
+
+/// Up to this many contact points are reported per foot in GroundTruth.
+constexpr int kMaxTruthContacts = 16;
+
+/// What really happened in the simulation, for logs and evaluation. Never given to a controller.
+struct GroundTruth {
+  std::uint64_t tick = 0;
+  double time_s = 0.0;
+  Eigen::Isometry3d X_W_waist = Eigen::Isometry3d::Identity();  ///< waist link pose in world
+  Eigen::Vector3d waist_velocity_m_s = Eigen::Vector3d::Zero();  ///< of the waist link origin, world
+  Eigen::Vector3d waist_angular_velocity_rad_s = Eigen::Vector3d::Zero();  ///< world frame
+  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();               ///< whole-body centre of mass, world
+  Eigen::Vector3d com_velocity_m_s = Eigen::Vector3d::Zero();
+  /// Per foot (Foot index): total contact force on the foot and torque about the world origin,
+  /// world frame, averaged over the control period.
+  std::array<Eigen::Vector3d, 2> contact_force_n{};
+  std::array<Eigen::Vector3d, 2> contact_torque_origin_nm{};
+  /// Contact points of the last physics step, world frame.
+  std::array<std::array<Eigen::Vector3d, kMaxTruthContacts>, 2> contact_points_m{};
+  std::array<int, 2> contact_count{};
+  /// True ZMP on the z = 0 plane from all foot contact forces (NaN without vertical force).
+  Eigen::Vector2d zmp_m = Eigen::Vector2d::Zero();
+  /// Sole frame poses (R_SOLE, L_SOLE) in world.
+  std::array<Eigen::Isometry3d, 2> X_W_sole{};
+  /// Pose of every link of the model (RobotModel::links order), world frame.
+  std::vector<Eigen::Isometry3d> link_poses;
+};
+
+/// Setup of one simulation run.
+struct SimSetup {
+  SimParams params;
+  UpperBody upper_body = UpperBody::kLocked;
+  std::vector<TerrainTile> terrain;
+  std::uint64_t seed = 1;
+  std::array<double, kNumJoints> initial_q_rad{};  ///< initial posture, e.g. half_sitting_posture()
+  Eigen::Vector2d initial_waist_xy_m = Eigen::Vector2d::Zero();
+};
+
+/// One simulated robot in its own ODE world. Not copyable. Independent instances may run on
+/// different threads (with the default world_step stepper; see README on quick_step).
+class Simulation {
+ public:
+  /// Builds the world: bodies, hinges with limits and servos, terrain; places the robot in its
+  /// initial posture with the lowest sole on the terrain. Throws InputError on bad parameters.
+  Simulation(const RobotModel& model, const SimSetup& setup);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Runs one control period (control period / physics step physics steps) with the servos
+  /// tracking `command` (linearly interpolated from the previous command), and returns the
+  /// sensor frame sampled at its end.
+  const SensorFrame& step(const JointCommand& command);
+
+  /// The latest sensor frame (tick 0: the initial state, before any step).
+  const SensorFrame& sensors() const { return sensors_; }
+  const GroundTruth& truth() const { return truth_; }
+  const RobotModel& model() const { return model_; }
+  double time_s() const;
+  std::uint64_t tick() const { return tick_; }
+  int physics_steps_per_tick() const { return substeps_; }
+
+  /// Test only: a constant external force (world frame, N) applied at `point_W` (world) on the
+  /// waist body at every physics step until cleared. Used by the sensor tests; no command uses it.
+  void set_test_push_on_waist(const Eigen::Vector3d& force_W_n, const Eigen::Vector3d& point_W_m);
+  void clear_test_push() { push_active_ = false; }
+
+ private:
+  struct BodyInfo {
+    dBodyID body = nullptr;
+    int link = -1;                                   ///< the link whose frame the body follows
+    Eigen::Vector3d com_in_link = Eigen::Vector3d::Zero();
+  };
+  struct HingeInfo {
+    dJointID joint = nullptr;
+    int actuated = -1;
+    double effort_nm = 0.0;
+    double velocity_limit_rad_s = 0.0;
+  };
+  struct GeomTag {
+    int foot = -1;  ///< Foot index for sole geoms, -1 otherwise
+    int body = -1;
+  };
+
+  void build_bodies();
+  void place_initial();
+  void physics_step(double alpha);
+  void sample_sensors();
+  void sample_truth();
+  static void near_callback(void* data, dGeomID o1, dGeomID o2);
+  Eigen::Isometry3d body_link_pose(int body) const;
+  Eigen::Vector3d imu_velocity_world() const;
+
+  RobotModel model_;
+  SimSetup setup_;
+  int substeps_ = 5;
+  dWorldID world_ = nullptr;
+  dSpaceID robot_space_ = nullptr;
+  dSpaceID env_space_ = nullptr;
+  dJointGroupID contact_group_ = nullptr;
+  std::unique_ptr<Terrain> terrain_;
+
+  std::vector<BodyInfo> bodies_;
+  std::vector<int> body_of_link_;        ///< link -> body index
+  std::vector<Eigen::Isometry3d> X_body_link_fixed_;  ///< link pose in its body's link frame (fused links)
+  std::vector<HingeInfo> hinges_;
+  std::array<int, kNumJoints> hinge_of_actuated_{};  ///< -1 when locked
+  std::vector<dGeomID> robot_geoms_;
+  std::vector<GeomTag> geom_tags_;
+  std::vector<dJointFeedback> feedback_;  ///< one per contact joint of the current physics step
+  std::vector<int> feedback_foot_;
+  std::vector<Eigen::Vector3d> feedback_point_;
+  std::vector<int> feedback_body_;
+  int feedback_used_ = 0;
+
+  std::array<int, 2> foot_link_{};
+  std::array<dJointID, 2> ankle_hinge_{};          ///< hinge between each foot and the leg above it
+  std::array<dJointFeedback, 2> ankle_feedback_{};  ///< what that hinge transmits (the F/T sensor)
+  std::array<Eigen::Vector3d, 2> acc_ft_force_{};
+  std::array<Eigen::Vector3d, 2> acc_ft_torque_origin_{};
+  std::array<int, 2> ft_frame_{};
+  std::array<int, 2> sole_frame_{};
+  int imu_frame_ = -1;
+  std::array<double, kNumJoints> locked_q_{};
+  JointCommand previous_command_;
+  JointCommand command_;
+
+  // Contact wrench accumulated over the physics steps of one control period.
+  std::array<Eigen::Vector3d, 2> acc_force_{};
+  std::array<Eigen::Vector3d, 2> acc_torque_origin_{};
+  Eigen::Vector3d imu_velocity_start_ = Eigen::Vector3d::Zero();
+
+  bool push_active_ = false;
+  Eigen::Vector3d push_force_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d push_point_ = Eigen::Vector3d::Zero();
+
+  std::mt19937_64 rng_;
+  std::uint64_t tick_ = 0;
+  SensorFrame sensors_;
+  GroundTruth truth_;
+};
+
+}  // namespace biped::sim
