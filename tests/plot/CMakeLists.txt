@@ -1,0 +1,5 @@
+biped_test(plot_style_test SOURCES style_test.cpp LIBS biped::plot TIMEOUT 60)
+biped_test(plot_ticks_test SOURCES ticks_test.cpp LIBS biped::plot TIMEOUT 60)
+biped_test(plot_figure_test SOURCES figure_test.cpp LIBS biped::plot TIMEOUT 60)
+biped_test(plot_series_test SOURCES series_test.cpp LIBS biped::plot TIMEOUT 60)
+biped_test(plot_demo_test SOURCES demo_test.cpp LIBS biped::plot TIMEOUT 60)
