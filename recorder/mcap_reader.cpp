@@ -134,6 +134,7 @@ void McapReader::open(const std::string& path) {
   loose_.clear();
   statistics_ = McapStatistics{};
   bad_chunk_.clear();
+  cursor_ready_ = false;
 
   file_ = std::fopen(path.c_str(), "rb");
   if (!file_) throw InputError("cannot open MCAP log " + path + ": " + std::strerror(errno));
@@ -587,77 +588,87 @@ std::vector<AttachmentRecord> McapReader::attachments() {
   return out;
 }
 
-void McapReader::read_messages(const std::function<void(const MessageView&)>& fn) {
-  if (!file_) throw std::logic_error("McapReader::read_messages: no open file");
-  // Chunks in (start time, file offset) order, grouped while their time ranges overlap.
-  std::vector<std::size_t> order(chunks_.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+void McapReader::rewind() {
+  cursor_order_.resize(chunks_.size());
+  for (std::size_t i = 0; i < cursor_order_.size(); ++i) cursor_order_[i] = i;
+  std::stable_sort(cursor_order_.begin(), cursor_order_.end(), [&](std::size_t a, std::size_t b) {
     if (chunks_[a].start_ns != chunks_[b].start_ns) return chunks_[a].start_ns < chunks_[b].start_ns;
     return chunks_[a].offset < chunks_[b].offset;
   });
-  std::vector<std::uint8_t> records;
-  struct Pending {
-    MessageView view;
-    std::uint64_t order;
-  };
-  std::vector<std::pair<ChunkInfo, std::vector<std::uint8_t>>> group_data;
-  std::vector<Pending> pending;
-  std::size_t loose_next = 0;
-  std::vector<std::size_t> loose_order(loose_.size());
-  for (std::size_t i = 0; i < loose_order.size(); ++i) loose_order[i] = i;
-  std::stable_sort(loose_order.begin(), loose_order.end(), [&](std::size_t a, std::size_t b) {
+  loose_order_.resize(loose_.size());
+  for (std::size_t i = 0; i < loose_order_.size(); ++i) loose_order_[i] = i;
+  std::stable_sort(loose_order_.begin(), loose_order_.end(), [&](std::size_t a, std::size_t b) {
     return loose_[a].record.log_time_ns < loose_[b].record.log_time_ns;
   });
-  const auto view_of = [](const MessageRecord& r) {
-    MessageView v;
-    v.channel_id = r.channel_id;
-    v.sequence = r.sequence;
-    v.log_time_ns = r.log_time_ns;
-    v.publish_time_ns = r.publish_time_ns;
-    v.data = r.data.data();
-    v.size = r.data.size();
-    return v;
-  };
-  std::size_t i = 0;
-  std::uint64_t seq = 0;
-  while (i < order.size()) {
-    group_data.clear();
-    pending.clear();
-    std::uint64_t group_end = chunks_[order[i]].end_ns;
-    std::size_t j = i;
-    while (j < order.size() && (j == i || chunks_[order[j]].start_ns <= group_end)) {
-      const ChunkInfo& c = chunks_[order[j]];
-      group_end = std::max(group_end, c.end_ns);
-      ++j;
-      if (c.ordinal < bad_chunk_.size() && bad_chunk_[c.ordinal]) continue;
-      try {
-        load_chunk(c, &records, nullptr);
-        group_data.emplace_back(c, records);
-      } catch (const InputError& e) {
-        if (!options_.skip_bad_chunks) throw;
-        warnings_.push_back(std::string("skipped: ") + e.what());
-      }
+  cursor_chunk_ = 0;
+  cursor_loose_ = 0;
+  cursor_ready_ = true;
+}
+
+bool McapReader::next_batch(std::vector<MessageRecord>* batch) {
+  if (!file_) throw std::logic_error("McapReader::next_batch: no open file");
+  if (!cursor_ready_) rewind();
+  batch->clear();
+  if (cursor_chunk_ >= cursor_order_.size()) {
+    for (; cursor_loose_ < loose_order_.size(); ++cursor_loose_) {
+      batch->push_back(loose_[loose_order_[cursor_loose_]].record);
     }
-    for (const auto& [info, d] : group_data) {
-      parse_chunk_records(info, d, false, [&](const MessageView& m) {
-        pending.push_back({m, seq++});
-      });
+    return !batch->empty();
+  }
+  // One group of chunks whose log-time ranges overlap, merged by log time (ties: file order).
+  std::uint64_t group_end = chunks_[cursor_order_[cursor_chunk_]].end_ns;
+  std::size_t j = cursor_chunk_;
+  while (j < cursor_order_.size() &&
+         (j == cursor_chunk_ || chunks_[cursor_order_[j]].start_ns <= group_end)) {
+    const ChunkInfo& c = chunks_[cursor_order_[j]];
+    group_end = std::max(group_end, c.end_ns);
+    ++j;
+    if (c.ordinal < bad_chunk_.size() && bad_chunk_[c.ordinal]) continue;
+    try {
+      load_chunk(c, &records_, nullptr);
+    } catch (const InputError& e) {
+      if (!options_.skip_bad_chunks) throw;
+      warnings_.push_back(std::string("skipped: ") + e.what());
+      continue;
     }
-    while (loose_next < loose_order.size() &&
-           loose_[loose_order[loose_next]].record.log_time_ns <= group_end) {
-      pending.push_back({view_of(loose_[loose_order[loose_next]].record), seq++});
-      ++loose_next;
-    }
-    std::stable_sort(pending.begin(), pending.end(), [](const Pending& a, const Pending& b) {
-      return a.view.log_time_ns < b.view.log_time_ns;
+    parse_chunk_records(c, records_, false, [&](const MessageView& m) {
+      MessageRecord r;
+      r.channel_id = m.channel_id;
+      r.sequence = m.sequence;
+      r.log_time_ns = m.log_time_ns;
+      r.publish_time_ns = m.publish_time_ns;
+      r.data.assign(m.data, m.data + m.size);
+      batch->push_back(std::move(r));
     });
-    for (const Pending& p : pending) fn(p.view);
-    i = j;
   }
-  for (; loose_next < loose_order.size(); ++loose_next) {
-    fn(view_of(loose_[loose_order[loose_next]].record));
+  cursor_chunk_ = j;
+  while (cursor_loose_ < loose_order_.size() &&
+         loose_[loose_order_[cursor_loose_]].record.log_time_ns <= group_end) {
+    batch->push_back(loose_[loose_order_[cursor_loose_]].record);
+    ++cursor_loose_;
   }
+  std::stable_sort(batch->begin(), batch->end(), [](const MessageRecord& a, const MessageRecord& b) {
+    return a.log_time_ns < b.log_time_ns;
+  });
+  return true;
+}
+
+void McapReader::read_messages(const std::function<void(const MessageView&)>& fn) {
+  rewind();
+  std::vector<MessageRecord> batch;
+  while (next_batch(&batch)) {
+    for (const MessageRecord& r : batch) {
+      MessageView v;
+      v.channel_id = r.channel_id;
+      v.sequence = r.sequence;
+      v.log_time_ns = r.log_time_ns;
+      v.publish_time_ns = r.publish_time_ns;
+      v.data = r.data.data();
+      v.size = r.data.size();
+      fn(v);
+    }
+  }
+  rewind();
 }
 
 std::vector<MessageRecord> McapReader::read_all_messages() {

@@ -148,6 +148,11 @@ class McapReader {
   /// chunk ordinal and file offset (or is skipped with a warning when skip_bad_chunks).
   /// Memory: one group of time-overlapping chunks at a time.
   void read_messages(const std::function<void(const MessageView&)>& fn);
+  /// Pull-style iteration in the same order as read_messages(): fills `batch` with the next
+  /// group of messages (one group of time-overlapping chunks); returns false at the end.
+  bool next_batch(std::vector<MessageRecord>* batch);
+  /// Restarts next_batch() from the first message.
+  void rewind();
   /// read_messages() collected into records (the whole log in memory: for small logs/tests).
   std::vector<MessageRecord> read_all_messages();
 
@@ -192,6 +197,11 @@ class McapReader {
   std::vector<LooseMessage> loose_;
   McapStatistics statistics_;
   std::vector<bool> bad_chunk_;  ///< chunks found bad during the scan (skipped)
+  // next_batch() cursor.
+  bool cursor_ready_ = false;
+  std::vector<std::size_t> cursor_order_, loose_order_;
+  std::size_t cursor_chunk_ = 0, cursor_loose_ = 0;
+  std::vector<std::uint8_t> records_;
 };
 
 }  // namespace biped::recorder

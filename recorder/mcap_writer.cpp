@@ -149,6 +149,12 @@ void McapWriter::write(std::uint16_t channel_id, std::uint64_t log_time_ns,
   if (channel_id == 0 || channel_id > channels_.size()) {
     throw std::logic_error("McapWriter::write: unknown channel id " + std::to_string(channel_id));
   }
+  // A message at or past the open chunk's time limit starts a new chunk, so messages of one
+  // tick stay together and a chunk spans less than chunk_duration_ns of log time.
+  if (chunk_has_messages_ && log_time_ns >= chunk_start_ns_ &&
+      log_time_ns - chunk_start_ns_ >= options_.chunk_duration_ns) {
+    flush_chunk();
+  }
   ChannelRec& ch = channels_[channel_id - 1];
   const std::uint64_t offset_in_chunk = chunk_.size();
   ByteWriter w(&chunk_);
@@ -175,8 +181,7 @@ void McapWriter::write(std::uint16_t channel_id, std::uint64_t log_time_ns,
   }
   ++ch.count;
   ++message_count_;
-  if (chunk_.size() >= options_.chunk_size_bytes ||
-      chunk_end_ns_ - chunk_start_ns_ >= options_.chunk_duration_ns) {
+  if (chunk_.size() >= options_.chunk_size_bytes) {
     flush_chunk();
   }
 }
@@ -387,11 +392,13 @@ void McapWriter::close() {
     s.u64(g.length);
     s.end_record(r);
   }
-  r = s.begin_record(Op::kFooter);
+  // Footer: the summary CRC covers the summary, the summary offsets and the footer's own
+  // opcode, length, summary_start and summary_offset_start.
+  s.u8(static_cast<std::uint8_t>(Op::kFooter));
+  s.u64(20);
   s.u64(summary_start);
   s.u64(summary_offset_start);
   s.u32(mcap::crc32_update(0, summary.data(), summary.size()));
-  s.end_record(r);
   s.raw(mcap::kMagic, mcap::kMagicSize);
   emit(summary, false);
   if (std::fflush(file_) != 0) fail("flush failed");

@@ -19,8 +19,9 @@ namespace biped::recorder {
 struct McapWriterOptions {
   /// Close the open chunk once its uncompressed records reach this many bytes [1 KiB, 256 MiB].
   std::uint64_t chunk_size_bytes = 1024 * 1024;
-  /// Close the open chunk once the log time it spans (last - first message) reaches this, in
-  /// nanoseconds of log time [1, 3600 s]; 0.5 s bounds what a killed process loses.
+  /// A message whose log time is this far (ns) past the open chunk's first message closes and
+  /// flushes the chunk first [1, 3600 s]: a chunk spans less than this much log time, which
+  /// bounds what a killed process loses.
   std::uint64_t chunk_duration_ns = 500000000;
   /// zstd compression level [1, 19].
   int zstd_level = 3;

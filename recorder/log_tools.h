@@ -1,0 +1,107 @@
+// Log tools behind the `biped info`, `biped recover`, `biped export` and `biped diff` commands.
+// Each takes paths, throws biped::InputError naming the path for missing or non-MCAP files,
+// and returns a plain struct plus a text formatter.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "recorder/mcap_reader.h"
+
+namespace biped::recorder {
+
+/// One channel in `info`.
+struct ChannelSummary {
+  std::uint16_t id = 0;
+  std::string topic;
+  std::string schema_name;
+  std::string message_encoding;
+  std::uint64_t message_count = 0;
+};
+
+/// What `biped info` prints.
+struct LogInfo {
+  std::string path;
+  std::uint64_t file_size_bytes = 0;
+  bool indexed = false;           ///< summary used (false: truncated/fallback scan)
+  std::string scan_reason;        ///< why the scan was used
+  std::vector<std::string> warnings;
+  std::vector<ChannelSummary> channels;  ///< by channel id
+  std::uint64_t message_count = 0;
+  std::uint64_t start_ns = 0, end_ns = 0;  ///< log time of the first and last message
+  double duration_s = 0.0;                 ///< (end - start) in seconds
+  std::vector<MetadataRecord> metadata;
+  std::vector<std::string> attachments;    ///< "name (media type, N bytes)"
+  std::uint32_t chunk_count = 0;
+  std::uint64_t compressed_bytes = 0;      ///< sum of chunk compressed sizes
+  std::uint64_t uncompressed_bytes = 0;    ///< sum of chunk uncompressed sizes
+  double compression_ratio = 0.0;          ///< uncompressed / compressed (0 without chunks)
+};
+
+/// Reads the summary (or scans) of `path`.
+LogInfo info(const std::string& path);
+/// Human-readable text of `info` (one item a line).
+std::string format_info(const LogInfo& info);
+
+/// What `biped recover` did.
+struct RecoverReport {
+  bool input_complete = false;       ///< the input had a valid summary already
+  std::uint64_t messages = 0;        ///< messages copied
+  std::uint32_t chunks_read = 0;     ///< intact chunks copied
+  std::uint32_t chunks_skipped = 0;  ///< damaged chunks dropped
+  std::uint64_t metadata = 0, attachments = 0;
+  std::uint64_t start_ns = 0, end_ns = 0;  ///< log-time range recovered
+  std::uint64_t bytes_dropped = 0;   ///< truncated tail that formed no complete record
+  std::vector<std::string> warnings;
+};
+
+/// Rewrites `in` (possibly truncated, or with damaged chunks) as a complete log `out`: schemas,
+/// channels, all messages of intact chunks, metadata and attachments. Throws biped::InputError
+/// when `in` is missing or not MCAP, or `out` cannot be written.
+RecoverReport recover(const std::string& in, const std::string& out);
+std::string format_recover(const RecoverReport& report);
+
+/// What `biped export` wrote.
+struct ExportReport {
+  std::vector<std::string> files;              ///< CSV paths, one per channel
+  std::map<std::string, std::uint64_t> rows;   ///< topic -> data rows
+};
+
+/// Writes one CSV per ros1 channel into `dir` (created if missing), named after the topic
+/// ("/sensors" -> sensors.csv). Columns: log_time_ns, then one per field (arrays expanded as
+/// name[i]); the header row carries units, e.g. `q_rad[3] (rad)`; doubles with 17 significant
+/// digits. Channels without a ros1msg schema are skipped.
+ExportReport export_csv(const std::string& path, const std::string& dir);
+
+/// One field (array element) that differs between two logs.
+struct FieldDiff {
+  std::string field;            ///< e.g. "q_rad[3]", or "log_time_ns"
+  double max_abs_diff = 0.0;    ///< largest |a - b| (inf when one side is NaN or text differs)
+  std::uint64_t first_diff_ns = 0;  ///< log time (of A) of the first differing message
+  std::uint64_t first_index = 0;    ///< index of that message on the channel
+  std::string first_a, first_b;     ///< values at the first difference
+};
+
+/// Comparison of one topic.
+struct ChannelDiff {
+  std::string topic;
+  std::uint64_t count_a = 0, count_b = 0;
+  bool identical = true;
+  std::vector<FieldDiff> fields;   ///< differing fields only, in schema order
+  std::vector<std::string> notes;  ///< missing channel, schema change, count mismatch
+};
+
+/// What `biped diff` reports.
+struct DiffReport {
+  bool identical = true;
+  std::vector<ChannelDiff> channels;  ///< by topic name
+};
+
+/// Compares two logs message by message per topic (the n-th message of a topic in A against
+/// the n-th in B), field by field and bit for bit. Reads both logs chunk group by chunk group.
+DiffReport diff(const std::string& a, const std::string& b);
+std::string format_diff(const DiffReport& report);
+
+}  // namespace biped::recorder
