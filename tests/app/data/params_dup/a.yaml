@@ -1,0 +1,2 @@
+sim:
+  gravity_m_s2: 9.81

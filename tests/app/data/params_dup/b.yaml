@@ -1,0 +1,2 @@
+other: 1
+sim.gravity_m_s2: 9.80
