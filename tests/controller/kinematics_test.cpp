@@ -192,7 +192,9 @@ TEST_P(KinematicsTest, ForwardKinematicsMatchesKdlTree) {
     }
   }
   EXPECT_EQ(compared, 50 * (kin.num_links() + kin.num_frames()));
-  RecordProperty("worst_pose_error", std::to_string(worst));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", worst);
+  RecordProperty("worst_pose_error", buf);
 }
 
 TEST_P(KinematicsTest, LegChainsAndJacobiansMatchKdlChain) {
@@ -365,6 +367,7 @@ TEST_P(KinematicsTest, WaistForComPutsComOnTarget) {
   const Eigen::Vector3d com0 = st.com_W;
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int worst_iterations = 0;
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::Vector3d com_des = com0 + Eigen::Vector3d(0.04 * u(rng), 0.05 * u(rng), -0.03 + 0.02 * u(rng));
     const Eigen::Matrix3d R_WB = Eigen::AngleAxisd(0.05 * u(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
@@ -379,6 +382,7 @@ TEST_P(KinematicsTest, WaistForComPutsComOnTarget) {
     EXPECT_TRUE(r.converged) << "trial " << trial << " residual " << r.com_residual_m;
     EXPECT_LT(r.com_residual_m, 1e-6);
     EXPECT_LT(r.iterations, WaistForComOptions{}.max_iterations);
+    worst_iterations = std::max(worst_iterations, r.iterations);
     for (int a = 12; a < kNumJoints; ++a) EXPECT_EQ(q[static_cast<std::size_t>(a)], q_in[static_cast<std::size_t>(a)]);
     // Independent check with a fresh forward pass.
     Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
@@ -391,6 +395,7 @@ TEST_P(KinematicsTest, WaistForComPutsComOnTarget) {
     EXPECT_LT(pose_error(kin.frame_pose(check, kin.sole_frame(kLeft)), X_WS_l), 1e-9);
     EXPECT_LT((r.com_W - check.com_W).norm(), 1e-12);
   }
+  RecordProperty("worst_waist_iterations", worst_iterations);
 }
 
 TEST_P(KinematicsTest, NoHeapAllocationPerTick) {
