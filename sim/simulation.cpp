@@ -6,6 +6,8 @@
 #include <mutex>
 #include <sstream>
 
+#include <ode/threading_impl.h>
+
 #include "robot/input_error.h"
 
 namespace biped::sim {
@@ -156,6 +158,10 @@ Simulation::Simulation(const RobotModel& model, const SimSetup& setup)
   previous_command_ = command_;
 
   world_ = dWorldCreate();
+  // A threading implementation of this world's own: the library's shared default is not safe
+  // when worlds step on several threads at once.
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
   dWorldSetGravity(world_, 0, 0, -setup_.params.gravity_m_s2);
   dWorldSetContactSurfaceLayer(world_, setup_.params.contact.surface_layer_m);
   dWorldSetContactMaxCorrectingVel(world_, setup_.params.contact.max_correcting_vel_m_s);
@@ -179,7 +185,9 @@ Simulation::~Simulation() {
   for (dGeomID g : robot_geoms_) dGeomDestroy(g);
   dSpaceDestroy(robot_space_);
   dSpaceDestroy(env_space_);
+  dWorldSetStepThreadingImplementation(world_, nullptr, nullptr);
   dWorldDestroy(world_);
+  dThreadingFreeImplementation(threading_);
 }
 
 double Simulation::time_s() const {

@@ -119,6 +119,7 @@ class Simulation {
   SimSetup setup_;
   int substeps_ = 5;
   dWorldID world_ = nullptr;
+  dThreadingImplementationID threading_ = nullptr;
   dSpaceID robot_space_ = nullptr;
   dSpaceID env_space_ = nullptr;
   dJointGroupID contact_group_ = nullptr;

@@ -1,0 +1,266 @@
+// The ODE simulation in closed loop with a servo-held posture: standing, sensors, determinism.
+#include "sim/simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include "robot/input_error.h"
+#include "robot/urdf_loader.h"
+
+namespace biped::sim {
+namespace {
+
+const RobotModel& model() {
+  static const RobotModel m = load_urdf_file("data/hrp2/hrp2.urdf");
+  return m;
+}
+
+SimSetup standing_setup(UpperBody mode) {
+  SimSetup s;
+  s.upper_body = mode;
+  s.initial_q_rad = half_sitting_posture();
+  return s;
+}
+
+JointCommand hold() {
+  JointCommand c;
+  c.q_des_rad = half_sitting_posture();
+  return c;
+}
+
+double tilt_deg(const Eigen::Isometry3d& X) {
+  return std::acos(std::clamp(X.linear()(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
+}
+
+// Mass of the links below the ankle force sensors (the feet).
+double foot_mass_kg(const RobotModel& m) {
+  return m.links[static_cast<std::size_t>(m.frame(FrameNames::kRightSole).link)].mass_kg +
+         m.links[static_cast<std::size_t>(m.frame(FrameNames::kLeftSole).link)].mass_kg;
+}
+
+// FNV-1a over the bytes of every double of a frame.
+std::uint64_t hash_frame(std::uint64_t h, const SensorFrame& f) {
+  auto mix = [&h](const void* p, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) {
+      h ^= b[i];
+      h *= 1099511628211ull;
+    }
+  };
+  mix(&f.tick, sizeof f.tick);
+  mix(&f.time_s, sizeof f.time_s);
+  mix(f.q_rad.data(), sizeof(double) * f.q_rad.size());
+  mix(f.dq_rad_s.data(), sizeof(double) * f.dq_rad_s.size());
+  for (const Wrench& w : f.ankle_ft) {
+    mix(w.force_n.data(), 24);
+    mix(w.torque_nm.data(), 24);
+  }
+  mix(f.imu.gyro_rad_s.data(), 24);
+  mix(f.imu.accel_m_s2.data(), 24);
+  mix(f.imu.attitude_truth_wxyz.data(), 32);
+  return h;
+}
+
+// 2000 control ticks of a servo-held robot whose command sways the hips, with noise on.
+std::uint64_t run_hash(UpperBody mode) {
+  SimSetup s = standing_setup(mode);
+  s.params.sensor_noise = true;
+  s.seed = 7;
+  Simulation sim(model(), s);
+  std::uint64_t h = 1469598103934665603ull;
+  JointCommand c = hold();
+  for (int k = 0; k < 2000; ++k) {
+    const double sway = 0.05 * std::sin(2.0 * M_PI * 0.5 * k * kControlPeriod_s);
+    c.q_des_rad[JointIndex::kRightLeg + 1] = sway;
+    c.q_des_rad[JointIndex::kLeftLeg + 1] = sway;
+    c.q_des_rad[JointIndex::kRightLeg + 5] = -sway;
+    c.q_des_rad[JointIndex::kLeftLeg + 5] = -sway;
+    h = hash_frame(h, sim.step(c));
+  }
+  return h;
+}
+
+class Standing : public ::testing::TestWithParam<UpperBody> {};
+
+TEST_P(Standing, HoldsHalfSittingForTenSeconds) {
+  Simulation sim(model(), standing_setup(GetParam()));
+  const Eigen::Vector3d waist0 = sim.truth().X_W_waist.translation();
+  const auto sole0 = sim.truth().X_W_sole;
+  EXPECT_NEAR(waist0.z(), 0.649, 0.01);
+  const JointCommand c = hold();
+  double max_drift = 0, max_tilt = 0, max_slide = 0;
+  const double weight_above_n = (model().total_mass_kg() - foot_mass_kg(model())) * 9.81;
+  for (int k = 0; k < 2000; ++k) {
+    const SensorFrame& f = sim.step(c);
+    const GroundTruth& t = sim.truth();
+    max_drift = std::max(max_drift, std::fabs(t.X_W_waist.translation().z() - waist0.z()));
+    max_tilt = std::max(max_tilt, tilt_deg(t.X_W_waist));
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::Vector3d d = t.X_W_sole[static_cast<std::size_t>(i)].translation() - sole0[static_cast<std::size_t>(i)].translation();
+      max_slide = std::max(max_slide, d.head<2>().norm());
+    }
+    if (k >= 200) {  // settled after 1 s
+      const double fz = f.ankle_ft[0].force_n[2] + f.ankle_ft[1].force_n[2];
+      ASSERT_NEAR(fz, weight_above_n, 0.01 * weight_above_n) << "tick " << k;
+    }
+  }
+  EXPECT_LT(max_drift, 0.005);
+  EXPECT_LT(max_tilt, 1.0);
+  EXPECT_LT(max_slide, 0.002);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothModes, Standing, ::testing::Values(UpperBody::kLocked, UpperBody::kFull),
+                         [](const auto& info) { return info.param == UpperBody::kLocked ? "locked" : "full"; });
+
+TEST(Terrain, TheRobotStandsTwoCentimetresHigherOnATwoCentimetreTile) {
+  SimSetup flat = standing_setup(UpperBody::kLocked);
+  SimSetup raised = flat;
+  raised.terrain.push_back(TerrainTile{{0.0, 0.0}, 0.6, {0.02, 0.02, 0.02, 0.02}});
+  Simulation a(model(), flat), b(model(), raised);
+  for (int k = 0; k < 400; ++k) {
+    a.step(hold());
+    b.step(hold());
+  }
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(b.truth().X_W_sole[static_cast<std::size_t>(i)].translation().z() -
+                    a.truth().X_W_sole[static_cast<std::size_t>(i)].translation().z(), 0.02, 2e-4);
+  }
+  EXPECT_NEAR(b.truth().X_W_waist.translation().z() - a.truth().X_W_waist.translation().z(), 0.02, 2e-4);
+  EXPECT_LT(tilt_deg(b.truth().X_W_waist), 0.5);
+}
+
+TEST(Sensors, AccelerometerReadsPlusGUpwardAtRest) {
+  Simulation sim(model(), standing_setup(UpperBody::kLocked));
+  const JointCommand c = hold();
+  for (int k = 0; k < 400; ++k) sim.step(c);
+  const ImuReading& imu = sim.sensors().imu;
+  EXPECT_NEAR(imu.accel_m_s2[2], 9.81, 0.02);
+  EXPECT_NEAR(imu.accel_m_s2[0], 0.0, 0.02);
+  EXPECT_NEAR(imu.accel_m_s2[1], 0.0, 0.02);
+  for (double w : imu.gyro_rad_s) EXPECT_NEAR(w, 0.0, 1e-3);
+  EXPECT_NEAR(imu.attitude_truth_wxyz[0], 1.0, 1e-4);
+}
+
+TEST(Sensors, EncodersReadTheInitialPosture) {
+  Simulation sim(model(), standing_setup(UpperBody::kFull));
+  const auto q0 = half_sitting_posture();
+  for (int a = 0; a < kNumJoints; ++a) EXPECT_NEAR(sim.sensors().q_rad[static_cast<std::size_t>(a)], q0[static_cast<std::size_t>(a)], 1e-9) << kJointNames[static_cast<std::size_t>(a)];
+}
+
+TEST(Sensors, PushOnTheWaistShowsInAnkleForcesAndTorques) {
+  Simulation sim(model(), standing_setup(UpperBody::kLocked));
+  const JointCommand c = hold();
+  for (int k = 0; k < 400; ++k) sim.step(c);
+  const SensorFrame before = sim.sensors();
+  const double push_n = 30.0;
+  const Eigen::Vector3d at = sim.truth().X_W_waist.translation();
+  sim.set_test_push_on_waist(Eigen::Vector3d(push_n, 0, 0), at);
+  for (int k = 0; k < 400; ++k) sim.step(c);
+  const SensorFrame after = sim.sensors();
+  // The ground holds the push back: the sensors see the feet pulling the legs backward...
+  const double fx = after.ankle_ft[0].force_n[0] + after.ankle_ft[1].force_n[0];
+  EXPECT_NEAR(fx, -push_n, 1.0);
+  // ...and a pitch torque of the push times its height above the sensors, with the sign of a
+  // wrench that resists forward toppling (negative about +y for a forward push).
+  const Frame& ft = model().frame(FrameNames::kRightAnkleFt);
+  const double sensor_z = (sim.truth().link_poses[static_cast<std::size_t>(ft.link)] * ft.X_LF).translation().z();
+  const double expected = -push_n * (at.z() - sensor_z);
+  const double dty = (after.ankle_ft[0].torque_nm[1] + after.ankle_ft[1].torque_nm[1]) -
+                     (before.ankle_ft[0].torque_nm[1] + before.ankle_ft[1].torque_nm[1]);
+  EXPECT_NEAR(dty, expected, 0.05 * std::fabs(expected));
+  // The robot stays up: the servos hold it.
+  EXPECT_LT(tilt_deg(sim.truth().X_W_waist), 1.0);
+}
+
+TEST(Sensors, TrueZmpMatchesTheSensorCentreOfPressureAtRest) {
+  Simulation sim(model(), standing_setup(UpperBody::kLocked));
+  const JointCommand c = hold();
+  for (int k = 0; k < 400; ++k) sim.step(c);
+  // Centre of pressure of each foot from its sensor wrench, on the sole plane.
+  double num_x = 0, fz = 0;
+  for (int i = 0; i < 2; ++i) {
+    const Frame& fr = model().frame(i == 0 ? FrameNames::kRightAnkleFt : FrameNames::kLeftAnkleFt);
+    const Frame& so = model().frame(i == 0 ? FrameNames::kRightSole : FrameNames::kLeftSole);
+    const double h = so.X_LF.translation().z() - fr.X_LF.translation().z();  // sole below sensor
+    const Wrench& w = sim.sensors().ankle_ft[static_cast<std::size_t>(i)];
+    const double px = (-w.torque_nm[1] + h * w.force_n[0]) / w.force_n[2];
+    const Eigen::Vector3d p = sim.truth().link_poses[static_cast<std::size_t>(fr.link)] * fr.X_LF * Eigen::Vector3d(px, 0, h);
+    num_x += p.x() * w.force_n[2];
+    fz += w.force_n[2];
+  }
+  // The feet's own weight (below the sensors) shifts the true ZMP slightly: within 2 mm.
+  EXPECT_NEAR(num_x / fz, sim.truth().zmp_m.x(), 0.002);
+}
+
+TEST(Determinism, TwoRunsInOneProcessAreBitIdentical) {
+  EXPECT_EQ(run_hash(UpperBody::kLocked), run_hash(UpperBody::kLocked));
+}
+
+TEST(Determinism, TwoProcessesAreBitIdentical) {
+  if (std::getenv("BIPED_PRINT_HASH")) {
+    std::printf("HASH %llu\n", static_cast<unsigned long long>(run_hash(UpperBody::kLocked)));
+    return;
+  }
+  char self[4096] = {};
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  ASSERT_GT(n, 0);
+  const std::string out = std::string(BIPED_BINARY_DIR) + "/sim_hash_child.txt";
+  const std::string cmd = std::string("BIPED_PRINT_HASH=1 '") + self +
+                          "' --gtest_filter=Determinism.TwoProcessesAreBitIdentical > '" + out + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream in(out);
+  std::string line, hash;
+  while (std::getline(in, line)) {
+    if (line.rfind("HASH ", 0) == 0) hash = line.substr(5);
+  }
+  ASSERT_FALSE(hash.empty());
+  EXPECT_EQ(hash, std::to_string(run_hash(UpperBody::kLocked)));
+}
+
+TEST(Determinism, TwoThreadsMatchTheirSingleThreadRuns) {
+  const std::uint64_t locked = run_hash(UpperBody::kLocked);
+  const std::uint64_t full = run_hash(UpperBody::kFull);
+  std::uint64_t a = 0, b = 0;
+  std::thread ta([&] { a = run_hash(UpperBody::kLocked); });
+  std::thread tb([&] { b = run_hash(UpperBody::kFull); });
+  ta.join();
+  tb.join();
+  EXPECT_EQ(a, locked);
+  EXPECT_EQ(b, full);
+}
+
+TEST(Determinism, NoiseChangesTheStreamAndTheSeedMatters) {
+  SimSetup s = standing_setup(UpperBody::kLocked);
+  s.params.sensor_noise = true;
+  s.seed = 1;
+  Simulation a(model(), s);
+  s.seed = 2;
+  Simulation b(model(), s);
+  const SensorFrame& fa = a.step(hold());
+  const SensorFrame& fb = b.step(hold());
+  EXPECT_NE(fa.q_rad[3], fb.q_rad[3]);
+}
+
+TEST(BadInput, InvalidParametersAreRejectedWithTheirKey) {
+  SimSetup s = standing_setup(UpperBody::kLocked);
+  s.params.physics_step_s = 0.003;  // 5 ms is not a multiple
+  try {
+    Simulation sim(model(), s);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sim.physics_step_s"), std::string::npos) << e.what();
+  }
+  s = standing_setup(UpperBody::kLocked);
+  s.params.stepper = "euler";
+  EXPECT_THROW(Simulation(model(), s), InputError);
+}
+
+}  // namespace
+}  // namespace biped::sim
