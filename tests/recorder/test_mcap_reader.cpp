@@ -1,0 +1,174 @@
+// The reader on damaged input: truncation at 1000 seeded random offsets and random byte flips
+// in 1000 copies. It never crashes, hangs or allocates without bound (run under ASan/UBSan
+// too); it reads what is intact or reports a clear biped::InputError.
+#include "recorder/mcap_reader.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+
+#include "robot/input_error.h"
+#include "sample_log.h"
+
+namespace biped::recorder {
+namespace {
+
+std::vector<std::uint8_t> slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void spit(const std::string& path, const std::vector<std::uint8_t>& b, std::size_t n) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(n));
+}
+
+class McapReaderDamage : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = test::scratch_dir("reader_damage");
+    original_ = dir_ + "/log.mcap";
+    test::SampleLogOptions o;
+    o.ticks = 400;  // 2 s: 4 chunks of 0.5 s
+    total_ = test::write_sample_log(original_, o);
+    bytes_ = slurp(original_);
+    McapReader r;
+    r.open(original_);
+    chunks_ = r.chunks();
+    ASSERT_EQ(chunks_.size(), 4u);
+  }
+  std::string dir_, original_;
+  std::uint64_t total_ = 0;
+  std::vector<std::uint8_t> bytes_;
+  std::vector<ChunkInfo> chunks_;
+};
+
+TEST_F(McapReaderDamage, TruncationAtRandomOffsetsReadsAllCompleteChunks) {
+  std::mt19937_64 rng(20240611);
+  const std::string path = dir_ + "/cut.mcap";
+  int errors = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    const std::size_t cut = std::uniform_int_distribution<std::size_t>(0, bytes_.size() - 1)(rng);
+    spit(path, bytes_, cut);
+    McapReader r;
+    try {
+      r.open(path);
+      std::uint64_t n = 0, last = 0;
+      bool ordered = true;
+      r.read_messages([&](const MessageView& m) {
+        ordered = ordered && m.log_time_ns >= last;
+        last = m.log_time_ns;
+        ++n;
+      });
+      EXPECT_TRUE(ordered);
+      EXPECT_FALSE(r.indexed()) << "cut at " << cut;
+      // Exactly the messages of the chunks that end before the cut.
+      std::size_t complete = 0;
+      for (const ChunkInfo& c : chunks_) complete += c.offset + c.length <= cut ? 1 : 0;
+      EXPECT_EQ(r.chunks().size(), complete) << "cut at " << cut;
+      EXPECT_EQ(r.statistics().message_count, n);
+      if (complete == chunks_.size()) {
+        EXPECT_EQ(n, total_);
+      } else {
+        EXPECT_LT(n, total_);
+      }
+    } catch (const InputError& e) {
+      // Only a file cut inside its magic/header, or before its channels, may be rejected.
+      ++errors;
+      EXPECT_LT(cut, chunks_[0].offset) << "cut at " << cut << ": " << e.what();
+    }
+  }
+  EXPECT_LT(errors, 1000);
+}
+
+TEST_F(McapReaderDamage, RandomByteFlipsNeverCrash) {
+  std::mt19937_64 rng(777);
+  const std::string path = dir_ + "/flip.mcap";
+  int ok = 0, errors = 0;
+  std::vector<std::uint8_t> copy;
+  for (int trial = 0; trial < 1000; ++trial) {
+    copy = bytes_;
+    const int flips = 1 + static_cast<int>(rng() % 4);
+    for (int f = 0; f < flips; ++f) {
+      const std::size_t at = std::uniform_int_distribution<std::size_t>(0, copy.size() - 1)(rng);
+      copy[at] ^= static_cast<std::uint8_t>(1u + rng() % 255u);
+    }
+    spit(path, copy, copy.size());
+    McapReader r;
+    try {
+      r.open(path);
+      std::uint64_t n = 0;
+      r.read_messages([&](const MessageView&) { ++n; });
+      (void)r.metadata();
+      (void)r.attachments();
+      EXPECT_LE(n, total_ + 1000);
+      ++ok;
+    } catch (const InputError& e) {
+      EXPECT_GT(std::strlen(e.what()), 10u);
+      ++errors;
+    }
+  }
+  EXPECT_GT(ok, 0);
+  EXPECT_GT(errors, 0);
+}
+
+TEST_F(McapReaderDamage, CrcMismatchNamesChunkAndOffset) {
+  // Change one byte of the stored CRC of chunk 2.
+  std::vector<std::uint8_t> copy = bytes_;
+  copy[chunks_[2].offset + 9 + 24] ^= 0x01;
+  const std::string path = dir_ + "/crc.mcap";
+  spit(path, copy, copy.size());
+  McapReader r;
+  r.open(path);
+  try {
+    r.read_all_messages();
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("chunk 2 at offset " + std::to_string(chunks_[2].offset)), std::string::npos)
+        << w;
+  }
+  // With skip_bad_chunks the other three chunks are read.
+  McapReaderOptions o;
+  o.skip_bad_chunks = true;
+  McapReader s(o);
+  s.open(path);
+  const auto msgs = s.read_all_messages();
+  EXPECT_GT(msgs.size(), 0u);
+  EXPECT_LT(msgs.size(), total_);
+  ASSERT_FALSE(s.warnings().empty());
+}
+
+TEST_F(McapReaderDamage, HugeDeclaredChunkSizeIsRejectedBeforeAllocating) {
+  std::vector<std::uint8_t> copy = bytes_;
+  // uncompressed_size of chunk 1 := 2^40.
+  const std::size_t at = chunks_[1].offset + 9 + 16;
+  for (int i = 0; i < 8; ++i) copy[at + i] = i == 5 ? 1 : 0;
+  const std::string path = dir_ + "/huge.mcap";
+  spit(path, copy, copy.size());
+  McapReader r;
+  r.open(path);
+  EXPECT_THROW(r.read_all_messages(), InputError);
+}
+
+TEST(McapReader, MissingAndNonMcapFilesNameThePath) {
+  const std::string dir = test::scratch_dir("reader_bad");
+  const std::string missing = dir + "/missing.mcap";
+  const std::string text = dir + "/notes.txt";
+  {
+    std::ofstream(text) << "this is not an MCAP file, just some text that is long enough\n";
+  }
+  for (const std::string& p : {missing, text}) {
+    McapReader r;
+    try {
+      r.open(p);
+      FAIL() << p;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace biped::recorder
