@@ -95,9 +95,6 @@ MinVelocityTrajectory MinVelocityTrajectory::solve(double x0_m, double v0_m_s, d
 AxisSample MinVelocityTrajectory::sample(double tau_s) const {
   if (duration_s_ <= 0.0) return AxisSample{x1_m_, v1_m_s_, 0.0};
   if (tau_s > duration_s_) return AxisSample{x1_m_, v1_m_s_, 0.0};
-  if (tau_s == duration_s_) {
-    return AxisSample{x1_m_, v1_m_s_, a_ * std::cosh(duration_s_) + b_ * std::sinh(duration_s_)};
-  }
   const double t = std::max(tau_s, 0.0);
   const double ch = std::cosh(t), sh = std::sinh(t), c = cosh_m1(t);
   AxisSample out;

@@ -47,9 +47,8 @@ class MinVelocityTrajectory {
   static MinVelocityTrajectory solve(double x0_m, double v0_m_s, double x1_m, double v1_m_s,
                                      double duration_s);
 
-  /// Sample at local time tau_s (seconds since the start). tau <= 0 gives the start state
-  /// (with its acceleration); tau >= duration gives exactly (x1, v1) with the end acceleration
-  /// for tau == duration and zero acceleration beyond it (the foot then holds).
+  /// Sample at local time tau_s (seconds since the start), from the closed form on [0, T]
+  /// (tau < 0 is taken as 0); beyond T it holds exactly (x1, v1) with zero acceleration.
   AxisSample sample(double tau_s) const;
 
   /// Third derivative at local time tau_s (m/s^3), for checks of the Euler-Lagrange equation.
