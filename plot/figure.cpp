@@ -340,6 +340,11 @@ void markers(cv::Mat& img, const std::vector<cv::Point2d>& pts, const SeriesStyl
   }
 }
 
+/// Margins between a grid cell and its plotting box, in pixels.
+struct Margins {
+  int left = 0, right = 0, top = 0, bottom = 0;
+};
+
 }  // namespace
 
 // -----------------------------------------------------------------------------------------------
@@ -474,7 +479,9 @@ struct AxesRenderer {
     return n;
   }
 
-  void layout(const PixelRect& cell) {
+  /// Lays the Axes out in `cell` with margins of at least `min` (so boxes of one grid column or
+  /// row can be aligned); returns the margins used.
+  Margins layout(const PixelRect& cell, const Margins& min = {}) {
     Axes::Layout L;
     L.cell = cell;
     const int th = text_size("0", tick_font()).height;
@@ -482,31 +489,33 @@ struct AxesRenderer {
     const int tth = text_size("Ag", title_font()).height;
     const int top0 = pad() + (ax.title_.empty() ? 6 : tth + 14);
     int strip = 0;
-    const int bottom = pad() + tick_len() + 6 + th + (ax.xlabel_.empty() ? 0 : 10 + lh + 4);
-    const int right = pad() + static_cast<int>(std::lround(14 * fs())) + colorbar_extra();
+    Margins m;
+    m.bottom = std::max(min.bottom, pad() + tick_len() + 6 + th + (ax.xlabel_.empty() ? 0 : 10 + lh + 4));
+    m.right = std::max(min.right, pad() + static_cast<int>(std::lround(14 * fs())) + colorbar_extra());
     int ytick_w = text_size("0.0", tick_font()).width;
     PixelRect box;
-    for (int iter = 0; iter < 3; ++iter) {
-      const int left = pad() + (ax.ylabel_.empty() ? 0 : lh + 12) + ytick_w + 6 + tick_len();
-      box.x = cell.x + left;
-      box.y = cell.y + top0 + strip;
-      box.width = std::max(20, cell.width - left - right);
-      box.height = std::max(20, cell.height - top0 - strip - bottom);
+    auto place = [&]() {
+      m.left = std::max(min.left, pad() + (ax.ylabel_.empty() ? 0 : lh + 12) + ytick_w + 6 + tick_len());
+      m.top = std::max(min.top, top0 + strip);
+      box.x = cell.x + m.left;
+      box.y = cell.y + m.top;
+      box.width = std::max(20, cell.width - m.left - m.right);
+      box.height = std::max(20, cell.height - m.top - m.bottom);
       ranges_for_box(box, L);
+    };
+    for (int iter = 0; iter < 3; ++iter) {
+      place();
       ytick_w = max_label_width(L.yt, tick_font());
       L.box = box;
       ax.layout_ = L;
       strip = event_rows() * event_row_h();
     }
-    if (box.y != cell.y + top0 + strip) {  // the label strip changed in the last pass
-      box.y = cell.y + top0 + strip;
-      box.height = std::max(20, cell.height - top0 - strip - bottom);
-      ranges_for_box(box, L);
-    }
+    if (m.top < top0 + strip) place();  // the label strip grew in the last pass
     L.box = box;
     L.valid = true;
     ax.layout_ = L;
     place_legend();
+    return m;
   }
 
   // ------------------------------------------------------------------------------------------
@@ -888,8 +897,9 @@ struct AxesRenderer {
         }
         default: {
           const double hh = 0.3 * rh;
-          fill_polygons(img, {{{sx0, cy - hh}, {sx1, cy - hh}, {sx1, cy + hh}, {sx0, cy + hh}}}, it->color,
-                        std::max(it->alpha, 0.35));
+          // Faint spans and bands get a slightly stronger swatch; outline-only shapes none.
+          const double a = it->alpha <= 0.0 ? 0.0 : std::max(it->alpha, 0.25);
+          fill_polygons(img, {{{sx0, cy - hh}, {sx1, cy - hh}, {sx1, cy + hh}, {sx0, cy + hh}}}, it->color, a);
           if (it->edge) {
             cv::rectangle(img, fixed(sx0, cy - hh), fixed(sx1, cy + hh), bgr(*it->edge), 1, cv::LINE_AA, kShift);
           }
@@ -1116,14 +1126,36 @@ void Figure::layout() {
   const int top = figure_title_height(options_, title_);
   const int W = options_.width_px;
   const int H = options_.height_px - top;
+  auto cell_of = [&](int r, int c) {
+    PixelRect cell;
+    cell.x = c * W / cols_;
+    cell.y = top + r * H / rows_;
+    cell.width = (c + 1) * W / cols_ - cell.x;
+    cell.height = top + (r + 1) * H / rows_ - cell.y;
+    return cell;
+  };
+  // Pass 1: each Axes on its own. Pass 2: the widest margins of each grid column (left, right)
+  // and row (top, bottom), so boxes line up and a time maps to one column in stacked plots.
+  std::vector<Margins> col_max(static_cast<std::size_t>(cols_)), row_max(static_cast<std::size_t>(rows_));
   for (int r = 0; r < rows_; ++r) {
     for (int c = 0; c < cols_; ++c) {
-      PixelRect cell;
-      cell.x = c * W / cols_;
-      cell.y = top + r * H / rows_;
-      cell.width = (c + 1) * W / cols_ - cell.x;
-      cell.height = top + (r + 1) * H / rows_ - cell.y;
-      AxesRenderer{options_, axes(r, c)}.layout(cell);
+      const Margins m = AxesRenderer{options_, axes(r, c)}.layout(cell_of(r, c));
+      auto& cm = col_max[static_cast<std::size_t>(c)];
+      auto& rm = row_max[static_cast<std::size_t>(r)];
+      cm.left = std::max(cm.left, m.left);
+      cm.right = std::max(cm.right, m.right);
+      rm.top = std::max(rm.top, m.top);
+      rm.bottom = std::max(rm.bottom, m.bottom);
+    }
+  }
+  for (int r = 0; r < rows_; ++r) {
+    for (int c = 0; c < cols_; ++c) {
+      Margins min;
+      min.left = col_max[static_cast<std::size_t>(c)].left;
+      min.right = col_max[static_cast<std::size_t>(c)].right;
+      min.top = row_max[static_cast<std::size_t>(r)].top;
+      min.bottom = row_max[static_cast<std::size_t>(r)].bottom;
+      AxesRenderer{options_, axes(r, c)}.layout(cell_of(r, c), min);
     }
   }
 }
