@@ -179,10 +179,15 @@ bool to_double(const std::string& text, double* out) {
   return true;
 }
 
-std::string describe_range(const char* what, double min, double max) {
+/// "a number in [min, max]", "a number >= min", ...; "a finite number" without bounds.
+std::string describe_range(const std::string& what, double min, double max) {
   const bool has_min = min > -std::numeric_limits<double>::max();
   const bool has_max = max < std::numeric_limits<double>::max();
   std::string s = what;
+  if (!has_min && !has_max) {
+    const std::size_t sp = s.find(' ');
+    return sp == std::string::npos ? s : s.substr(0, sp + 1) + "finite" + s.substr(sp);
+  }
   if (has_min && has_max) {
     s += " in [" + format_double(min) + ", " + format_double(max) + "]";
   } else if (has_min) {
@@ -249,9 +254,15 @@ bool scalar_string(const YAML::Node& node, std::string* out) {
 std::string node_text(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "(nothing)";
   if (node.IsScalar()) return is_quoted(node) ? double_quoted(node.Scalar()) : node.Scalar();
-  YAML::Emitter e;
-  e << YAML::Flow << node;
-  return e.c_str();
+  std::string out;
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) out += (out.empty() ? "" : ", ") + node_text(item);
+    return "[" + out + "]";
+  }
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    out += (out.empty() ? "" : ", ") + node_text(it->first) + ": " + node_text(it->second);
+  }
+  return "{" + out + "}";
 }
 
 bool is_dotted_key(const std::string& key) {
@@ -564,8 +575,7 @@ double ParamSet::get_double(const std::string& key, double min, double max) cons
   double x = 0.0;
   if (v.kind != ParamKind::kNumber || !to_double(v.scalar, &x) || x < min || x > max) {
     throw InputError(v.source + ": " + key + " = " + v.text + ": expected " +
-                     describe_range(v.kind == ParamKind::kNumber ? "a finite number" : "a number",
-                                    min, max));
+                     describe_range("a number", min, max));
   }
   return x;
 }
@@ -634,7 +644,7 @@ std::vector<double> ParamSet::get_doubles(const std::string& key, std::size_t n,
   }
   if (!ok) {
     throw InputError(v.source + ": " + key + " = " + v.text + ": expected a list of " +
-                     std::to_string(n) + " " + describe_range("finite numbers", min, max));
+                     std::to_string(n) + " " + describe_range("numbers", min, max));
   }
   return out;
 }

@@ -171,13 +171,13 @@ TEST(Getters, ErrorsNameSourceKeyValueAndRange) {
   const ParamSet p = sample();
   expect_input_error([&] { p.get_double("controller.stabilizer.damping_nms_rad", 1, 10000); },
                      {"controller.yaml:4: controller.stabilizer.damping_nms_rad = -3: expected a "
-                      "finite number in [1, 10000]"});
+                      "number in [1, 10000]"});
   expect_input_error([&] { p.get_double("controller.stabilizer.damping_nms_rad", 0.5); },
                      {">= 0.5"});
   expect_input_error([&] { p.get_int("controller.stabilizer.k", 6, 9); },
                      {"controller.yaml:3", "controller.stabilizer.k = 5", "an integer in [6, 9]"});
   expect_input_error([&] { p.get_double("controller.stabilizer.mode"); },
-                     {"controller.stabilizer.mode = online", "a number"});
+                     {"controller.stabilizer.mode = online", "number"});
   expect_input_error([&] { p.get_bool("controller.stabilizer.k"); }, {"true or false"});
   expect_input_error([&] { p.get_string("controller.stabilizer.k"); }, {"a string"});
   expect_input_error([&] { p.get_enum("controller.stabilizer.mode", {"a", "b"}); },
@@ -185,7 +185,7 @@ TEST(Getters, ErrorsNameSourceKeyValueAndRange) {
   expect_input_error([&] { p.get_doubles("controller.stabilizer.zmp_gains", 2); },
                      {"zmp_gains = [-1.41, -0.40, -0.18]", "a list of 2"});
   expect_input_error([&] { p.get_doubles<3>("controller.stabilizer.zmp_gains", -1.0, 0.0); },
-                     {"a list of 3 finite numbers in [-1, 0]"});
+                     {"a list of 3 numbers in [-1, 0]"});
   expect_input_error([&] { p.get_double("controller.stabilizer.kkk"); },
                      {"'controller.stabilizer.kkk'", "not defined", "controller.stabilizer.k"});
 
