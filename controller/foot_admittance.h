@@ -30,8 +30,9 @@ namespace biped::controller {
 
 /// Gains of eq. (17) for one axis.
 struct AdmittanceAxisGains {
-  double mass_kg = 2.0;                ///< M, > 0
-  double damping_n_s_per_m = 300.0;    ///< D_T, >= 0
+  // Defaults: poles -11 and -89 rad/s (zeta 1.6), 1 mm per 1.5 N at rest.
+  double mass_kg = 1.5;                ///< M, > 0
+  double damping_n_s_per_m = 150.0;    ///< D_T, >= 0
   double stiffness_n_per_m = 1500.0;   ///< K_T, >= 0
   double force_gain = 1.0;             ///< K_f (dimensionless), >= 0; 0 blocks the force
   /// Throws biped::InputError naming owner.field, the value and the allowed range.
