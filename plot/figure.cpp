@@ -458,7 +458,9 @@ struct AxesRenderer {
         continue;
       }
       const double x = px(it.x[0], 0).x;
-      const double lx0 = x - 2, lx1 = x + 4 + text_size(it.name, small_font()).width + 6;
+      const double w = text_size(it.name, small_font()).width;
+      const bool flip = event_label_flipped(x, w);
+      const double lx0 = flip ? x - 4 - w - 6 : x - 2, lx1 = flip ? x + 2 : x + 4 + w + 6;
       std::size_t r = 0;
       for (;; ++r) {
         if (r == rows.size()) rows.emplace_back();
@@ -471,6 +473,13 @@ struct AxesRenderer {
       rows_of.push_back(static_cast<int>(r));
     }
     return rows_of;
+  }
+
+  /// An event label normally starts right of its line; near the right end of the box it
+  /// ends left of it instead, so it stays above the box.
+  bool event_label_flipped(double x_px, double width_px) const {
+    const PixelRect& b = ax.layout_.box;
+    return x_px + 4 + width_px > b.x + b.width + 2 && x_px - 4 - width_px >= b.x;
   }
 
   int event_rows() const {
@@ -598,11 +607,11 @@ struct AxesRenderer {
           s.line = LineStyle::kSolid;
           stroke(mask, p, s, clip);
         }
-      } else if (it.kind == Kind::kHLine) {
+      } else if (it.kind == Kind::kHLine && std::isfinite(it.y[0])) {
         const double y = px(0, it.y[0]).y - o.y;
         s.line = LineStyle::kSolid;
         stroke(mask, {{0.0, y}, {static_cast<double>(b.width), y}}, s, clip);
-      } else if (it.kind == Kind::kText) {
+      } else if (it.kind == Kind::kText && finite2(it.x[0], it.y[0])) {
         const cv::Point2d p = px(it.x[0], it.y[0]) - o;
         const cv::Size sz = text_size(it.name, legend_font());
         fill_polygons(mask, {{{p.x, p.y - sz.height}, {p.x + sz.width, p.y - sz.height}, {p.x + sz.width, p.y + 3},
@@ -675,12 +684,14 @@ struct AxesRenderer {
       return best;
     };
     double best = best_of(4, 1);
-    if (best > 0.0 && ax.equal_aspect_) {
-      for (int cols = 2; cols <= max_cols && best > 0.0; ++cols) best = best_of(4, cols);
-    }
+    for (int cols = 2; cols <= max_cols && best > 0.0; ++cols) best = best_of(4, cols);
     // Every corner covers data: make head room above the data (automatic y only) so an upper
-    // corner is free, then re-tick. With equal aspect the x range widens to match.
-    const int cols = ax.equal_aspect_ ? max_cols : 1;
+    // corner is free, then re-tick. With equal aspect the x range widens to match. The legend
+    // keeps one column if that costs at most a quarter of the box height (a sixth with equal
+    // aspect, where head room shrinks both axes), else it goes as flat as fits.
+    int cols = 1;
+    const double budget = ax.equal_aspect_ ? b.height / 6.0 : b.height / 4.0;
+    while (cols < max_cols && size_for(cols).height + 2 * inset > budget) ++cols;
     const int h = size_for(cols).height;
     const int ty = std::clamp(static_cast<int>(b.height / (60.0 * fs())), 2, 10);
     const int tx = std::clamp(static_cast<int>(b.width / (100.0 * fs())), 2, 10);
@@ -715,7 +726,7 @@ struct AxesRenderer {
 
     // Spans.
     for (const Item& it : ax.items_) {
-      if (it.kind != Kind::kSpan) continue;
+      if (it.kind != Kind::kSpan || !finite2(it.x[0], it.x[1])) continue;
       const double x0 = px(it.x[0], 0).x - o.x, x1 = px(it.x[1], 0).x - o.x;
       fill_polygons(roi, {{{x0, -2.0}, {x1, -2.0}, {x1, b.height + 2.0}, {x0, b.height + 2.0}}}, it.color, it.alpha);
     }
@@ -768,6 +779,7 @@ struct AxesRenderer {
     // Lines.
     for (const Item& it : ax.items_) {
       if (it.kind == Kind::kHLine) {
+        if (!std::isfinite(it.y[0])) continue;
         const double y = px(0, it.y[0]).y - o.y;
         stroke(roi, {{0.0, y}, {static_cast<double>(b.width), y}}, it.style, lclip);
       } else if (it.kind == Kind::kLine) {
@@ -784,6 +796,7 @@ struct AxesRenderer {
       for (const Item& it : ax.items_) {
         if (it.kind != Kind::kEvent) continue;
         const int row = rows[k++];
+        if (!std::isfinite(it.x[0])) continue;
         const double x = px(it.x[0], 0).x - o.x;
         SeriesStyle s;
         s.color = it.color;
@@ -794,13 +807,18 @@ struct AxesRenderer {
         const double ax_x = x + o.x;
         const double base = b.y - 4 * fs() - row * event_row_h();
         segment(img, {ax_x, base + 2}, {ax_x, static_cast<double>(b.y)}, it.color, 1);
-        put_text(img, it.name, ax_x + 4, base, HAlign::kLeft, VAlign::kBaseline, f, it.color);
+        if (event_label_flipped(ax_x, text_size(it.name, f).width)) {
+          put_text(img, it.name, ax_x - 4, base, HAlign::kRight, VAlign::kBaseline, f, it.color);
+        } else {
+          put_text(img, it.name, ax_x + 4, base, HAlign::kLeft, VAlign::kBaseline, f, it.color);
+        }
       }
     }
     // Text annotations.
     for (const Item& it : ax.items_) {
-      if (it.kind != Kind::kText) continue;
+      if (it.kind != Kind::kText || !finite2(it.x[0], it.y[0])) continue;
       const cv::Point2d p = px(it.x[0], it.y[0]) - o;
+      if (std::abs(p.x) > 1e6 || std::abs(p.y) > 1e6) continue;  // far outside: nothing visible
       put_text(roi, it.name, p.x, p.y, HAlign::kLeft, VAlign::kBaseline, legend_font(), it.color);
     }
 

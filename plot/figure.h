@@ -20,17 +20,17 @@ namespace biped::plot {
 
 /// A point in image pixels (see the file comment for the convention).
 struct PixelPoint {
-  double x = 0.0;
-  double y = 0.0;
+  double x = 0.0;  ///< column, pixels from the left edge
+  double y = 0.0;  ///< row, pixels from the top edge
 };
 
 /// An axis-aligned pixel rectangle: columns [x, x + width], rows [y, y + height] (the frame
 /// lines lie on the outer columns / rows).
 struct PixelRect {
-  int x = 0;
-  int y = 0;
-  int width = 0;
-  int height = 0;
+  int x = 0;       ///< left column
+  int y = 0;       ///< top row
+  int width = 0;   ///< pixels
+  int height = 0;  ///< pixels
   /// True if pixel (px, py) lies in the closed rectangle.
   bool contains(int px, int py) const {
     return px >= x && px <= x + width && py >= y && py <= y + height;
@@ -39,9 +39,9 @@ struct PixelRect {
 
 /// A rendered image: 8-bit RGB, row-major, 3 bytes per pixel, no padding.
 struct Image {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> rgb;
+  int width = 0;                   ///< pixels
+  int height = 0;                  ///< pixels
+  std::vector<std::uint8_t> rgb;   ///< width * height * 3 bytes
   /// Colour of pixel (x, y); requires 0 <= x < width, 0 <= y < height.
   Color at(int x, int y) const {
     const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 3;
@@ -57,7 +57,7 @@ struct FigureOptions {
   int width_px = 1600;             ///< image width, [320, 10000]
   int height_px = 900;             ///< image height, [240, 10000]
   double font_scale = 1.0;         ///< multiplies every text size, [0.5, 4]
-  Color background{255, 255, 255};
+  Color background{255, 255, 255};  ///< figure and legend background
   int png_compression = 6;         ///< zlib level for PNG output, [0, 9] (fixed => same bytes)
   /// Throws biped::InputError naming the bad field.
   void validate() const;
@@ -160,10 +160,10 @@ class Axes {
     PixelRect box;     ///< plotting box
     PixelRect legend;  ///< legend box (width 0: none)
     int legend_cols = 1;  ///< entries are laid out row by row in this many columns
-    Range x;
-    Range y;
-    Ticks xt;
-    Ticks yt;
+    Range x;   ///< x limits
+    Range y;   ///< y limits
+    Ticks xt;  ///< x ticks
+    Ticks yt;  ///< y ticks
   };
 
   void require_layout() const;

@@ -71,6 +71,18 @@ SeriesStyle default_style(std::size_t index) {
   return s;
 }
 
+SeriesStyle overlay_style(std::size_t series, std::size_t run) {
+  static constexpr std::array<LineStyle, 4> kLines{LineStyle::kSolid, LineStyle::kDashed,
+                                                   LineStyle::kDotted, LineStyle::kDashDot};
+  static constexpr std::array<Marker, 4> kMarkers{Marker::kCircle, Marker::kSquare,
+                                                  Marker::kTriangle, Marker::kCross};
+  SeriesStyle s = default_style(series);
+  const std::size_t r = run % kNumDefaultStyles;
+  s.line = kLines[r % 4];
+  s.marker = r >= 4 ? kMarkers[r % 4] : Marker::kNone;
+  return s;
+}
+
 Color colormap_color(Colormap map, double t) {
   if (std::isnan(t)) return {128, 128, 128};
   t = std::min(std::max(t, 0.0), 1.0);

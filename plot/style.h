@@ -11,10 +11,12 @@ namespace biped::plot {
 
 /// An sRGB colour, 8 bits per channel (red, green, blue; not OpenCV's BGR order).
 struct Color {
-  std::uint8_t r = 0;
-  std::uint8_t g = 0;
-  std::uint8_t b = 0;
+  std::uint8_t r = 0;  ///< red
+  std::uint8_t g = 0;  ///< green
+  std::uint8_t b = 0;  ///< blue
+  /// Channel-wise equality.
   bool operator==(const Color& o) const { return r == o.r && g == o.g && b == o.b; }
+  /// Channel-wise inequality.
   bool operator!=(const Color& o) const { return !(*this == o); }
 };
 
@@ -34,10 +36,10 @@ std::vector<double> dash_pattern_px(LineStyle style, double width_px);
 
 /// The look of one series (line, markers) or of a threshold line.
 struct SeriesStyle {
-  Color color{31, 58, 147};
-  LineStyle line = LineStyle::kSolid;
+  Color color{31, 58, 147};              ///< line and marker colour
+  LineStyle line = LineStyle::kSolid;    ///< dash pattern
   double width_px = 2.0;                 ///< line thickness in pixels, [1, 20]
-  Marker marker = Marker::kNone;
+  Marker marker = Marker::kNone;         ///< marker shape
   double marker_size_px = 9.0;           ///< marker diameter / side in pixels, [2, 60]
   double marker_spacing_px = 70.0;       ///< arc length between markers on a line, [5, 10000]
   /// Throws biped::InputError naming the bad field.
@@ -52,6 +54,12 @@ constexpr std::size_t kNumDefaultStyles = 8;
 /// greyscale print; the second half also carries markers.
 SeriesStyle default_style(std::size_t index);
 
+/// Style for overlays of several runs (`biped plot --compare`): the colour says which
+/// quantity (default colour of `series`), the dash pattern which run (solid, dashed, dotted,
+/// dash-dot for runs 0..3; runs 4..7 add markers). Distinct in greyscale as long as the runs
+/// differ, whatever the colours.
+SeriesStyle overlay_style(std::size_t series, std::size_t run);
+
 /// Named colour scales for filled shapes coloured by a value (terrain height, ...).
 enum class Colormap {
   kHeight,  ///< dark blue -> teal -> green -> yellow, luminance strictly increasing
@@ -62,7 +70,7 @@ enum class Colormap {
 struct ColorScale {
   double min = 0.0;                 ///< value at the low end (caller's unit)
   double max = 1.0;                 ///< value at the high end, > min
-  Colormap map = Colormap::kHeight;
+  Colormap map = Colormap::kHeight;  ///< colour scale used
   /// Colour of `value`.
   Color at(double value) const;
   /// Throws biped::InputError unless min < max, both finite.

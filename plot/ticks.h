@@ -9,8 +9,9 @@ namespace biped::plot {
 
 /// A closed interval of data values (the caller's unit).
 struct Range {
-  double min = 0.0;
-  double max = 1.0;
+  double min = 0.0;  ///< lower limit
+  double max = 1.0;  ///< upper limit
+  /// max - min (data unit).
   double span() const { return max - min; }
 };
 

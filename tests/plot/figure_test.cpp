@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -399,6 +400,54 @@ TEST(PlotFigure, NanLeavesAGap) {
   const int row = static_cast<int>(std::lround(ax.to_pixel(0.0, 1.0).y));
   const auto runs = dark_run_centroids(im, false, row, ax.box().x + 2, ax.box().x + ax.box().width - 2);
   EXPECT_EQ(runs.size(), 2u);
+}
+
+TEST(PlotFigure, EventLabelNearTheRightEndStaysAboveTheBox) {
+  Figure fig(1, 2);
+  Axes& ax = fig.axes(0, 0);
+  ax.set_xlim(0.0, 10.0);
+  ax.set_ylim(0.0, 1.0);
+  ax.event(9.9, "a rather long event label", kGreen);
+  ax.event(1.0, "start", kGreen);
+  const Image im = fig.render();
+  const PixelRect b = ax.box();
+  int found = 0;
+  for (int y = 0; y < b.y; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      const Color p = im.at(x, y);
+      if (p.g > p.r + 40 && p.g > p.b + 40) {
+        ++found;
+        EXPECT_LE(x, b.x + b.width + 2) << "label pixel right of the box at " << x << "," << y;
+      }
+    }
+  EXPECT_GT(found, 50);
+}
+
+TEST(PlotFigure, NonFiniteItemsAreSkipped) {
+  Figure fig(1, 1);
+  Axes& ax = fig.axes(0, 0);
+  const double nan = std::nan("");
+  const double inf = std::numeric_limits<double>::infinity();
+  ax.plot({0.0, 1.0}, {0.0, 1.0}, "line");
+  ax.vspan(nan, 1.0, "span", {200, 0, 0});
+  ax.event(inf, "never", kGreen);
+  ax.hline(nan, "nothing", solid({0, 0, 255}));
+  ax.text(nan, 0.5, "no text");
+  ax.polygon({0.0, nan, 1.0}, {0.0, 0.5, nan}, "", {0, 0, 255});
+  EXPECT_NO_THROW(fig.render());
+  EXPECT_DOUBLE_EQ(ax.x_range().min, 0.0);
+  EXPECT_DOUBLE_EQ(ax.x_range().max, 1.0);
+}
+
+TEST(PlotFigure, SavingToAMissingDirectoryNamesThePath) {
+  Figure fig(1, 1);
+  fig.axes(0, 0).plot({0.0, 1.0}, {0.0, 1.0}, "");
+  try {
+    fig.save_png("/nonexistent-dir/plot.png");
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/plot.png"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -86,3 +86,24 @@ TEST(PlotStyle, ValidationNamesTheField) {
 
 }  // namespace
 }  // namespace biped::plot
+
+namespace biped::plot {
+namespace {
+
+TEST(PlotStyle, OverlayStylesKeepColourPerSeriesAndDashPerRun) {
+  for (std::size_t series = 0; series < 4; ++series) {
+    for (std::size_t run = 0; run < 4; ++run) {
+      const SeriesStyle s = overlay_style(series, run);
+      EXPECT_EQ(s.color, default_style(series).color);
+      for (std::size_t other = run + 1; other < 4; ++other)
+        EXPECT_NE(dash_pattern_px(s.line, s.width_px),
+                  dash_pattern_px(overlay_style(series, other).line, s.width_px));
+    }
+    // Runs 4..7 repeat the dashes but add markers.
+    EXPECT_NE(overlay_style(series, 5).marker, Marker::kNone);
+    EXPECT_EQ(overlay_style(series, 1).marker, Marker::kNone);
+  }
+}
+
+}  // namespace
+}  // namespace biped::plot
