@@ -329,7 +329,7 @@ std::vector<ParamEntry> flatten(const YAML::Node& map, const std::string& prefix
             throw InputError(where + ": '" + key +
                              "': a key is dotted names made of letters, digits and '_'");
           }
-          const YAML::Node& value = it->second;
+          const YAML::Node value = it->second;  // a copy: it-> yields a temporary proxy
           if (value.IsMap()) {
             walk(value, key);
             continue;

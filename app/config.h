@@ -50,7 +50,8 @@ enum class ParamKind { kNumber, kBool, kString, kList };
 const char* param_kind_name(ParamKind kind);
 
 /// A flat, ordered (by key) set of parameters. Keys are defined by the parameter files; overrides
-/// may only change the value of a known key, keeping its type.
+/// may only change the value of a known key, keeping its type. The getters record which keys
+/// were read (see unused_keys()), so one ParamSet must not be read from two threads at once.
 class ParamSet {
  public:
   /// Adds a new key. Throws InputError when the key exists (the message names both sources), when

@@ -15,7 +15,7 @@
 //   walk:                      # absent: stand still; present: every key optional (defaults below)
 //     start_s: 1.0
 //     steps: 10
-//     step_lengths_m: [0.25, 0.25, 0.30]   # the last value repeats
+//     step_lengths_m: [0.25, 0.25, 0.30]   # the last value repeats (a single number also works)
 //     step_width_m: 0.19
 //     single_support_s: 0.7
 //     double_support_s: 0.2
