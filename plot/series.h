@@ -23,46 +23,46 @@ struct Series {
 
 /// A shaded time interval [t0_s, t1_s] (support phases); same name => one legend entry.
 struct TimeSpan {
-  double t0_s = 0.0;
-  double t1_s = 0.0;
-  std::string name;
-  Color color{120, 120, 120};
-  double alpha = 0.15;
+  double t0_s = 0.0;            ///< start [s]
+  double t1_s = 0.0;            ///< end [s]
+  std::string name;             ///< legend entry ("" for none)
+  Color color{120, 120, 120};   ///< shade colour
+  double alpha = 0.15;          ///< opacity in [0, 1]
 };
 
 /// A vertical event marker at t_s with a short label (contact detection, release, ...).
 struct TimeEvent {
-  double t_s = 0.0;
-  std::string label;
-  Color color{90, 90, 90};
+  double t_s = 0.0;            ///< time of the event [s]
+  std::string label;           ///< short text above the box ("" for none)
+  Color color{90, 90, 90};     ///< line and label colour
 };
 
 /// A band between two series sampled at the same times (support-polygon bounds).
 struct TimeBand {
-  Series low;
-  Series high;
-  std::string name;
-  Color color{150, 150, 150};
-  double alpha = 0.25;
+  Series low;                   ///< lower bound
+  Series high;                  ///< upper bound, same t_s as low
+  std::string name;             ///< legend entry
+  Color color{150, 150, 150};   ///< fill colour
+  double alpha = 0.25;          ///< opacity in [0, 1]
 };
 
 /// A horizontal threshold line.
 struct Threshold {
-  double value = 0.0;
-  std::string name;
-  SeriesStyle style{{120, 120, 120}, LineStyle::kDashed, 1.5};
+  double value = 0.0;           ///< y value (the panel's unit)
+  std::string name;             ///< legend entry
+  SeriesStyle style{{120, 120, 120}, LineStyle::kDashed, 1.5};  ///< look of the line
 };
 
 /// Everything drawn on one time Axes.
 struct TimePanel {
-  std::string title;
+  std::string title;                  ///< drawn above the panel
   std::string y_label;                ///< without unit; the unit is taken from the series
   std::vector<Series> series;         ///< drawn with the default style cycle unless styles given
   std::vector<SeriesStyle> styles;    ///< optional, one per series (empty: defaults)
-  std::vector<TimeBand> bands;
-  std::vector<TimeSpan> spans;
-  std::vector<TimeEvent> events;
-  std::vector<Threshold> thresholds;
+  std::vector<TimeBand> bands;        ///< filled bands, under the series
+  std::vector<TimeSpan> spans;        ///< shaded intervals, under everything
+  std::vector<TimeEvent> events;      ///< vertical markers, over the series
+  std::vector<Threshold> thresholds;  ///< horizontal lines
   std::optional<Range> y_limits;      ///< fixed y range (default automatic)
 };
 
