@@ -207,6 +207,32 @@ TEST(MinVelocityStep, TickByTickFromTheCurrentStateReachesTheTargetAndReproduces
   EXPECT_EQ(after.velocity_m_s, 0.0);
 }
 
+TEST(MinVelocityStep, EndBetweenTicksAndLateTargetJumpsStayFinite) {
+  // The end time falls between two ticks: the remaining time of the last regular step is
+  // 7.3 ms, then 2.3 ms < dt, which snaps to the target.
+  const double t1 = 0.6523;
+  const auto reference = MinVelocityTrajectory::solve(0.0, 0.0, 0.3, 0.0, t1);
+  double x = 0.0, v = 0.0;
+  int k = 0;
+  for (; k * kDt < t1; ++k) {
+    const AxisSample s = min_velocity_step(x, v, 0.3, t1 - k * kDt, kDt);
+    x = s.position_m;
+    v = s.velocity_m_s;
+    if ((k + 1) * kDt < t1) {
+      EXPECT_NEAR(x, reference.sample((k + 1) * kDt).position_m, 1e-12);
+    }
+  }
+  EXPECT_EQ(k, 131);
+  EXPECT_EQ(x, 0.3);
+  EXPECT_EQ(v, 0.0);
+  // A target moved 1 cm with 6 ms left: large but finite, and the next tick is on the target.
+  const AxisSample jump = min_velocity_step(0.3, 0.0, 0.31, 0.006, kDt);
+  EXPECT_TRUE(std::isfinite(jump.position_m) && std::isfinite(jump.acceleration_m_s2));
+  EXPECT_GT(jump.position_m, 0.3);
+  EXPECT_LT(jump.position_m, 0.31);
+  EXPECT_EQ(min_velocity_step(jump.position_m, jump.velocity_m_s, 0.31, 0.001, kDt).position_m, 0.31);
+}
+
 TEST(MinVelocityStep, FollowsAMovedTargetSmoothly) {
   double x = 0.0, v = 0.0;
   double prev_v = 0.0, max_dv = 0.0;
