@@ -1,0 +1,510 @@
+#include "controller/walking_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "robot/input_error.h"
+
+namespace biped::controller {
+namespace {
+
+int to_ticks(double seconds) { return static_cast<int>(std::lround(seconds / kControlPeriod_s)); }
+
+double smoothstep(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+}
+
+Eigen::Matrix3d roll_pitch(double roll, double pitch) {
+  return (Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+void put2(std::array<double, 2>& a, const Eigen::Vector2d& v) { a = {v.x(), v.y()}; }
+
+}  // namespace
+
+WalkingController::WalkingController(const RobotModel& model, const ControllerParams& params,
+                                     const WalkPlanParams& walk)
+    : model_(model),
+      params_(params),
+      walk_(walk),
+      kin_(model),
+      kin_state_(kin_.make_state()),
+      est_state_(kin_.make_state()),
+      pg_((params.validate(), walk.validate(), params.pattern), Eigen::Vector2d::Zero()),
+      swing_(params.swing) {
+  for (int f = 0; f < 2; ++f) {
+    const Frame& sole = model_.frame(f == kRight ? FrameNames::kRightSole : FrameNames::kLeftSole);
+    const Frame& ft = model_.frame(f == kRight ? FrameNames::kRightAnkleFt : FrameNames::kLeftAnkleFt);
+    X_sole_ft_[static_cast<std::size_t>(f)] = sole.X_LF.inverse() * ft.X_LF;
+    ankle_in_sole_[static_cast<std::size_t>(f)] = sole.X_LF.inverse().translation();
+    // Sole size from the foot's box collision geometry.
+    for (const Geometry& g : model_.links[static_cast<std::size_t>(sole.link)].collisions) {
+      if (g.type == Geometry::Type::kBox) {
+        sole_half_length_m_ = 0.5 * g.box_size_m.x();
+        sole_half_width_m_ = 0.5 * g.box_size_m.y();
+      }
+    }
+  }
+  X_BI_ = model_.frame(FrameNames::kImu).X_LF;
+  mass_kg_ = model_.total_mass_kg();
+  waist_options_.com_tolerance_m = 1e-7;
+  waist_options_.max_iterations = 20;
+  waist_options_.leg_ik.position_tolerance_m = 1e-10;
+  waist_options_.leg_ik.rotation_tolerance_rad = 1e-10;
+  waist_options_.leg_ik.max_iterations = 20;
+  footprints_.reserve(static_cast<std::size_t>(walk_.steps) + 4);
+  phases_.reserve(2 * static_cast<std::size_t>(walk_.steps) + 8);
+}
+
+double WalkingController::planned_distance_m() const {
+  if (footprints_.size() < 2) return 0.0;
+  const Footprint& a = footprints_[footprints_.size() - 1];
+  const Footprint& b = footprints_[footprints_.size() - 2];
+  return 0.5 * (a.sole_m.x() + b.sole_m.x()) - 0.5 * (footprints_[0].sole_m.x() + footprints_[1].sole_m.x());
+}
+
+bool WalkingController::walk_finished() const {
+  return initialised_ && phase_index_ + 1 == phases_.size() && phases_.size() > 1;
+}
+
+Eigen::Vector2d WalkingController::zmp_point(int foot, const Eigen::Vector3d& sole_m) const {
+  const Eigen::Vector3d& a = ankle_in_sole_[static_cast<std::size_t>(foot)];
+  return Eigen::Vector2d(sole_m.x() + a.x() + params_.zmp_forward_offset_m, sole_m.y() + a.y());
+}
+
+ConvexPolygon WalkingController::sole_polygon(const Eigen::Vector3d& sole_m, double margin_m) const {
+  return ConvexPolygon::rectangle(sole_m.head<2>(), sole_half_length_m_ - margin_m, sole_half_width_m_ - margin_m);
+}
+
+void WalkingController::build_plan() {
+  // Footprints: the initial stance (right, left), then one per step, then the closing step that
+  // brings the trailing foot beside the leading one.
+  footprints_.clear();
+  footprints_.push_back({kRight, foot_planned_[kRight]});
+  footprints_.push_back({kLeft, foot_planned_[kLeft]});
+  phases_.clear();
+  if (!walk_.enabled || walk_.steps == 0) {
+    phases_.push_back({WalkPhase::kStand, std::numeric_limits<int>::max() / 2, -1, -1});
+    return;
+  }
+  const double mid_y = 0.5 * (foot_planned_[kRight].y() + foot_planned_[kLeft].y());
+  std::array<double, 2> lateral{};  // sole centre y of each foot for the requested width
+  for (int f = 0; f < 2; ++f) {
+    const double side = f == kRight ? -1.0 : 1.0;
+    lateral[static_cast<std::size_t>(f)] = mid_y + side * 0.5 * walk_.step_width_m - ankle_in_sole_[static_cast<std::size_t>(f)].y();
+  }
+  double x = foot_planned_[kRight].x();
+  int foot = walk_.first_swing_foot;
+  for (int k = 0; k < walk_.steps; ++k) {
+    const std::size_t li = std::min(static_cast<std::size_t>(k), walk_.step_lengths_m.size() - 1);
+    x += walk_.step_lengths_m[li];
+    footprints_.push_back({foot, Eigen::Vector3d(x, lateral[static_cast<std::size_t>(foot)], 0.0)});
+    foot = 1 - foot;
+  }
+  footprints_.push_back({foot, Eigen::Vector3d(x, lateral[static_cast<std::size_t>(foot)], 0.0)});
+
+  phases_.push_back({WalkPhase::kStand, std::max(1, to_ticks(walk_.start_s)), -1, -1});
+  phases_.push_back({WalkPhase::kDoubleSupport, to_ticks(params_.first_shift_s), -1, -1});
+  for (std::size_t i = 2; i < footprints_.size(); ++i) {
+    phases_.push_back({WalkPhase::kSingleSupport, to_ticks(walk_.single_support_s), footprints_[i].foot,
+                       static_cast<int>(i)});
+    const bool last = i + 1 == footprints_.size();
+    phases_.push_back({WalkPhase::kDoubleSupport,
+                       last ? to_ticks(params_.final_shift_s) : std::max(1, to_ticks(walk_.double_support_s)), -1,
+                       -1});
+  }
+  phases_.push_back({WalkPhase::kStand, std::numeric_limits<int>::max() / 2, -1, -1});
+}
+
+void WalkingController::replan() {
+  // Simulate the foot positions through the coming phases and turn each into a ZMP phase, up
+  // to lookahead_steps single supports; then a (possibly virtual) final shift to both feet.
+  ZmpPhasePlan& plan = plan_scratch_;
+  plan.phase_count = 0;
+  plan.elapsed_in_first_phase_s = phase_tick_ * kControlPeriod_s;
+  std::array<Eigen::Vector3d, 2> pos = foot_planned_;
+  std::array<bool, 2> loaded = {true, true};
+  const WalkPhaseSpec& now = phases_[phase_index_];
+  if (now.type == WalkPhase::kSingleSupport) loaded[static_cast<std::size_t>(now.swing_foot)] = false;
+  auto zmp_of = [&](const std::array<bool, 2>& l) {
+    if (l[0] && l[1]) return Eigen::Vector2d(0.5 * (zmp_point(kRight, pos[kRight]) + zmp_point(kLeft, pos[kLeft])));
+    return l[0] ? zmp_point(kRight, pos[kRight]) : zmp_point(kLeft, pos[kLeft]);
+  };
+  int singles = 0;
+  Eigen::Vector2d last_zmp = zmp_of(loaded);
+  bool reached_end = false;
+  for (std::size_t i = phase_index_; i < phases_.size(); ++i) {
+    const WalkPhaseSpec& ph = phases_[i];
+    if (ph.type == WalkPhase::kStand && i + 1 == phases_.size()) {
+      reached_end = true;
+      break;
+    }
+    if (plan.phase_count + 2 >= kMaxZmpPhases) break;
+    ZmpPhase z;
+    z.duration_s = ph.ticks * kControlPeriod_s;
+    if (ph.type == WalkPhase::kSingleSupport) {
+      if (singles == params_.lookahead_steps) break;
+      ++singles;
+      std::array<bool, 2> l = {true, true};
+      l[static_cast<std::size_t>(ph.swing_foot)] = false;
+      z.zmp_start_m = z.zmp_end_m = zmp_of(l);
+      plan.push(z);
+      last_zmp = z.zmp_end_m;
+      pos[static_cast<std::size_t>(ph.swing_foot)] = footprints_[static_cast<std::size_t>(ph.footprint)].sole_m;
+      continue;
+    }
+    // Double support or the initial stand: the ZMP moves to where the next phase needs it.
+    z.zmp_start_m = last_zmp;
+    Eigen::Vector2d target = zmp_of({true, true});
+    if (i + 1 < phases_.size() && phases_[i + 1].type == WalkPhase::kSingleSupport) {
+      std::array<bool, 2> l = {true, true};
+      l[static_cast<std::size_t>(phases_[i + 1].swing_foot)] = false;
+      target = zmp_of(l);
+    }
+    z.zmp_end_m = target;
+    plan.push(z);
+    last_zmp = target;
+  }
+  if (!reached_end) {
+    // Terminal condition after the look-ahead: come to rest between the feet.
+    ZmpPhase z;
+    z.duration_s = params_.final_shift_s;
+    z.zmp_start_m = last_zmp;
+    z.zmp_end_m = zmp_of({true, true});
+    plan.push(z);
+    last_zmp = z.zmp_end_m;
+  }
+  plan.final_zmp_m = last_zmp;
+  pg_.replan(plan);
+  out_.telemetry.replanned = 1;
+}
+
+void WalkingController::enter_phase(std::size_t index) {
+  const WalkPhaseSpec& prev = phases_[phase_index_];
+  const double t = static_cast<double>(tick_) * kControlPeriod_s;
+  if (prev.type == WalkPhase::kSingleSupport) {
+    // Landing at the planned time (the reactive controller of part 2 detects it instead).
+    const int f = prev.swing_foot;
+    foot_planned_[static_cast<std::size_t>(f)] = footprints_[static_cast<std::size_t>(prev.footprint)].sole_m;
+    ++steps_completed_;
+    add_event(EventKind::kLanding, f, 2, fz_[static_cast<std::size_t>(f)], foot_planned_[static_cast<std::size_t>(f)],
+              foot_planned_[static_cast<std::size_t>(f)]);
+  }
+  phase_index_ = index;
+  phase_tick_ = 0;
+  const WalkPhaseSpec& ph = phases_[phase_index_];
+  if (ph.type == WalkPhase::kSingleSupport) {
+    SwingStep st;
+    st.start_m = foot_planned_[static_cast<std::size_t>(ph.swing_foot)];
+    st.target_m = footprints_[static_cast<std::size_t>(ph.footprint)].sole_m;
+    st.lift_off_s = t;
+    st.landing_s = t + ph.ticks * kControlPeriod_s;
+    swing_.start(st);
+    add_event(EventKind::kLiftOff, ph.swing_foot, -1, 0.0, st.start_m, st.target_m);
+  }
+  pending_replan_ = true;
+}
+
+void WalkingController::add_event(EventKind kind, int foot, int axis, double value, const Eigen::Vector3d& position,
+                                  const Eigen::Vector3d& target) {
+  if (out_.event_count >= kMaxEventsPerTick) return;
+  Event& e = out_.events[static_cast<std::size_t>(out_.event_count++)];
+  e.t_s = static_cast<double>(tick_) * kControlPeriod_s;
+  e.foot = foot;
+  e.kind = static_cast<int>(kind);
+  e.axis = axis;
+  e.value = value;
+  e.position_m = {position.x(), position.y(), position.z()};
+  e.target_m = {target.x(), target.y(), target.z()};
+}
+
+void WalkingController::initialise(const SensorFrame& s) {
+  // World frame: waist above the origin, yaw zero, the lower sole on z = 0.
+  const Eigen::Quaterniond q_wi(s.imu.attitude_truth_wxyz[0], s.imu.attitude_truth_wxyz[1],
+                                s.imu.attitude_truth_wxyz[2], s.imu.attitude_truth_wxyz[3]);
+  Eigen::Matrix3d R_WB = q_wi.toRotationMatrix() * X_BI_.linear().transpose();
+  const double yaw = std::atan2(R_WB(1, 0), R_WB(0, 0));
+  R_WB = Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_WB;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.linear() = R_WB;
+  kin_.forward(X_WB, s.q_rad, est_state_);
+  const double zmin = std::min(kin_.frame_pose(est_state_, kin_.sole_frame(kRight)).translation().z(),
+                               kin_.frame_pose(est_state_, kin_.sole_frame(kLeft)).translation().z());
+  X_WB.translation().z() = -zmin;
+  kin_.forward(X_WB, s.q_rad, est_state_);
+  for (int f = 0; f < 2; ++f) {
+    Eigen::Vector3d p = kin_.frame_pose(est_state_, kin_.sole_frame(f)).translation();
+    p.z() = 0.0;
+    foot_planned_[static_cast<std::size_t>(f)] = p;
+  }
+  waist_position_ = X_WB.translation();
+  initial_com_z_m_ = est_state_.com_W.z();
+  measured_cog_ = est_state_.com_W;
+  measured_cog_prev_ = measured_cog_.head<2>();
+  q_command_.q_des_rad = s.q_rad;
+  pg_ = PatternGenerator(params_.pattern, est_state_.com_W.head<2>());
+  build_plan();
+  phase_index_ = 0;
+  phase_tick_ = 0;
+  initialised_ = true;
+  pending_replan_ = true;
+}
+
+void WalkingController::estimate(const SensorFrame& s) {
+  // Waist attitude from the IMU (yaw taken from the plan: the controller walks straight).
+  const Eigen::Quaterniond q_wi(s.imu.attitude_truth_wxyz[0], s.imu.attitude_truth_wxyz[1],
+                                s.imu.attitude_truth_wxyz[2], s.imu.attitude_truth_wxyz[3]);
+  Eigen::Matrix3d R_WB = q_wi.toRotationMatrix() * X_BI_.linear().transpose();
+  const double yaw = std::atan2(R_WB(1, 0), R_WB(0, 0));
+  R_WB = Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_WB;
+  roll_pitch_[0] = std::atan2(R_WB(2, 1), R_WB(2, 2));
+  roll_pitch_[1] = std::asin(std::clamp(-R_WB(2, 0), -1.0, 1.0));
+
+  // Foot forces and centres of pressure from the ankle sensors.
+  for (int f = 0; f < 2; ++f) {
+    const Wrench& w = s.ankle_ft[static_cast<std::size_t>(f)];
+    const Eigen::Isometry3d& X = X_sole_ft_[static_cast<std::size_t>(f)];
+    const Eigen::Vector3d F = X.linear() * Eigen::Vector3d(w.force_n[0], w.force_n[1], w.force_n[2]);
+    const Eigen::Vector3d T_ft = X.linear() * Eigen::Vector3d(w.torque_nm[0], w.torque_nm[1], w.torque_nm[2]);
+    // Torque about the sole origin: tau_S = tau_ft + p_ft x F (p_ft: sensor origin in the sole frame).
+    const Eigen::Vector3d T = T_ft + X.translation().cross(F);
+    fz_[static_cast<std::size_t>(f)] = F.z();
+    if (F.z() > 1.0) {
+      cop_sole_[static_cast<std::size_t>(f)] = Eigen::Vector2d(-T.y() / F.z(), T.x() / F.z());
+    } else {
+      cop_sole_[static_cast<std::size_t>(f)].setZero();
+    }
+  }
+  const double fz_sum = std::max(0.0, fz_[0]) + std::max(0.0, fz_[1]);
+  measured_zmp_valid_ = fz_sum > 50.0;
+  if (measured_zmp_valid_) {
+    Eigen::Vector2d z = Eigen::Vector2d::Zero();
+    for (int f = 0; f < 2; ++f) {
+      const double fz = std::max(0.0, fz_[static_cast<std::size_t>(f)]);
+      z += fz * (foot_planned_[static_cast<std::size_t>(f)].head<2>() + cop_sole_[static_cast<std::size_t>(f)]);
+    }
+    measured_zmp_ = z / fz_sum;
+  }
+
+  // COG from the encoders, the waist placed by the loaded sole(s) at their planned positions.
+  double wr = 0.5;
+  const WalkPhaseSpec& ph = phases_[phase_index_];
+  if (ph.type == WalkPhase::kSingleSupport) {
+    wr = ph.swing_foot == kRight ? 0.0 : 1.0;
+  } else if (fz_sum > 50.0) {
+    wr = std::clamp(std::max(0.0, fz_[0]) / fz_sum, 0.0, 1.0);
+  }
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.linear() = R_WB;
+  kin_.forward(X_WB, s.q_rad, est_state_);
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  for (int f = 0; f < 2; ++f) {
+    const double w = f == kRight ? wr : 1.0 - wr;
+    if (w <= 0.0) continue;
+    const Eigen::Vector3d p = kin_.frame_pose(est_state_, kin_.sole_frame(f)).translation();
+    offset += w * (foot_planned_[static_cast<std::size_t>(f)] - p);
+  }
+  measured_cog_ = est_state_.com_W + offset;
+  const Eigen::Vector2d v_raw = (measured_cog_.head<2>() - measured_cog_prev_) / kControlPeriod_s;
+  measured_cog_prev_ = measured_cog_.head<2>();
+  const double tc = 1.0 / (2.0 * M_PI * params_.stabilizer.cog_velocity_filter_hz);
+  const double a = kControlPeriod_s / (kControlPeriod_s + tc);
+  measured_cog_vel_ += a * (v_raw - measured_cog_vel_);
+}
+
+void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
+  const StabilizerParams& sp = params_.stabilizer;
+  Telemetry& tm = out_.telemetry;
+  const WalkPhaseSpec& ph = phases_[phase_index_];
+  const double dt = kControlPeriod_s;
+
+  // ZMP feedback from the COG error.
+  Eigen::Vector2d pd = pg.ref_zmp_m;
+  if (sp.enabled && measured_zmp_valid_) {
+    Eigen::Vector2d corr = sp.cog_position_gain * (measured_cog_.head<2>() - pg.ref_cog_m) +
+                           sp.cog_velocity_gain_s * (measured_cog_vel_ - pg.ref_cog_vel_m_s);
+    for (int i = 0; i < 2; ++i) corr[i] = std::clamp(corr[i], -sp.max_zmp_correction_m, sp.max_zmp_correction_m);
+    pd = support_.clamp(pd + corr);
+  }
+  put2(tm.desired_zmp_m, pd);
+
+  // Distribution between the feet.
+  std::array<double, 2> share = {0.5, 0.5};
+  std::array<Eigen::Vector2d, 2> cop_ref;
+  for (int f = 0; f < 2; ++f) {
+    cop_ref[static_cast<std::size_t>(f)] = sole_polygon(foot_planned_[static_cast<std::size_t>(f)], 0.0).clamp(pd);
+  }
+  if (ph.type == WalkPhase::kSingleSupport) {
+    share[static_cast<std::size_t>(ph.swing_foot)] = 0.0;
+    share[static_cast<std::size_t>(1 - ph.swing_foot)] = 1.0;
+  } else {
+    const Eigen::Vector2d cr = foot_planned_[kRight].head<2>(), cl = foot_planned_[kLeft].head<2>();
+    const Eigen::Vector2d d = cr - cl;
+    const double s = d.squaredNorm() > 1e-9 ? std::clamp((pd - cl).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.5;
+    share = {s, 1.0 - s};
+  }
+  const double weight = mass_kg_ * params_.pattern.gravity_m_s2;
+  for (int f = 0; f < 2; ++f) {
+    tm.force_ref_n[static_cast<std::size_t>(f)] = share[static_cast<std::size_t>(f)] * weight;
+    tm.cop_ref_m[2 * f] = cop_ref[static_cast<std::size_t>(f)].x();
+    tm.cop_ref_m[2 * f + 1] = cop_ref[static_cast<std::size_t>(f)].y();
+  }
+
+  // Foot damping control of the ankle torques (eq. (18)), via the centre of pressure.
+  for (int f = 0; f < 2; ++f) {
+    auto& d = damping_[static_cast<std::size_t>(f)];
+    const double fz = fz_[static_cast<std::size_t>(f)];
+    const bool loaded = sp.enabled && share[static_cast<std::size_t>(f)] > 0.0 && fz > sp.damping_min_force_n;
+    if (loaded) {
+      const Eigen::Vector2d err = cop_ref[static_cast<std::size_t>(f)] - foot_planned_[static_cast<std::size_t>(f)].head<2>() -
+                                  cop_sole_[static_cast<std::size_t>(f)];
+      d[1] += dt * (err.x() * fz / sp.damping_nms_rad - d[1] / sp.damping_time_constant_s);   // pitch
+      d[0] += dt * (-err.y() * fz / sp.damping_nms_rad - d[0] / sp.damping_time_constant_s);  // roll
+    } else {
+      d[0] -= dt * d[0] / 0.2;
+      d[1] -= dt * d[1] / 0.2;
+    }
+    d[0] = std::clamp(d[0], -sp.damping_limit_rad, sp.damping_limit_rad);
+    d[1] = std::clamp(d[1], -sp.damping_limit_rad, sp.damping_limit_rad);
+    tm.damping_rad[2 * f] = d[0];
+    tm.damping_rad[2 * f + 1] = d[1];
+  }
+
+  // Foot force difference control (both feet loaded).
+  if (sp.enabled && ph.type != WalkPhase::kSingleSupport && measured_zmp_valid_) {
+    const double dref = tm.force_ref_n[kLeft] - tm.force_ref_n[kRight];
+    const double dmeas = fz_[kLeft] - fz_[kRight];
+    force_difference_ += dt * ((dref - dmeas) / sp.force_difference_damping_ns_m -
+                               force_difference_ / sp.force_difference_time_constant_s);
+  } else {
+    force_difference_ -= dt * force_difference_ / sp.force_difference_time_constant_s;
+  }
+  force_difference_ = std::clamp(force_difference_, -sp.force_difference_limit_m, sp.force_difference_limit_m);
+  tm.force_difference_m = force_difference_;
+
+  // Body posture control from the IMU attitude.
+  for (int i = 0; i < 2; ++i) {
+    double& c = posture_[static_cast<std::size_t>(i)];
+    const double g = sp.enabled ? sp.posture_gain_1_s : 0.0;
+    c += dt * (-g * roll_pitch_[static_cast<std::size_t>(i)] - c / sp.posture_time_constant_s);
+    c = std::clamp(c, -sp.posture_limit_rad, sp.posture_limit_rad);
+  }
+  put2(tm.posture_correction_rad, Eigen::Vector2d(posture_[0], posture_[1]));
+}
+
+const ControllerOutput& WalkingController::step(const SensorFrame& s) {
+  out_.event_count = 0;
+  out_.telemetry.replanned = 0;
+  if (!initialised_) initialise(s);
+  const double t = static_cast<double>(tick_) * kControlPeriod_s;
+
+  // Walking phase state machine.
+  if (phase_tick_ >= phases_[phase_index_].ticks && phase_index_ + 1 < phases_.size()) enter_phase(phase_index_ + 1);
+  const WalkPhaseSpec& ph = phases_[phase_index_];
+  if (pending_replan_) {
+    replan();
+    pending_replan_ = false;
+  }
+
+  // Support polygon from the loaded feet.
+  if (ph.type == WalkPhase::kSingleSupport) {
+    support_ = sole_polygon(foot_planned_[static_cast<std::size_t>(1 - ph.swing_foot)], params_.support_margin_m);
+  } else {
+    support_ = ConvexPolygon::hull_of(sole_polygon(foot_planned_[kRight], params_.support_margin_m),
+                                      sole_polygon(foot_planned_[kLeft], params_.support_margin_m));
+  }
+
+  estimate(s);
+  const PatternGeneratorOutput pg = pg_.step(support_);
+  stabilize(pg);
+
+  // Sole targets.
+  std::array<Eigen::Isometry3d, 2> X_WS;
+  for (int f = 0; f < 2; ++f) {
+    Eigen::Vector3d p = foot_planned_[static_cast<std::size_t>(f)];
+    if (ph.type == WalkPhase::kSingleSupport && ph.swing_foot == f) p = swing_.advance(t).position_m;
+    foot_command_[static_cast<std::size_t>(f)] = p;
+    p.z() += (f == kRight ? 0.5 : -0.5) * force_difference_;
+    X_WS[static_cast<std::size_t>(f)] = Eigen::Isometry3d::Identity();
+    X_WS[static_cast<std::size_t>(f)].translation() = p;
+    X_WS[static_cast<std::size_t>(f)].linear() = roll_pitch(damping_[static_cast<std::size_t>(f)][0], damping_[static_cast<std::size_t>(f)][1]);
+  }
+
+  // COG target: the pattern's reference COG at the walking height above the stance soles.
+  double ground_z = 0.5 * (foot_planned_[kRight].z() + foot_planned_[kLeft].z());
+  if (ph.type == WalkPhase::kSingleSupport) ground_z = foot_planned_[static_cast<std::size_t>(1 - ph.swing_foot)].z();
+  const double settle = params_.com_settle_s > 0.0 ? smoothstep(t / params_.com_settle_s) : 1.0;
+  const double com_z = ground_z + initial_com_z_m_ + settle * (params_.com_height_m - initial_com_z_m_);
+  const Eigen::Vector3d com_des(pg.ref_cog_m.x(), pg.ref_cog_m.y(), com_z);
+  const Eigen::Matrix3d R_WB = roll_pitch(posture_[0], posture_[1]);
+  const WaistForComResult ik = kin_.solve_waist_for_com(com_des, R_WB, X_WS[kRight], X_WS[kLeft], waist_position_,
+                                                        q_command_.q_des_rad, kin_state_, waist_options_);
+  waist_position_ = ik.waist_position_W;
+  if (!ik.converged) ++ik_failures_;
+
+  // Telemetry.
+  Telemetry& tm = out_.telemetry;
+  tm.tick = tick_;
+  tm.time_s = t;
+  tm.phase = static_cast<int>(ph.type);
+  tm.swing_foot = ph.type == WalkPhase::kSingleSupport ? ph.swing_foot : -1;
+  tm.step_index = steps_completed_;
+  put2(tm.ideal_cog_m, pg.ideal.cog_m);
+  put2(tm.ideal_zmp_m, pg.ideal.zmp_m);
+  put2(tm.ref_cog_m, pg.ref_cog_m);
+  put2(tm.ref_cog_vel_m_s, pg.ref_cog_vel_m_s);
+  put2(tm.ref_zmp_unsaturated_m, pg.ref_zmp_unsaturated_m);
+  put2(tm.ref_zmp_m, pg.ref_zmp_m);
+  tm.zmp_saturated = pg.saturated ? 1 : 0;
+  const int nv = static_cast<int>(std::min<std::size_t>(support_.size(), kTelemetryPolygonVertices));
+  tm.support_vertex_count = nv;
+  Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+  for (int i = 0; i < kTelemetryPolygonVertices; ++i) {
+    const Eigen::Vector2d v = nv > 0 ? support_.vertex(static_cast<std::size_t>(std::min(i, nv - 1))) : Eigen::Vector2d::Zero();
+    tm.support_polygon_m[2 * i] = v.x();
+    tm.support_polygon_m[2 * i + 1] = v.y();
+  }
+  for (std::size_t i = 0; i < support_.size(); ++i) {
+    lo = lo.cwiseMin(support_.vertex(i));
+    hi = hi.cwiseMax(support_.vertex(i));
+  }
+  put2(tm.support_min_m, lo);
+  put2(tm.support_max_m, hi);
+  tm.measured_cog_m = {measured_cog_.x(), measured_cog_.y(), measured_cog_.z()};
+  put2(tm.measured_cog_vel_m_s, measured_cog_vel_);
+  put2(tm.measured_zmp_m, measured_zmp_);
+  tm.measured_zmp_valid = measured_zmp_valid_ ? 1 : 0;
+  tm.foot_fz_n = {fz_[0], fz_[1]};
+  for (int f = 0; f < 2; ++f) {
+    tm.foot_cop_m[2 * f] = foot_planned_[static_cast<std::size_t>(f)].x() + cop_sole_[static_cast<std::size_t>(f)].x();
+    tm.foot_cop_m[2 * f + 1] = foot_planned_[static_cast<std::size_t>(f)].y() + cop_sole_[static_cast<std::size_t>(f)].y();
+    for (int i = 0; i < 3; ++i) {
+      tm.sole_target_m[3 * f + i] = foot_planned_[static_cast<std::size_t>(f)][i];
+      tm.sole_command_m[3 * f + i] = X_WS[static_cast<std::size_t>(f)].translation()[i];
+    }
+  }
+  put2(tm.imu_roll_pitch_rad, Eigen::Vector2d(roll_pitch_[0], roll_pitch_[1]));
+  for (int f = 0; f < 2; ++f) {
+    Eigen::Vector3d target = foot_planned_[static_cast<std::size_t>(f)];
+    if (ph.type == WalkPhase::kSingleSupport && ph.swing_foot == f) target = swing_.target_m();
+    for (int i = 0; i < 3; ++i) tm.landing_target_m[3 * f + i] = target[i];
+  }
+  tm.waist_command_m = {waist_position_.x(), waist_position_.y(), waist_position_.z()};
+  tm.com_command_m = {com_des.x(), com_des.y(), com_des.z()};
+  tm.ik_com_residual_m = ik.com_residual_m;
+  tm.ik_sole_residual_m = std::max(ik.leg[0].position_residual_m, ik.leg[1].position_residual_m);
+  tm.ik_converged = ik.converged ? 1 : 0;
+  tm.ik_limit_joint = ik.leg[0].limit_hit ? ik.leg[0].limit_joint : (ik.leg[1].limit_hit ? ik.leg[1].limit_joint : -1);
+  tm.ik_failures = ik_failures_;
+  tm.single_support_duration_s = walk_.single_support_s;
+  tm.next_double_support_s = walk_.double_support_s;
+
+  out_.command = q_command_;
+  ++tick_;
+  ++phase_tick_;
+  return out_;
+}
+
+}  // namespace biped::controller

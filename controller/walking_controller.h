@@ -1,0 +1,136 @@
+// The walking controller: footstep plan, walking phase state machine, online COG/ZMP pattern
+// generator, swing-foot trajectories, stabilizer (paper Fig. 7) and whole-body inverse
+// kinematics. A deterministic function of (model, parameters, sequence of sensor frames): it
+// owns its state and reads no clock, file, random source or global. Nothing allocates inside
+// step() after construction.
+//
+// Frames: the controller's world frame is fixed at its first tick: the waist above the origin
+// (x, y), yaw zero, the initial soles on z = 0. It never learns where the robot really is; it
+// keeps its own planned foot placements and estimates the COG from the encoders and the IMU
+// relative to the stance foot.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "controller/kinematics.h"
+#include "controller/pattern_generator.h"
+#include "controller/support_polygon.h"
+#include "controller/swing_trajectory.h"
+#include "controller/telemetry.h"
+#include "controller/walking_params.h"
+#include "robot/robot_model.h"
+#include "robot/sensor_frame.h"
+
+namespace biped::controller {
+
+/// Maximum number of events one tick can emit.
+constexpr int kMaxEventsPerTick = 8;
+
+/// What the controller returns each tick.
+struct ControllerOutput {
+  JointCommand command;
+  Telemetry telemetry;
+  std::array<Event, kMaxEventsPerTick> events{};
+  int event_count = 0;
+};
+
+/// One support phase of the walk, in control ticks.
+struct WalkPhaseSpec {
+  WalkPhase type = WalkPhase::kStand;
+  int ticks = 0;             ///< duration in control ticks (may change online)
+  int swing_foot = -1;       ///< single support: the swinging foot
+  int footprint = -1;        ///< single support: index of the footprint the swing foot lands on
+};
+
+/// A planned foot placement: which foot, where its sole centre lands (world, m).
+struct Footprint {
+  int foot = 0;
+  Eigen::Vector3d sole_m = Eigen::Vector3d::Zero();
+};
+
+class WalkingController {
+ public:
+  /// Builds the controller for `model` (kept by reference: it must outlive the controller).
+  /// Throws InputError on invalid parameters.
+  WalkingController(const RobotModel& model, const ControllerParams& params, const WalkPlanParams& walk);
+
+  /// One control tick: reads the sensor frame, returns the joint command and telemetry.
+  const ControllerOutput& step(const SensorFrame& sensors);
+
+  /// The footprints of the plan (initial stance first, then every landing), as planned now.
+  const std::vector<Footprint>& footprints() const { return footprints_; }
+  /// Planned walking distance: x of the final feet's midpoint minus the initial one, m.
+  double planned_distance_m() const;
+  /// The support phases of the walk, as planned now.
+  const std::vector<WalkPhaseSpec>& phases() const { return phases_; }
+  /// True once the plan has ended and the robot is standing on both feet.
+  bool walk_finished() const;
+  /// Footprints completed so far.
+  int steps_completed() const { return steps_completed_; }
+  const ControllerParams& params() const { return params_; }
+
+ private:
+  void initialise(const SensorFrame& s);
+  void build_plan();
+  void enter_phase(std::size_t index);
+  void replan();
+  Eigen::Vector2d zmp_point(int foot, const Eigen::Vector3d& sole_m) const;
+  ConvexPolygon sole_polygon(const Eigen::Vector3d& sole_m, double margin_m) const;
+  void estimate(const SensorFrame& s);
+  void stabilize(const PatternGeneratorOutput& pg);
+  void add_event(EventKind kind, int foot, int axis, double value, const Eigen::Vector3d& position,
+                 const Eigen::Vector3d& target);
+
+  const RobotModel& model_;
+  ControllerParams params_;
+  WalkPlanParams walk_;
+  Kinematics kin_;
+  KinematicsState kin_state_;
+  KinematicsState est_state_;
+  PatternGenerator pg_;
+  SwingFootGenerator swing_;
+  ZmpPhasePlan plan_scratch_;
+  WaistForComOptions waist_options_;
+
+  // Model constants (sole frame geometry).
+  std::array<Eigen::Isometry3d, 2> X_sole_ft_{};   ///< ankle F/T frame in the sole frame
+  std::array<Eigen::Vector3d, 2> ankle_in_sole_{};  ///< ankle joint origin in the sole frame
+  double sole_half_length_m_ = 0.1086;
+  double sole_half_width_m_ = 0.069;
+  Eigen::Isometry3d X_BI_ = Eigen::Isometry3d::Identity();  ///< IMU in the waist
+  double mass_kg_ = 0.0;
+
+  // Plan.
+  std::vector<Footprint> footprints_;
+  std::vector<WalkPhaseSpec> phases_;
+  std::size_t phase_index_ = 0;
+  int phase_tick_ = 0;
+  int steps_completed_ = 0;
+
+  // State.
+  bool initialised_ = false;
+  std::uint64_t tick_ = 0;
+  std::array<Eigen::Vector3d, 2> foot_planned_{};  ///< current planned sole position per foot
+  std::array<Eigen::Vector3d, 2> foot_command_{};  ///< sole position sent to IK (before corrections)
+  double initial_com_z_m_ = 0.0;
+  JointCommand q_command_;
+  Eigen::Vector3d waist_position_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d measured_cog_ = Eigen::Vector3d::Zero();
+  Eigen::Vector2d measured_cog_prev_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d measured_cog_vel_ = Eigen::Vector2d::Zero();
+  std::array<double, 2> fz_{};
+  std::array<Eigen::Vector2d, 2> cop_sole_{};  ///< measured COP per foot in its sole frame
+  Eigen::Vector2d measured_zmp_ = Eigen::Vector2d::Zero();
+  bool measured_zmp_valid_ = false;
+  std::array<double, 2> roll_pitch_ = {0.0, 0.0};
+  std::array<std::array<double, 2>, 2> damping_{};  ///< per foot (roll, pitch)
+  double force_difference_ = 0.0;
+  std::array<double, 2> posture_{};
+  bool pending_replan_ = false;
+  std::uint32_t ik_failures_ = 0;
+  ConvexPolygon support_;
+  ControllerOutput out_;
+};
+
+}  // namespace biped::controller

@@ -1,0 +1,72 @@
+#include "controller/walking_params.h"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "robot/input_error.h"
+
+namespace biped::controller {
+namespace {
+
+void check(bool ok, const std::string& key, double value, const std::string& expected) {
+  if (ok) return;
+  std::ostringstream os;
+  os << key << " = " << value << ": expected " << expected;
+  throw InputError(os.str());
+}
+
+void range(const std::string& key, double v, double lo, double hi) {
+  std::ostringstream r;
+  r << "a number in [" << lo << ", " << hi << "]";
+  check(std::isfinite(v) && v >= lo && v <= hi, key, v, r.str());
+}
+
+}  // namespace
+
+void WalkPlanParams::validate() const {
+  range("walk.start_s", start_s, 0.0, 100.0);
+  check(steps >= 0 && steps <= 1000, "walk.steps", steps, "an integer in [0, 1000]");
+  check(!step_lengths_m.empty(), "walk.step_lengths_m", 0, "at least one value");
+  for (double l : step_lengths_m) range("walk.step_lengths_m", l, -0.5, 0.5);
+  range("walk.step_width_m", step_width_m, 0.1, 0.5);
+  range("walk.single_support_s", single_support_s, 0.2, 5.0);
+  range("walk.double_support_s", double_support_s, 0.0, 5.0);
+  check(first_swing_foot == 0 || first_swing_foot == 1, "walk.first_swing_foot", first_swing_foot,
+        "right or left");
+}
+
+void StabilizerParams::validate() const {
+  const std::string p = "controller.stabilizer.";
+  range(p + "cog_position_gain", cog_position_gain, 0.0, 20.0);
+  range(p + "cog_velocity_gain_s", cog_velocity_gain_s, 0.0, 5.0);
+  range(p + "cog_velocity_filter_hz", cog_velocity_filter_hz, 0.1, 100.0);
+  range(p + "max_zmp_correction_m", max_zmp_correction_m, 0.0, 0.3);
+  range(p + "damping_nms_rad", damping_nms_rad, 1.0, 1e5);
+  range(p + "damping_time_constant_s", damping_time_constant_s, 0.01, 100.0);
+  range(p + "damping_limit_rad", damping_limit_rad, 0.0, 0.5);
+  range(p + "damping_min_force_n", damping_min_force_n, 0.0, 1000.0);
+  range(p + "force_difference_damping_ns_m", force_difference_damping_ns_m, 10.0, 1e7);
+  range(p + "force_difference_time_constant_s", force_difference_time_constant_s, 0.01, 100.0);
+  range(p + "force_difference_limit_m", force_difference_limit_m, 0.0, 0.1);
+  range(p + "posture_gain_1_s", posture_gain_1_s, 0.0, 50.0);
+  range(p + "posture_time_constant_s", posture_time_constant_s, 0.01, 100.0);
+  range(p + "posture_limit_rad", posture_limit_rad, 0.0, 0.5);
+}
+
+void ControllerParams::validate() const {
+  const std::string p = "controller.";
+  range(p + "com_height_m", com_height_m, 0.5, 0.9);
+  range(p + "com_settle_s", com_settle_s, 0.0, 10.0);
+  range(p + "first_shift_s", first_shift_s, 0.05, 5.0);
+  range(p + "final_shift_s", final_shift_s, 0.05, 5.0);
+  check(lookahead_steps >= 1 && lookahead_steps <= 12, p + "lookahead_steps", lookahead_steps,
+        "an integer in [1, 12]");
+  range(p + "zmp_forward_offset_m", zmp_forward_offset_m, -0.1, 0.1);
+  range(p + "support_margin_m", support_margin_m, 0.0, 0.05);
+  pattern.validate();
+  swing.validate();
+  stabilizer.validate();
+}
+
+}  // namespace biped::controller

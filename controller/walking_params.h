@@ -1,0 +1,68 @@
+// Parameters of the walking controller: plain structs with inline defaults (repeated with the
+// same values in data/params/controller.yaml, which is what the commands load) and validate()
+// naming the bad key under its dotted name.
+#pragma once
+
+#include <vector>
+
+#include "controller/pattern_generator.h"
+#include "controller/swing_trajectory.h"
+
+namespace biped::controller {
+
+/// The footstep plan, from the scenario's `walk` section.
+struct WalkPlanParams {
+  bool enabled = false;                    ///< false: stand still
+  double start_s = 1.0;                    ///< stand this long before the first weight shift
+  int steps = 0;                           ///< footprints after the initial stance
+  std::vector<double> step_lengths_m{0.25};  ///< forward distance between footprints; last repeats
+  double step_width_m = 0.19;              ///< lateral distance between the ankles
+  double single_support_s = 0.7;
+  double double_support_s = 0.2;
+  int first_swing_foot = 0;                ///< Foot index: 0 right, 1 left
+
+  void validate() const;
+};
+
+/// Stabilizer after the paper's Fig. 7 (Kajita et al. 2010; notes/pattern-generator.md 4).
+struct StabilizerParams {
+  bool enabled = true;
+  /// ZMP feedback p_d = p_ref + cog_gain (x - x_ref) + cog_velocity_gain (x' - x'_ref).
+  double cog_position_gain = 1.41;          ///< m of ZMP per m of COG error
+  double cog_velocity_gain_s = 0.40;        ///< m of ZMP per m/s of COG velocity error
+  double cog_velocity_filter_hz = 20.0;     ///< low-pass on the estimated COG velocity
+  double max_zmp_correction_m = 0.05;       ///< |p_d - p_ref| limit per axis
+  /// Foot damping control (eq. (18)): delta' = (tau_ref - tau) / D - delta / T, roll and pitch.
+  double damping_nms_rad = 1000.0;  // higher than on HRP-2 (about 100): the simulated ankle has no rubber bush, so it is stiffer
+  double damping_time_constant_s = 1.5;
+  double damping_limit_rad = 0.17;
+  double damping_min_force_n = 40.0;        ///< below this vertical force a foot relaxes to 0
+  /// Foot force difference control: dz' = (df_ref - df) / D_z - dz / T_z (double support).
+  double force_difference_damping_ns_m = 200000.0;  // stiff simulated contact: lower values chatter at the tick rate
+  double force_difference_time_constant_s = 1.0;
+  double force_difference_limit_m = 0.03;
+  /// Body posture control from the IMU attitude: waist roll/pitch corrections.
+  double posture_gain_1_s = 0.5;
+  double posture_time_constant_s = 1.0;
+  double posture_limit_rad = 0.1;
+
+  void validate() const;
+};
+
+/// Everything the walking controller needs besides the model.
+struct ControllerParams {
+  double com_height_m = 0.79;               ///< COG height above the stance soles while walking
+  double com_settle_s = 0.5;                ///< time to move the COG from its initial height
+  double first_shift_s = 0.6;               ///< first double support (weight to the stance foot)
+  double final_shift_s = 0.8;               ///< last double support (back to both feet)
+  int lookahead_steps = 4;                  ///< single supports planned ahead (terminal rest after)
+  double zmp_forward_offset_m = 0.01;       ///< planned ZMP ahead of the ankle, in the sole frame
+  double support_margin_m = 0.01;           ///< support polygon shrunk by this from the sole edges
+  PatternGeneratorParams pattern;
+  SwingParams swing;
+  StabilizerParams stabilizer;
+
+  void validate() const;
+};
+
+}  // namespace biped::controller
