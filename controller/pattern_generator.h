@@ -40,6 +40,15 @@
 //   taken out of e_p (so the reference COG stays the LIPM response to the ZMP actually output),
 //   then e <- A_d e + B_d u. Reference COG = ideal COG + e_x (position), + e_v (velocity).
 //
+// Consequences worth knowing. Because a replan starts from the current ideal state, it never
+// makes the feed-forward jump, so the feedback term only acts on what the saturation removes
+// (and on add_to_feedback_state()). When a single support is extended by dT per tick (eq. (15)),
+// each replan sees 5 ms of single support left: the ideal ZMP stays near the stance-foot centre
+// during the extension, and the forward swing that brakes the COG comes from touchdown on (the
+// following double and single support, clamped at the toe). A shortened single support swings
+// the ZMP backward at once. Large demands are clamped by the saturation; a disturbance beyond
+// what the polygon can capture makes the reference diverge (that is physics, not a bug to mask).
+//
 // Time: the generator counts control ticks; tick k is at k * control_period_s since
 // construction. Per tick, call replan() (when something changed) and then step() once.
 // Pure mathematics: no clock, no file, no global; nothing allocates after construction.

@@ -418,7 +418,9 @@ TEST(PatternGenerator, NominalWalkStaysInsideThePolygonsWithoutSaturation) {
 // Fig. 3 of the paper: the single support of step 4 shortened 0.7 -> 0.6 s and extended
 // 0.7 -> 0.8 s. Compared with the unmodified walk on the next stance foot (the time both walks
 // spend in single support on it), the reference ZMP lies behind (shortened: the COG must catch up
-// with the earlier steps) or ahead (extended: the COG must be braked).
+// with the earlier steps) or ahead (extended: the COG must be braked). During the extension
+// ticks themselves the ZMP stays near the stance centre (each replan sees 5 ms left; see the
+// header), so the forward swing is checked from touchdown on.
 TEST(PatternGenerator, Fig3EarlyAndLateContactSwingTheZmpBackwardAndForward) {
   const Walk walk = paper_walk();
   const int step = 4;
