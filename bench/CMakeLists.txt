@@ -1,1 +1,1 @@
-# bench: filled in by its issue.
+# bench: see its issue

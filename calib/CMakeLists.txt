@@ -1,1 +1,1 @@
-# calib: filled in by its issue.
+# calib: see its issue

@@ -65,7 +65,7 @@ struct Telemetry {
   std::uint32_t ik_failures = 0;           ///< ticks so far whose IK did not converge
   // Reactive swing control (part 2; zero while it is off).
   std::array<double, 6> admittance_m{};    ///< per foot x_c (xR, yR, zR, xL, yL, zL)
-  std::array<std::uint8_t, 6> contact_state{};  ///< per foot x, y, z contact flags
+  std::array<double, 6> contact_state{};  ///< per foot x, y, z contact flags (1 in contact, 0 free)
   double single_support_duration_s = 0.0;  ///< current single support duration (after updates)
   double next_double_support_s = 0.0;      ///< next double support duration (after updates)
 };

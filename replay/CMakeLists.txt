@@ -1,1 +1,1 @@
-# replay: filled in by its issue.
+# replay: see its issue

@@ -47,3 +47,29 @@ constexpr double kControlPeriod_s = 0.005;
 constexpr std::uint64_t kControlPeriod_ns = 5000000;
 
 }  // namespace biped
+
+namespace biped {
+
+/// Calls v(name, unit, field) for every field of a SensorFrame in a fixed order (logs, replay).
+template <class F, class V>
+void visit_sensor_fields(F& f, V&& v) {
+  v("tick", "", f.tick);
+  v("time_s", "s", f.time_s);
+  v("q_rad", "rad", f.q_rad);
+  v("dq_rad_s", "rad/s", f.dq_rad_s);
+  v("right_force_n", "N", f.ankle_ft[0].force_n);
+  v("right_torque_nm", "N m", f.ankle_ft[0].torque_nm);
+  v("left_force_n", "N", f.ankle_ft[1].force_n);
+  v("left_torque_nm", "N m", f.ankle_ft[1].torque_nm);
+  v("imu_gyro_rad_s", "rad/s", f.imu.gyro_rad_s);
+  v("imu_accel_m_s2", "m/s^2", f.imu.accel_m_s2);
+  v("imu_attitude_truth_wxyz", "", f.imu.attitude_truth_wxyz);
+}
+
+/// Calls v(name, unit, field) for every field of a JointCommand.
+template <class C, class V>
+void visit_command_fields(C& c, V&& v) {
+  v("q_des_rad", "rad", c.q_des_rad);
+}
+
+}  // namespace biped

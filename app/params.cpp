@@ -1,0 +1,123 @@
+#include "app/params.h"
+
+#include <limits>
+
+#include "robot/input_error.h"
+
+namespace biped::app {
+namespace {
+constexpr double kBig = std::numeric_limits<double>::max();
+}
+
+sim::SimParams bind_sim_params(const ParamSet& p) {
+  sim::SimParams s;
+  s.physics_step_s = p.get_double("sim.physics_step_s", 1e-4, 0.005);
+  s.stepper = p.get_enum("sim.stepper", {"world_step", "quick_step"});
+  s.quick_step_iterations = p.get_int("sim.quick_step_iterations", 1, 1000);
+  s.gravity_m_s2 = p.get_double("sim.gravity_m_s2", 0.0, 100.0);
+  s.spawn_clearance_m = p.get_double("sim.spawn_clearance_m", 0.0, 0.1);
+  s.sensor_noise = p.get_bool("sim.sensor_noise");
+  s.contact.friction_mu = p.get_double("sim.contact.friction_mu", 0.0, 10.0);
+  s.contact.stiffness_n_m = p.get_double("sim.contact.stiffness_n_m", 1.0, 1e9);
+  s.contact.damping_ns_m = p.get_double("sim.contact.damping_ns_m", 0.0, 1e7);
+  s.contact.surface_layer_m = p.get_double("sim.contact.surface_layer_m", 0.0, 0.01);
+  s.contact.max_correcting_vel_m_s = p.get_double("sim.contact.max_correcting_vel_m_s", 1e-6, 100.0);
+  s.contact.max_contacts_per_pair = p.get_int("sim.contact.max_contacts_per_pair", 1, 64);
+  s.servo.position_gain_1_s = p.get_double("sim.servo.position_gain_1_s", 1e-3, 2000.0);
+  s.servo.effort_scale = p.get_double("sim.servo.effort_scale", 1e-3, 10.0);
+  s.noise.encoder_rad = p.get_double("sim.noise.encoder_rad", 0.0, 1.0);
+  s.noise.encoder_velocity_rad_s = p.get_double("sim.noise.encoder_velocity_rad_s", 0.0, 10.0);
+  s.noise.force_n = p.get_double("sim.noise.force_n", 0.0, 1000.0);
+  s.noise.torque_nm = p.get_double("sim.noise.torque_nm", 0.0, 100.0);
+  s.noise.gyro_rad_s = p.get_double("sim.noise.gyro_rad_s", 0.0, 10.0);
+  s.noise.accel_m_s2 = p.get_double("sim.noise.accel_m_s2", 0.0, 100.0);
+  s.validate();
+  return s;
+}
+
+controller::ControllerParams bind_controller_params(const ParamSet& p) {
+  controller::ControllerParams c;
+  c.com_height_m = p.get_double("controller.com_height_m", 0.5, 0.9);
+  c.pattern.com_height_m = c.com_height_m;
+  c.com_settle_s = p.get_double("controller.com_settle_s", 0.0, 10.0);
+  c.first_shift_s = p.get_double("controller.first_shift_s", 0.05, 5.0);
+  c.final_shift_s = p.get_double("controller.final_shift_s", 0.05, 5.0);
+  c.lookahead_steps = p.get_int("controller.lookahead_steps", 1, 12);
+  c.zmp_forward_offset_m = p.get_double("controller.zmp_forward_offset_m", -0.1, 0.1);
+  c.support_margin_m = p.get_double("controller.support_margin_m", 0.0, 0.05);
+  c.pattern.feedback_fast_pole_per_s = p.get_double("controller.pattern.feedback_fast_pole_per_s", 0.1, 1000.0);
+  c.swing.swing_height_m = p.get_double("controller.swing.swing_height_m", 0.0, 0.3);
+  c.swing.descent_speed_m_s = p.get_double("controller.swing.descent_speed_m_s", 0.0, 2.0);
+  c.swing.constant_descent_s = p.get_double("controller.swing.constant_descent_s", 0.0, 1.0);
+  c.swing.lift_fraction = p.get_double("controller.swing.lift_fraction", 0.01, 0.99);
+  c.swing.horizontal_end_before_landing_s = p.get_double("controller.swing.horizontal_end_before_landing_s", 0.0, 1.0);
+  c.swing.stop_time_s = p.get_double("controller.swing.stop_time_s", 0.0, 1.0);
+  c.swing.release_speed_limit_m_s = p.get_double("controller.swing.release_speed_limit_m_s", 0.0, 5.0);
+  c.swing.late_descent_limit_m = p.get_double("controller.swing.late_descent_limit_m", 0.0, 0.3);
+  controller::StabilizerParams& st = c.stabilizer;
+  const std::string s = "controller.stabilizer.";
+  st.enabled = p.get_bool(s + "enabled");
+  st.cog_position_gain = p.get_double(s + "cog_position_gain", 0.0, 20.0);
+  st.cog_velocity_gain_s = p.get_double(s + "cog_velocity_gain_s", 0.0, 5.0);
+  st.cog_velocity_filter_hz = p.get_double(s + "cog_velocity_filter_hz", 0.1, 100.0);
+  st.max_zmp_correction_m = p.get_double(s + "max_zmp_correction_m", 0.0, 0.3);
+  st.damping_nms_rad = p.get_double(s + "damping_nms_rad", 1.0, 1e5);
+  st.damping_time_constant_s = p.get_double(s + "damping_time_constant_s", 0.01, 100.0);
+  st.damping_limit_rad = p.get_double(s + "damping_limit_rad", 0.0, 0.5);
+  st.damping_min_force_n = p.get_double(s + "damping_min_force_n", 0.0, 1000.0);
+  st.force_difference_damping_ns_m = p.get_double(s + "force_difference_damping_ns_m", 10.0, 1e7);
+  st.force_difference_time_constant_s = p.get_double(s + "force_difference_time_constant_s", 0.01, 100.0);
+  st.force_difference_limit_m = p.get_double(s + "force_difference_limit_m", 0.0, 0.1);
+  st.posture_gain_1_s = p.get_double(s + "posture_gain_1_s", 0.0, 50.0);
+  st.posture_time_constant_s = p.get_double(s + "posture_time_constant_s", 0.01, 100.0);
+  st.posture_limit_rad = p.get_double(s + "posture_limit_rad", 0.0, 0.5);
+  (void)kBig;
+  c.validate();
+  return c;
+}
+
+controller::WalkPlanParams walk_plan(const Scenario& s) {
+  controller::WalkPlanParams w;
+  if (!s.walk) return w;
+  w.enabled = true;
+  w.start_s = s.walk->start_s;
+  w.steps = s.walk->steps;
+  w.step_lengths_m = s.walk->step_lengths_m;
+  w.step_width_m = s.walk->step_width_m;
+  w.single_support_s = s.walk->single_support_s;
+  w.double_support_s = s.walk->double_support_s;
+  w.first_swing_foot = s.walk->first_swing_foot;
+  w.validate();
+  return w;
+}
+
+sim::SimSetup sim_setup(const Scenario& s, const sim::SimParams& params) {
+  sim::SimSetup setup;
+  setup.params = params;
+  setup.upper_body = s.robot.upper_body == UpperBody::kFull ? sim::UpperBody::kFull : sim::UpperBody::kLocked;
+  setup.seed = s.seed;
+  setup.initial_q_rad = half_sitting_posture();
+  for (const TerrainTile& t : s.terrain.tiles) {
+    sim::TerrainTile st;
+    st.center_xy_m = t.center_xy_m;
+    st.size_m = t.size_m;
+    st.corner_heights_m = t.corner_heights_m;
+    setup.terrain.push_back(st);
+  }
+  return setup;
+}
+
+ParamSet load_params_for(const Scenario& s) {
+  ParamSet p = load_param_files(project_data_dir() + "/params");
+  p.apply(s.params);
+  return p;
+}
+
+void check_all_used(const ParamSet& p) {
+  const auto unused = p.unused_keys();
+  if (!unused.empty()) {
+    throw InputError(p.source(unused.front()) + ": " + unused.front() + ": a parameter no part of biped reads");
+  }
+}
+
+}  // namespace biped::app

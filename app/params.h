@@ -1,0 +1,32 @@
+// Binds the flat parameter set (data/params/*.yaml after overrides) and a scenario to the plain
+// parameter structs of the simulator and the controller. The only place that knows both the
+// dotted keys and the structs.
+#pragma once
+
+#include "app/config.h"
+#include "app/scenario.h"
+#include "controller/walking_params.h"
+#include "sim/simulation.h"
+
+namespace biped::app {
+
+/// Simulator parameters from the `sim.*` keys. Throws InputError naming the key.
+sim::SimParams bind_sim_params(const ParamSet& p);
+
+/// Controller parameters from the `controller.*` keys. Throws InputError naming the key.
+controller::ControllerParams bind_controller_params(const ParamSet& p);
+
+/// The footstep plan of a scenario (disabled when it has no walk section).
+controller::WalkPlanParams walk_plan(const Scenario& s);
+
+/// The simulation setup of a scenario (terrain, upper body, seed, half-sitting start).
+sim::SimSetup sim_setup(const Scenario& s, const sim::SimParams& params);
+
+/// Loads data/params/*.yaml from the project's data folder and applies the scenario's
+/// overrides (its `params:` and the non-scenario `--set`s); every key must be known.
+ParamSet load_params_for(const Scenario& s);
+
+/// Throws InputError when `p` has keys that no binder read (a parameter file typo).
+void check_all_used(const ParamSet& p);
+
+}  // namespace biped::app

@@ -1,0 +1,245 @@
+#include "app/walk_loop.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "app/log_schema.h"
+#include "app/params.h"
+#include "controller/walking_controller.h"
+#include "recorder/mcap_writer.h"
+#include "sim/simulation.h"
+
+#ifndef BIPED_VERSION
+#define BIPED_VERSION "0.0.0"
+#endif
+#ifndef BIPED_GIT_REV
+#define BIPED_GIT_REV "unknown"
+#endif
+
+namespace biped::app {
+namespace {
+
+std::uint64_t fnv(std::uint64_t h, const void* p, std::size_t n) {
+  const auto* b = static_cast<const unsigned char*>(p);
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= b[i];
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+const char* phase_name(int phase, int swing) {
+  if (phase == static_cast<int>(controller::WalkPhase::kSingleSupport)) {
+    return swing == kRight ? "single support (right swings)" : "single support (left swings)";
+  }
+  return phase == static_cast<int>(controller::WalkPhase::kDoubleSupport) ? "double support" : "standing";
+}
+
+// Distance of p outside the convex hull of the given sole rectangles (0 inside), from truth.
+double outside_distance(const std::array<Eigen::Isometry3d, 2>& soles, int loaded_mask, const Eigen::Vector2d& p,
+                        double hl, double hw) {
+  std::vector<Eigen::Vector2d> pts;
+  for (int f = 0; f < 2; ++f) {
+    if (!(loaded_mask & (1 << f))) continue;
+    for (int c = 0; c < 4; ++c) {
+      const Eigen::Vector3d q = soles[static_cast<std::size_t>(f)] *
+                                Eigen::Vector3d((c & 1) ? hl : -hl, (c & 2) ? hw : -hw, 0.0);
+      pts.emplace_back(q.x(), q.y());
+    }
+  }
+  // Monotone chain hull.
+  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::vector<Eigen::Vector2d> h(2 * pts.size());
+  std::size_t k = 0;
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(h[k - 2], h[k - 1], pts[i - 1]) <= 0) --k;
+    h[k++] = pts[i - 1];
+  }
+  h.resize(k > 0 ? k - 1 : 0);
+  double worst = 0.0;
+  bool inside = true;
+  double best = 1e9;
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    const Eigen::Vector2d a = h[i], b = h[(i + 1) % h.size()];
+    if (cross(a, b, p) < 0) inside = false;
+    const Eigen::Vector2d ab = b - a;
+    const double t = std::clamp((p - a).dot(ab) / std::max(1e-12, ab.squaredNorm()), 0.0, 1.0);
+    best = std::min(best, (a + t * ab - p).norm());
+  }
+  if (!inside) worst = best;
+  return worst;
+}
+
+}  // namespace
+
+WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const RobotModel& model,
+                     const WalkOptions& options) {
+  const sim::SimParams sim_params = bind_sim_params(params);
+  const controller::ControllerParams ctrl_params = bind_controller_params(params);
+  const controller::WalkPlanParams plan = walk_plan(scenario);
+  check_all_used(params);
+  sim::Simulation sim(model, sim_setup(scenario, sim_params));
+  controller::WalkingController ctrl(model, ctrl_params, plan);
+
+  // Recorder.
+  std::unique_ptr<recorder::McapWriter> log;
+  std::unique_ptr<recorder::MessageBuilder> b_sensors, b_command, b_tel, b_truth, b_event;
+  std::uint16_t ch_sensors = 0, ch_command = 0, ch_tel = 0, ch_truth = 0, ch_event = 0;
+  if (!options.log_path.empty()) {
+    recorder::McapWriterOptions wo;
+    wo.profile = "";
+    wo.library = std::string("biped ") + BIPED_VERSION;
+    log = std::make_unique<recorder::McapWriter>(wo);
+    log->open(options.log_path);
+    const recorder::MessageSpec specs[] = {sensors_spec(), command_spec(), telemetry_spec(),
+                                           truth_spec(model.links.size()), event_spec()};
+    ch_sensors = log->add_channel(specs[0]);
+    ch_command = log->add_channel(specs[1]);
+    ch_tel = log->add_channel(specs[2]);
+    ch_truth = log->add_channel(specs[3]);
+    ch_event = log->add_channel(specs[4]);
+    b_sensors = std::make_unique<recorder::MessageBuilder>(specs[0]);
+    b_command = std::make_unique<recorder::MessageBuilder>(specs[1]);
+    b_tel = std::make_unique<recorder::MessageBuilder>(specs[2]);
+    b_truth = std::make_unique<recorder::MessageBuilder>(specs[3]);
+    b_event = std::make_unique<recorder::MessageBuilder>(specs[4]);
+    log->add_metadata(MetadataNames::kScenario, {{"name", scenario.name},
+                                                 {"source_path", scenario.source_path},
+                                                 {"effective_yaml", scenario.effective_yaml}});
+    std::map<std::string, std::string> pm;
+    for (const ParamEntry& e : params.entries()) pm[e.key] = e.value_text;
+    log->add_metadata(MetadataNames::kParams, pm);
+    log->add_metadata(MetadataNames::kBuild, {{"version", BIPED_VERSION},
+                                              {"git_revision", BIPED_GIT_REV},
+                                              {"compiler", __VERSION__},
+                                              {"build_id", std::string(BIPED_VERSION) + "+" + BIPED_GIT_REV + " " + __DATE__ " " __TIME__}});
+    log->add_metadata(MetadataNames::kRun, {{"seed", std::to_string(scenario.seed)},
+                                            {"duration_s", format_double(scenario.duration_s)},
+                                            {"upper_body", upper_body_name(scenario.robot.upper_body)},
+                                            {"control_period_ns", std::to_string(kControlPeriod_ns)}});
+    log->add_attachment(MetadataNames::kUrdfAttachment, "application/xml",
+                        std::vector<std::uint8_t>(model.urdf_xml.begin(), model.urdf_xml.end()), 0);
+  }
+
+  WalkSummary s;
+  s.scenario = scenario.name;
+  const Eigen::Vector3d waist0 = sim.truth().X_W_waist.translation();
+  s.min_waist_height_m = waist0.z();
+  const std::uint64_t ticks = static_cast<std::uint64_t>(std::llround(scenario.duration_s / kControlPeriod_s));
+  const auto wall0 = std::chrono::steady_clock::now();
+  std::uint64_t hash = 1469598103934665603ull;
+  double next_progress = 0.0;
+  const Frame& rs = model.frame(FrameNames::kRightSole);
+  double hl = 0.1086, hw = 0.069;
+  for (const Geometry& g : model.links[static_cast<std::size_t>(rs.link)].collisions) {
+    if (g.type == Geometry::Type::kBox) {
+      hl = 0.5 * g.box_size_m.x();
+      hw = 0.5 * g.box_size_m.y();
+    }
+  }
+  std::uint64_t k = 0;
+  for (; k < ticks; ++k) {
+    const SensorFrame frame = sim.sensors();
+    const controller::ControllerOutput& out = ctrl.step(frame);
+    const std::uint64_t t_ns = k * kControlPeriod_ns;
+    hash = fnv(hash, out.command.q_des_rad.data(), sizeof(double) * kNumJoints);
+    if (log) {
+      log->write(ch_sensors, t_ns, t_ns, encode(*b_sensors, frame, visit_sensors));
+      log->write(ch_command, t_ns, t_ns, encode(*b_command, out.command, visit_command));
+      log->write(ch_tel, t_ns, t_ns, encode(*b_tel, out.telemetry, visit_telemetry));
+      log->write(ch_truth, t_ns, t_ns, encode(*b_truth, make_truth_record(sim.truth()), visit_truth));
+      for (int e = 0; e < out.event_count; ++e) {
+        log->write(ch_event, t_ns, t_ns, encode(*b_event, out.events[static_cast<std::size_t>(e)], visit_event));
+      }
+    }
+    for (int e = 0; e < out.event_count; ++e) s.events.push_back(out.events[static_cast<std::size_t>(e)]);
+    if (out.telemetry.phase == static_cast<int>(controller::WalkPhase::kSingleSupport)) {
+      const sim::GroundTruth& t = sim.truth();
+      if (std::isfinite(t.zmp_m.x())) {
+        const int mask = out.telemetry.swing_foot == kRight ? 2 : 1;
+        s.max_zmp_outside_m = std::max(s.max_zmp_outside_m, outside_distance(t.X_W_sole, mask, t.zmp_m, hl, hw));
+      }
+    }
+    sim.step(out.command);
+    const sim::GroundTruth& t = sim.truth();
+    const double tilt = std::acos(std::clamp(t.X_W_waist.linear()(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
+    s.max_tilt_deg = std::max(s.max_tilt_deg, tilt);
+    s.min_waist_height_m = std::min(s.min_waist_height_m, t.X_W_waist.translation().z());
+    s.ik_failures = out.telemetry.ik_failures;
+    if (options.progress && t.time_s >= next_progress) {
+      std::fprintf(stderr, "\r  t = %6.2f / %.2f s  %-30s steps %d/%d ", t.time_s, scenario.duration_s,
+                   phase_name(out.telemetry.phase, out.telemetry.swing_foot), ctrl.steps_completed(),
+                   static_cast<int>(ctrl.footprints().size()) - 2);
+      next_progress += 0.1;
+    }
+    if (tilt > kFallTilt_deg || t.X_W_waist.translation().z() < kFallWaistHeight_m) {
+      s.fell = true;
+      s.fall_time_s = t.time_s;
+      if (options.stop_on_fall) {
+        ++k;
+        break;
+      }
+    }
+  }
+  if (options.progress) std::fprintf(stderr, "\n");
+  if (log) log->close();
+  s.ticks = k;
+  s.sim_time_s = sim.time_s();
+  s.distance_m = sim.truth().X_W_waist.translation().x() - waist0.x();
+  s.planned_distance_m = ctrl.planned_distance_m();
+  s.steps_completed = ctrl.steps_completed();
+  s.steps_planned = static_cast<int>(ctrl.footprints().size()) - 2;
+  s.walk_completed = !s.fell && (plan.enabled ? ctrl.walk_finished() : true);
+  s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  s.realtime_factor = s.wall_time_s > 0 ? s.sim_time_s / s.wall_time_s : 0.0;
+  s.command_hash = hash;
+  return s;
+}
+
+std::string summary_json(const WalkSummary& s) {
+  nlohmann::ordered_json j;
+  j["scenario"] = s.scenario;
+  j["fell"] = s.fell;
+  if (s.fell) j["fall_time_s"] = s.fall_time_s;
+  j["walk_completed"] = s.walk_completed;
+  j["sim_time_s"] = s.sim_time_s;
+  j["distance_m"] = s.distance_m;
+  j["planned_distance_m"] = s.planned_distance_m;
+  j["steps_completed"] = s.steps_completed;
+  j["steps_planned"] = s.steps_planned;
+  j["max_tilt_deg"] = s.max_tilt_deg;
+  j["min_waist_height_m"] = s.min_waist_height_m;
+  j["max_zmp_outside_support_m"] = s.max_zmp_outside_m;
+  j["ik_failures"] = s.ik_failures;
+  nlohmann::ordered_json ev = nlohmann::ordered_json::array();
+  for (const controller::Event& e : s.events) {
+    nlohmann::ordered_json o;
+    o["t_s"] = e.t_s;
+    o["foot"] = foot_name(e.foot);
+    o["kind"] = controller::event_kind_name(static_cast<controller::EventKind>(e.kind));
+    if (e.axis >= 0) o["axis"] = std::string(1, "xyz"[e.axis]);
+    o["value"] = e.value;
+    o["position_m"] = e.position_m;
+    o["target_m"] = e.target_m;
+    ev.push_back(o);
+  }
+  j["events"] = ev;
+  j["ticks"] = s.ticks;
+  j["command_hash"] = s.command_hash;
+  j["wall_time_s"] = s.wall_time_s;
+  j["realtime_factor"] = s.realtime_factor;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace biped::app

@@ -1,0 +1,61 @@
+// The walk loop: connects the simulator and the controller tick by tick and hands both sides'
+// outputs to the recorder. Neither side knows the other; this is the only place they meet.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "app/config.h"
+#include "app/scenario.h"
+#include "controller/telemetry.h"
+#include "robot/robot_model.h"
+
+namespace biped::app {
+
+/// How to run a walk.
+struct WalkOptions {
+  std::string log_path;          ///< MCAP log to write; empty: no log
+  bool progress = false;         ///< print progress (simulated time, phase) to stderr
+  bool stop_on_fall = true;      ///< end the run at the first fall
+};
+
+/// One controller event, for summary.json.
+struct SummaryEvent {
+  controller::Event event;
+};
+
+/// What a run measured (summary.json).
+struct WalkSummary {
+  std::string scenario;
+  bool fell = false;
+  double fall_time_s = -1.0;
+  bool walk_completed = false;    ///< the plan ended and the robot stands on both feet
+  double sim_time_s = 0.0;
+  double distance_m = 0.0;        ///< waist x travelled (ground truth)
+  double planned_distance_m = 0.0;
+  int steps_completed = 0;
+  int steps_planned = 0;
+  double max_tilt_deg = 0.0;
+  double min_waist_height_m = 0.0;
+  double max_zmp_outside_m = 0.0;   ///< largest distance of the true ZMP outside the sole hull, single support
+  std::uint64_t ticks = 0;
+  std::uint64_t ik_failures = 0;
+  std::vector<controller::Event> events;
+  double wall_time_s = 0.0;
+  double realtime_factor = 0.0;
+  std::uint64_t command_hash = 0;   ///< FNV-1a of every command's bytes (determinism checks)
+};
+
+/// Fall criteria: torso tilt over 30 deg or waist below 0.40 m.
+constexpr double kFallTilt_deg = 30.0;
+constexpr double kFallWaistHeight_m = 0.40;
+
+/// Runs the scenario closed loop. Throws InputError on bad input (before the run starts).
+WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const RobotModel& model,
+                     const WalkOptions& options);
+
+/// summary.json text.
+std::string summary_json(const WalkSummary& s);
+
+}  // namespace biped::app
