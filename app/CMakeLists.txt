@@ -4,11 +4,15 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 
-biped_library(app SOURCES config.cpp scenario.cpp params.cpp log_schema.cpp walk_loop.cpp
-              PUBLIC_LIBS biped::robot_urdf biped::sim biped::controller biped::recorder
-                          yaml-cpp nlohmann_json::nlohmann_json)
-target_compile_definitions(biped_app PRIVATE BIPED_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
-                                             BIPED_VERSION="${PROJECT_VERSION}"
+# Configuration and scenarios only (yaml-cpp): what plots and tools need to read a log's metadata.
+biped_library(config SOURCES config.cpp scenario.cpp PUBLIC_LIBS biped::robot yaml-cpp)
+target_compile_definitions(biped_config PRIVATE BIPED_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+
+# Parameter binding, log layout and the walk loop: simulator + controller + recorder.
+biped_library(app SOURCES params.cpp log_schema.cpp walk_loop.cpp
+              PUBLIC_LIBS biped::config biped::robot_urdf biped::sim biped::controller biped::recorder
+                          nlohmann_json::nlohmann_json)
+target_compile_definitions(biped_app PRIVATE BIPED_VERSION="${PROJECT_VERSION}"
                                              BIPED_GIT_REV="${BIPED_GIT_REV}")
 
 set(BIPED_CLI_SOURCES main.cpp)
@@ -20,10 +24,6 @@ endforeach()
 add_executable(biped ${BIPED_CLI_SOURCES})
 target_compile_options(biped PRIVATE ${BIPED_WARNINGS})
 target_link_libraries(biped PRIVATE biped::app CLI11::CLI11)
-foreach(t biped_replay biped_plot biped_calib)
-  if(TARGET ${t})
-    target_link_libraries(biped PRIVATE ${t})
-    string(TOUPPER ${t} T)
-    target_compile_definitions(biped PRIVATE HAVE_${T}=1)
-  endif()
-endforeach()
+# Libraries of later folders (replay, plot, calib): linked when they exist (resolved at generate time).
+target_link_libraries(biped PRIVATE $<TARGET_NAME_IF_EXISTS:biped_replay> $<TARGET_NAME_IF_EXISTS:biped_plot_figures>
+                                    $<TARGET_NAME_IF_EXISTS:biped_plot> $<TARGET_NAME_IF_EXISTS:biped_calib>)
