@@ -95,7 +95,7 @@ class WalkingController {
 
   // Model constants (sole frame geometry).
   std::array<Eigen::Isometry3d, 2> X_sole_ft_{};   ///< ankle F/T frame in the sole frame
-  std::array<Eigen::Vector3d, 2> ankle_in_sole_{};  ///< ankle joint origin in the sole frame
+  std::array<Eigen::Vector3d, 2> ankle_in_sole_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< ankle joint origin in the sole frame
   double sole_half_length_m_ = 0.1086;
   double sole_half_width_m_ = 0.069;
   Eigen::Isometry3d X_BI_ = Eigen::Isometry3d::Identity();  ///< IMU in the waist
@@ -111,8 +111,8 @@ class WalkingController {
   // State.
   bool initialised_ = false;
   std::uint64_t tick_ = 0;
-  std::array<Eigen::Vector3d, 2> foot_planned_{};  ///< current planned sole position per foot
-  std::array<Eigen::Vector3d, 2> foot_command_{};  ///< sole position sent to IK (before corrections)
+  std::array<Eigen::Vector3d, 2> foot_planned_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< current planned sole position per foot
+  std::array<Eigen::Vector3d, 2> foot_command_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< sole position sent to IK (before corrections)
   double initial_com_z_m_ = 0.0;
   JointCommand q_command_;
   Eigen::Vector3d waist_position_ = Eigen::Vector3d::Zero();
@@ -120,7 +120,7 @@ class WalkingController {
   Eigen::Vector2d measured_cog_prev_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d measured_cog_vel_ = Eigen::Vector2d::Zero();
   std::array<double, 2> fz_{};
-  std::array<Eigen::Vector2d, 2> cop_sole_{};  ///< measured COP per foot in its sole frame
+  std::array<Eigen::Vector2d, 2> cop_sole_{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  ///< measured COP per foot in its sole frame
   Eigen::Vector2d measured_zmp_ = Eigen::Vector2d::Zero();
   bool measured_zmp_valid_ = false;
   std::array<double, 2> roll_pitch_ = {0.0, 0.0};

@@ -37,8 +37,8 @@ struct GroundTruth {
   Eigen::Vector3d com_velocity_m_s = Eigen::Vector3d::Zero();
   /// Per foot (Foot index): total contact force on the foot and torque about the world origin,
   /// world frame, averaged over the control period.
-  std::array<Eigen::Vector3d, 2> contact_force_n{};
-  std::array<Eigen::Vector3d, 2> contact_torque_origin_nm{};
+  std::array<Eigen::Vector3d, 2> contact_force_n{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<Eigen::Vector3d, 2> contact_torque_origin_nm{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   /// Contact points of the last physics step, world frame.
   std::array<std::array<Eigen::Vector3d, kMaxTruthContacts>, 2> contact_points_m{};
   std::array<int, 2> contact_count{};
@@ -141,8 +141,8 @@ class Simulation {
   std::array<int, 2> foot_link_{};
   std::array<dJointID, 2> ankle_hinge_{};          ///< hinge between each foot and the leg above it
   std::array<dJointFeedback, 2> ankle_feedback_{};  ///< what that hinge transmits (the F/T sensor)
-  std::array<Eigen::Vector3d, 2> acc_ft_force_{};
-  std::array<Eigen::Vector3d, 2> acc_ft_torque_origin_{};
+  std::array<Eigen::Vector3d, 2> acc_ft_force_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<Eigen::Vector3d, 2> acc_ft_torque_origin_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::array<int, 2> ft_frame_{};
   std::array<int, 2> sole_frame_{};
   int imu_frame_ = -1;
@@ -151,8 +151,8 @@ class Simulation {
   JointCommand command_;
 
   // Contact wrench accumulated over the physics steps of one control period.
-  std::array<Eigen::Vector3d, 2> acc_force_{};
-  std::array<Eigen::Vector3d, 2> acc_torque_origin_{};
+  std::array<Eigen::Vector3d, 2> acc_force_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<Eigen::Vector3d, 2> acc_torque_origin_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   Eigen::Vector3d imu_velocity_start_ = Eigen::Vector3d::Zero();
 
   bool push_active_ = false;
