@@ -22,3 +22,8 @@ foreach(src pattern_generator support_polygon swing_trajectory foot_admittance c
     biped_test(${src}_test SOURCES ${src}_test.cpp LIBS biped::controller biped::robot_urdf)
   endif()
 endforeach()
+
+# The walking controller is exercised with sensor frames from the real simulator (tests only).
+biped_test(walking_controller_test SOURCES walking_controller_test.cpp
+           LIBS biped::controller biped::robot_urdf biped::sim)
+biped_test(walking_params_test SOURCES walking_params_test.cpp LIBS biped::controller)

@@ -1,0 +1,142 @@
+// The walking controller fed by the real simulator: plan, phases, telemetry invariants, and no
+// heap allocation inside a tick.
+#include "controller/walking_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include "robot/urdf_loader.h"
+#include "sim/simulation.h"
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  if (g_counting.load()) ++g_allocations;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace biped::controller {
+namespace {
+
+const RobotModel& model() {
+  static const RobotModel m = load_urdf_file("data/hrp2/hrp2.urdf");
+  return m;
+}
+
+WalkPlanParams flat_walk(int steps) {
+  WalkPlanParams w;
+  w.enabled = true;
+  w.steps = steps;
+  w.step_lengths_m = {0.25, 0.25, 0.3};
+  return w;
+}
+
+sim::SimSetup setup() {
+  sim::SimSetup s;
+  s.initial_q_rad = half_sitting_posture();
+  return s;
+}
+
+TEST(WalkingController, FootstepPlanFollowsTheWalkSectionAndEndsSideBySide) {
+  sim::Simulation sim(model(), setup());
+  WalkingController c(model(), ControllerParams{}, flat_walk(4));
+  c.step(sim.sensors());
+  const auto& fp = c.footprints();
+  ASSERT_EQ(fp.size(), 2u + 4u + 1u);  // initial stance, 4 footprints, closing step
+  EXPECT_EQ(fp[2].foot, kRight);
+  EXPECT_EQ(fp[3].foot, kLeft);
+  EXPECT_NEAR(fp[2].sole_m.x() - fp[0].sole_m.x(), 0.25, 1e-12);
+  EXPECT_NEAR(fp[3].sole_m.x() - fp[2].sole_m.x(), 0.25, 1e-12);
+  EXPECT_NEAR(fp[4].sole_m.x() - fp[3].sole_m.x(), 0.30, 1e-12);
+  EXPECT_NEAR(fp[5].sole_m.x() - fp[4].sole_m.x(), 0.30, 1e-12);
+  // The closing step puts the trailing foot beside the leading one.
+  EXPECT_EQ(fp[6].foot, kRight);
+  EXPECT_NEAR(fp[6].sole_m.x(), fp[5].sole_m.x(), 1e-12);
+  // Width between the ankles as requested.
+  EXPECT_NEAR(c.planned_distance_m(), 1.1, 1e-9);
+  // Phases: stand, first shift, then single/double support per landing, final stand.
+  const auto& ph = c.phases();
+  ASSERT_EQ(ph.size(), 2u + 2u * 5u + 1u);
+  EXPECT_EQ(ph[2].type, WalkPhase::kSingleSupport);
+  EXPECT_EQ(ph[2].ticks, 140);
+  EXPECT_EQ(ph[3].ticks, 40);
+  EXPECT_EQ(ph.back().type, WalkPhase::kStand);
+}
+
+TEST(WalkingController, TelemetryIsConsistentWhileWalking) {
+  sim::Simulation sim(model(), setup());
+  WalkingController c(model(), ControllerParams{}, flat_walk(3));
+  int singles = 0;
+  for (int k = 0; k < 1400; ++k) {
+    const ControllerOutput& out = c.step(sim.sensors());
+    const Telemetry& t = out.telemetry;
+    ASSERT_EQ(t.tick, static_cast<std::uint64_t>(k));
+    // The reference ZMP is always inside the support polygon's bounding box.
+    ASSERT_GE(t.ref_zmp_m[0], t.support_min_m[0] - 1e-9) << "tick " << k;
+    ASSERT_LE(t.ref_zmp_m[0], t.support_max_m[0] + 1e-9) << "tick " << k;
+    ASSERT_GE(t.ref_zmp_m[1], t.support_min_m[1] - 1e-9) << "tick " << k;
+    ASSERT_LE(t.ref_zmp_m[1], t.support_max_m[1] + 1e-9) << "tick " << k;
+    ASSERT_EQ(t.ik_converged, 1) << "tick " << k;
+    ASSERT_LT(t.ik_com_residual_m, 1e-6);
+    if (t.phase == static_cast<int>(WalkPhase::kSingleSupport)) {
+      ++singles;
+      // The swing foot is up, the stance foot carries the robot.
+      ASSERT_TRUE(t.swing_foot == kRight || t.swing_foot == kLeft);
+    }
+    for (double q : out.command.q_des_rad) ASSERT_TRUE(std::isfinite(q));
+    sim.step(out.command);
+  }
+  EXPECT_EQ(singles, 4 * 140);
+  EXPECT_TRUE(c.walk_finished());
+  EXPECT_EQ(c.steps_completed(), 4);
+}
+
+TEST(WalkingController, NoHeapAllocationInsideATick) {
+  sim::Simulation sim(model(), setup());
+  WalkingController c(model(), ControllerParams{}, flat_walk(6));
+  for (int k = 0; k < 10; ++k) sim.step(c.step(sim.sensors()).command);
+  long during = 0;
+  for (int k = 10; k < 1600; ++k) {  // through stand, shifts, swings, landings and replans
+    const SensorFrame frame = sim.sensors();
+    g_allocations = 0;
+    g_counting = true;
+    const ControllerOutput& out = c.step(frame);
+    g_counting = false;
+    during += g_allocations.load();
+    sim.step(out.command);
+  }
+  EXPECT_EQ(during, 0);
+  // The counter does count (the check can fail).
+  g_allocations = 0;
+  g_counting = true;
+  auto* probe = new int(3);
+  g_counting = false;
+  delete probe;
+  EXPECT_EQ(g_allocations.load(), 1);
+}
+
+TEST(WalkingController, SameSensorFramesGiveBitIdenticalCommands) {
+  sim::Simulation sim(model(), setup());
+  WalkingController a(model(), ControllerParams{}, flat_walk(2));
+  WalkingController b(model(), ControllerParams{}, flat_walk(2));
+  for (int k = 0; k < 800; ++k) {
+    const SensorFrame f = sim.sensors();
+    const ControllerOutput oa = a.step(f);
+    const ControllerOutput& ob = b.step(f);
+    ASSERT_EQ(0, std::memcmp(oa.command.q_des_rad.data(), ob.command.q_des_rad.data(), sizeof(double) * kNumJoints));
+    sim.step(oa.command);
+  }
+}
+
+}  // namespace
+}  // namespace biped::controller
