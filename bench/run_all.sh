@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Builds the benchmarks (Release, into ${BIPED_BUILD_DIR:-build}) and runs them all, then prints
+# a Markdown table of the figures with the command that produced each.
+#   bash bench/run_all.sh            # everything (bench_memory alone takes a few minutes)
+#   bash bench/run_all.sh --quick    # without bench_memory
+# Every program prints its own detailed table too; the full output is kept in
+# ${BIPED_BUILD_DIR:-build}/bench-results.txt. The figures depend on the machine's load: the
+# load average is printed with each.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+build_dir=${BIPED_BUILD_DIR:-build}
+quick=0
+[[ "${1:-}" == "--quick" ]] && quick=1
+
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$build_dir" -j2 --target bench_sim bench_controller bench_replay bench_memory
+
+out="$build_dir/bench-results.txt"
+: >"$out"
+run() {  # run NAME ARGS...: runs one benchmark, echoes its output, tags its RESULT lines
+  local name=$1
+  shift
+  local cmd="$build_dir/bench/$name${*:+ $*}"
+  echo "== $cmd  (load average $(cut -d' ' -f1-3 /proc/loadavg))"
+  "$build_dir/bench/$name" "$@" | tee /dev/stderr | sed -n "s|^RESULT |CMD=$cmd\t|p" >>"$out"
+} 2>&1
+
+run bench_sim --seconds 10 --repeats 3
+run bench_controller --repeats 3
+run bench_replay --repeats 3
+((quick)) || run bench_memory
+
+echo
+echo "| figure | value | command |"
+echo "| --- | --- | --- |"
+# Lines: CMD=<command>\t<figure> key=value key=value ...
+awk -F'\t' 'BEGIN {
+  title["sim_rtf"] = "simulation speed standing, sim s per wall s"
+  title["tick_us"] = "controller tick, us"
+  title["walk_rtf"] = "flat walk closed loop, real-time factor"
+  title["replay"] = "replay of a flat walk, sim s per wall s"
+  title["memory"] = "recording a 10-min walk"
+}
+{
+  cmd = substr($1, 5); n = split($2, w, " "); fig = w[1]; tags = ""; vals = ""
+  for (i = 2; i <= n; ++i) {
+    if (split(w[i], kv, "=") < 2) { vals = vals (vals ? ", " : "") w[i]; continue }
+    if (kv[1] == "upper_body" || kv[1] == "stepper" || kv[1] == "model") tags = tags (tags ? ", " : "") kv[2]
+    else vals = vals (vals ? ", " : "") kv[1] " " kv[2]
+  }
+  label = ((fig in title) ? title[fig] : fig) (tags ? " (" tags ")" : "")
+  printf "| %s | %s | `%s` |\n", label, vals, cmd
+}' "$out"
