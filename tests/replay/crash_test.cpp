@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -151,6 +152,9 @@ TEST(CrashSafety, WalkKilledHalfwayIsRecoveredIntoALogTheReferenceReaderAccepts)
   EXPECT_GE(recovered_s, reached_s - 0.5) << "progress reached " << reached_progress_s << " s, log holds "
                                           << recovered_s << " s";
   EXPECT_GT(recovered_s, 1.0);
+  std::printf("killed at >= %.2f s simulated (progress %.2f s, truncated log %.3f s, %u chunks, %ju bytes); "
+              "recovered log ends at %.3f s\n",
+              reached_s, reached_progress_s, static_cast<double>(truncated_last_ns) * 1e-9, chunks, size, recovered_s);
 
   // The reference reader accepts the recovered log and sees the same messages.
   const std::string json_path = out + ".ref.json";
