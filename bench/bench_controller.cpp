@@ -114,27 +114,36 @@ int main(int argc, char** argv) {
       const app::Scenario sc = app::load_scenario(flat, sets);
       const app::ParamSet params = app::load_params_for(sc);
       const RobotModel model = load_urdf_file(sc.robot.urdf_path);
-      double wall_plain = 1e300, wall_log = 1e300, sim_s = 0;
+      double wall_plain = 1e300, wall_log = 1e300, cpu_plain = 1e300, cpu_log = 1e300, sim_s = 0;
       long long log_bytes = -1;
       app::WalkSummary last;
       for (int r = 0; r < repeats; ++r) {
         app::WalkOptions plain;
+        double c0 = bench::thread_cpu_s();
         last = app::run_walk(sc, params, model, plain);
+        cpu_plain = std::min(cpu_plain, bench::thread_cpu_s() - c0);
         wall_plain = std::min(wall_plain, last.wall_time_s);
         sim_s = last.sim_time_s;
         app::WalkOptions rec;
         rec.log_path = log_path;
+        c0 = bench::thread_cpu_s();
         const app::WalkSummary s = app::run_walk(sc, params, model, rec);
+        cpu_log = std::min(cpu_log, bench::thread_cpu_s() - c0);
         wall_log = std::min(wall_log, s.wall_time_s);
         log_bytes = bench::file_size_bytes(log_path);
         std::filesystem::remove(log_path);
       }
       const double overhead = 100.0 * (wall_log - wall_plain) / wall_log;
+      const double overhead_cpu = 100.0 * (cpu_log - cpu_plain) / cpu_log;
       std::printf("%-8s %12.2f %12.2f %11.1f %13.2f %12.1f %s\n", mode, sim_s / wall_plain, sim_s / wall_log,
                   overhead, static_cast<double>(log_bytes) / 1e6, static_cast<double>(log_bytes) / 1e3 / sim_s,
                   last.fell ? "FELL" : (last.walk_completed ? "walk completed" : "not completed"));
-      std::printf("RESULT walk_rtf model=%s no_log=%.2f log=%.2f overhead_pct=%.1f log_kB_per_sim_s=%.1f\n", mode,
-                  sim_s / wall_plain, sim_s / wall_log, overhead, static_cast<double>(log_bytes) / 1e3 / sim_s);
+      std::printf("%-8s %12.2f %12.2f %11.1f   (per CPU s of the thread, recording included in the run's)\n", "  cpu",
+                  sim_s / cpu_plain, sim_s / cpu_log, overhead_cpu);
+      std::printf("RESULT walk_rtf model=%s no_log=%.2f log=%.2f overhead_pct=%.1f cpu_no_log=%.2f cpu_log=%.2f "
+                  "cpu_overhead_pct=%.1f log_kB_per_sim_s=%.1f\n", mode, sim_s / wall_plain, sim_s / wall_log,
+                  overhead, sim_s / cpu_plain, sim_s / cpu_log, overhead_cpu,
+                  static_cast<double>(log_bytes) / 1e3 / sim_s);
     }
     std::printf("(load average at the end %.2f)\n", bench::load_average_1min());
   } catch (const biped::InputError& e) {

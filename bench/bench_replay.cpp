@@ -72,6 +72,7 @@ int main(int argc, char** argv) {
     }
     std::printf("  replay speed, whole replay_log call   %.1f simulated s per wall s\n", best_call);
     std::printf("  replay speed, replay loop (its own)   %.1f simulated s per wall s\n", best_loop);
+    std::printf("  peak RSS (VmHWM)                      %.1f MB\n", bench::proc_status_kb("VmHWM") / 1024.0);
     std::printf("RESULT replay speed_call=%.1f speed_loop=%.1f identical=%d\n", best_call, best_loop,
                 last.identical ? 1 : 0);
     if (given_log.empty()) std::filesystem::remove(log_path);

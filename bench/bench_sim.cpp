@@ -18,7 +18,12 @@ namespace {
 
 using namespace biped;
 
-double run_once(const RobotModel& model, sim::UpperBody mode, const std::string& stepper, double seconds) {
+struct Speed {
+  double wall = 0.0;  ///< simulated s per wall s
+  double cpu = 0.0;   ///< simulated s per CPU s of this thread
+};
+
+Speed run_once(const RobotModel& model, sim::UpperBody mode, const std::string& stepper, double seconds) {
   sim::SimSetup setup;
   setup.upper_body = mode;
   setup.initial_q_rad = half_sitting_posture();
@@ -29,11 +34,13 @@ double run_once(const RobotModel& model, sim::UpperBody mode, const std::string&
   hold.q_des_rad = half_sitting_posture();
   const auto ticks = static_cast<long>(std::llround(seconds / kControlPeriod_s));
   const double t0 = bench::now_s();
+  const double c0 = bench::thread_cpu_s();
   for (long k = 0; k < ticks; ++k) s.step(hold);
   const double wall = bench::now_s() - t0;
+  const double cpu = bench::thread_cpu_s() - c0;
   // A robot that fell would measure a different workload: say so.
   if (s.truth().X_W_waist.translation().z() < 0.4) std::fprintf(stderr, "warning: the robot fell\n");
-  return s.time_s() / wall;
+  return {s.time_s() / wall, s.time_s() / cpu};
 }
 
 }  // namespace
@@ -53,22 +60,24 @@ int main(int argc, char** argv) {
   std::printf("bench_sim: standing, half-sitting, servos holding; physics step 1 ms, one core;\n"
               "           %.1f s simulated, best of %d (load average %.2f)\n", seconds, repeats,
               bench::load_average_1min());
-  std::printf("%-12s %-12s %14s %s\n", "upper_body", "stepper", "best sim s/s", "all runs");
+  std::printf("%-12s %-12s %14s %14s %s\n", "upper_body", "stepper", "best sim s/s", "sim s/CPU s",
+              "all runs (wall)");
   const struct { sim::UpperBody mode; const char* name; } modes[] = {{sim::UpperBody::kLocked, "locked"},
                                                                      {sim::UpperBody::kFull, "full"}};
   for (const auto& m : modes) {
     for (const char* stepper : {"world_step", "quick_step"}) {
-      double best = 0.0;
+      double best = 0.0, best_cpu = 0.0;
       std::string all;
       for (int r = 0; r < repeats; ++r) {
-        const double rtf = run_once(model, m.mode, stepper, seconds);
-        best = std::max(best, rtf);
+        const Speed v = run_once(model, m.mode, stepper, seconds);
+        best = std::max(best, v.wall);
+        best_cpu = std::max(best_cpu, v.cpu);
         char buf[32];
-        std::snprintf(buf, sizeof buf, "%s%.2f", r ? " " : "", rtf);
+        std::snprintf(buf, sizeof buf, "%s%.2f", r ? " " : "", v.wall);
         all += buf;
       }
-      std::printf("%-12s %-12s %14.2f %s\n", m.name, stepper, best, all.c_str());
-      std::printf("RESULT sim_rtf upper_body=%s stepper=%s %.2f\n", m.name, stepper, best);
+      std::printf("%-12s %-12s %14.2f %14.2f %s\n", m.name, stepper, best, best_cpu, all.c_str());
+      std::printf("RESULT sim_rtf upper_body=%s stepper=%s wall=%.2f cpu=%.2f\n", m.name, stepper, best, best_cpu);
     }
   }
   std::printf("(load average at the end %.2f)\n", bench::load_average_1min());

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <string>
 #include <sys/stat.h>
+#include <time.h>
 #include <vector>
 
 namespace biped::bench {
@@ -18,6 +19,15 @@ namespace biped::bench {
 /// Seconds of wall-clock time (steady clock) since an arbitrary origin.
 inline double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// CPU seconds used by this thread (CLOCK_THREAD_CPUTIME_ID): less sensitive than wall time to
+/// other processes competing for the cores (they do not add to it, though they still share the
+/// caches), so the benchmarks print both.
+inline double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 /// The q-quantile (q in [0, 1]) of `values` by the nearest-rank rule; NaN when empty.
