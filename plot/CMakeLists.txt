@@ -4,3 +4,8 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 biped_library(plot SOURCES style.cpp ticks.cpp figure.cpp series.cpp demo.cpp
               LIBS ${OpenCV_LIBS})
 target_include_directories(biped_plot SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# The figures of a walk log (`biped plot`, and `biped walk` after a walk): reads the MCAP through
+# the recorder, the terrain from the scenario metadata (config), the robot from the URDF attachment.
+biped_library(plot_figures SOURCES walk_log.cpp walk_figures.cpp
+              PUBLIC_LIBS biped::plot biped::recorder biped::config biped::robot_urdf)

@@ -417,6 +417,14 @@ struct AxesRenderer {
     return w;
   }
 
+  /// Ticks of a y range: about `target`, but at least 3 labelled ticks (a range that is not a
+  /// multiple of the nice step, e.g. after head room for the legend, can hold only one).
+  static Ticks y_ticks_for(const Range& r, int target) {
+    Ticks t = nice_ticks(r, target);
+    for (int k = target + 1; t.values.size() < 3 && k <= 4 * target + 8; ++k) t = nice_ticks(r, k);
+    return t;
+  }
+
   /// Ranges and ticks for a given plotting box.
   void ranges_for_box(const PixelRect& box, Axes::Layout& L) const {
     int tx = std::clamp(static_cast<int>(box.width / (100.0 * fs())), 2, 10);
@@ -426,7 +434,7 @@ struct AxesRenderer {
       L.y = ax.ylim_ ? *ax.ylim_ : auto_range(1, ty);
       if (ax.equal_aspect_) equalise(L.x, L.y, box);
       L.xt = nice_ticks(L.x, tx);
-      L.yt = nice_ticks(L.y, ty);
+      L.yt = y_ticks_for(L.y, ty);
       // x labels must not touch: spacing in pixels larger than the widest label plus a gap.
       const double spacing = L.xt.step * box.width / L.x.span();
       if (tx <= 2 || spacing >= max_label_width(L.xt, tick_font()) + 16.0 * fs()) break;
@@ -499,7 +507,8 @@ struct AxesRenderer {
     const int top0 = pad() + (ax.title_.empty() ? 6 : tth + 14);
     int strip = 0;
     Margins m;
-    m.bottom = std::max(min.bottom, pad() + tick_len() + 6 + th + (ax.xlabel_.empty() ? 0 : 10 + lh + 4));
+    m.bottom = std::max(min.bottom, pad() + tick_len() + 6 + th + (ax.xlabel_.empty() ? 0 : 10 + lh + 4) +
+                                        below_legend_height(below_legend_width(cell.width)));
     m.right = std::max(min.right, pad() + static_cast<int>(std::lround(14 * fs())) + colorbar_extra());
     int ytick_w = text_size("0.0", tick_font()).width;
     PixelRect box;
@@ -631,12 +640,50 @@ struct AxesRenderer {
   /// Width of one legend column.
   int legend_col_w() const { return legend_sample_w() + legend_margin() + legend_name_w() + 2 * legend_margin(); }
 
+  /// Width available to a kBelow legend in a cell `cell_width_px` wide (a conservative estimate
+  /// of the box width, known before the layout so the reserved height matches the legend).
+  int below_legend_width(int cell_width_px) const {
+    return std::max(1, cell_width_px - static_cast<int>(std::lround(220 * fs())) - colorbar_extra());
+  }
+
+  /// Columns of a kBelow legend that fit `width_px` (at least 1, at most the entry count).
+  int below_legend_cols(int width_px) const {
+    const int n = static_cast<int>(legend_items().size());
+    const int m = legend_margin();
+    int cols = 1;
+    while (cols < n && m + (cols + 1) * legend_col_w() <= width_px) ++cols;
+    return cols;
+  }
+
+  /// Height reserved under the x label for a kBelow legend (0 for other placements).
+  int below_legend_height(int width_px) const {
+    const int n = static_cast<int>(legend_items().size());
+    if (ax.legend_ != LegendLocation::kBelow || n == 0) return 0;
+    const int cols = below_legend_cols(width_px);
+    const int rows = (n + cols - 1) / cols;
+    return legend_margin() + rows * legend_row_h() + legend_margin() + static_cast<int>(std::lround(6 * fs()));
+  }
+
   void place_legend() {
     Axes::Layout& L = ax.layout_;
     L.legend = {};
     L.legend_cols = 1;
     const auto items = legend_items();
     if (items.empty() || ax.legend_ == LegendLocation::kNone) return;
+    if (ax.legend_ == LegendLocation::kBelow) {
+      const int n = static_cast<int>(items.size());
+      const int m = legend_margin();
+      const int cols = below_legend_cols(below_legend_width(L.cell.width));
+      const int rows = (n + cols - 1) / cols;
+      const int w = m + cols * legend_col_w() - m;
+      const int h = m / 2 + rows * legend_row_h() + m / 2;
+      const int th = text_size("0", tick_font()).height;
+      const int lh = text_size("Ag", label_font()).height;
+      L.legend = {L.box.x + (L.box.width - w) / 2,
+                  L.box.y + L.box.height + tick_len() + 6 + th + (ax.xlabel_.empty() ? 0 : 10 + lh + 4) + m, w, h};
+      L.legend_cols = cols;
+      return;
+    }
     const int n = static_cast<int>(items.size());
     const int m = legend_margin();
     const PixelRect& b = L.box;
@@ -702,7 +749,7 @@ struct AxesRenderer {
         equalise(L.x, L.y, b);
         L.xt = nice_ticks(L.x, tx);
       }
-      L.yt = ticks_in_range(L.y, nice_step(L.y.span(), ty));
+      L.yt = y_ticks_for(L.y, ty);
       occ = occupancy();
       best_of(2, cols);
     }
@@ -1196,25 +1243,56 @@ Image Figure::render() {
   return out;
 }
 
-std::vector<std::uint8_t> Figure::encode_png() {
-  const Image im = render();
+std::vector<std::uint8_t> encode_png(const Image& im, int compression) {
+  require_range("png compression", compression, 0, 9);
+  if (im.width <= 0 || im.height <= 0 ||
+      im.rgb.size() != static_cast<std::size_t>(im.width) * static_cast<std::size_t>(im.height) * 3) {
+    throw InputError("plot: encode_png: the image is empty or its size does not match its pixels");
+  }
   cv::Mat rgb(im.height, im.width, CV_8UC3, const_cast<std::uint8_t*>(im.rgb.data()));
   cv::Mat bgr_img;
   cv::cvtColor(rgb, bgr_img, cv::COLOR_RGB2BGR);
   std::vector<std::uint8_t> buf;
-  const std::vector<int> params{cv::IMWRITE_PNG_COMPRESSION, options_.png_compression, cv::IMWRITE_PNG_STRATEGY,
+  const std::vector<int> params{cv::IMWRITE_PNG_COMPRESSION, compression, cv::IMWRITE_PNG_STRATEGY,
                                 cv::IMWRITE_PNG_STRATEGY_DEFAULT};
   if (!cv::imencode(".png", bgr_img, buf, params)) throw std::runtime_error("plot: PNG encoding failed");
   return buf;
 }
 
-void Figure::save_png(const std::string& path) {
-  const std::vector<std::uint8_t> bytes = encode_png();
+Image stack_images(const std::vector<Image>& images, const Color& background) {
+  Image out;
+  for (const Image& im : images) {
+    out.width = std::max(out.width, im.width);
+    out.height += im.height;
+  }
+  out.rgb.resize(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height) * 3);
+  for (std::size_t i = 0; i < out.rgb.size(); i += 3) {
+    out.rgb[i] = background.r;
+    out.rgb[i + 1] = background.g;
+    out.rgb[i + 2] = background.b;
+  }
+  std::size_t row0 = 0;
+  for (const Image& im : images) {
+    for (int r = 0; r < im.height; ++r) {
+      const auto src = im.rgb.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(r) * im.width * 3);
+      std::copy(src, src + static_cast<std::ptrdiff_t>(im.width) * 3,
+                out.rgb.begin() + static_cast<std::ptrdiff_t>((row0 + static_cast<std::size_t>(r)) * out.width * 3));
+    }
+    row0 += static_cast<std::size_t>(im.height);
+  }
+  return out;
+}
+
+void write_file(const std::string& path, const std::vector<std::uint8_t>& bytes) {
   std::ofstream f(path, std::ios::binary | std::ios::trunc);
   if (!f) throw InputError("plot: cannot open '" + path + "' for writing");
   f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   f.close();
   if (!f) throw InputError("plot: writing '" + path + "' failed");
 }
+
+std::vector<std::uint8_t> Figure::encode_png() { return plot::encode_png(render(), options_.png_compression); }
+
+void Figure::save_png(const std::string& path) { write_file(path, encode_png()); }
 
 }  // namespace biped::plot

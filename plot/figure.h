@@ -49,8 +49,10 @@ struct Image {
   }
 };
 
-/// Where the legend box goes. kAuto picks the inside corner covering the fewest data points.
-enum class LegendLocation { kAuto, kUpperRight, kUpperLeft, kLowerLeft, kLowerRight, kNone };
+/// Where the legend box goes. kAuto picks the inside corner covering the fewest data points;
+/// kBelow puts it under the x-axis label, centred, in as many columns as fit the box width (the
+/// space is reserved in the layout, so it never covers data).
+enum class LegendLocation { kAuto, kUpperRight, kUpperLeft, kLowerLeft, kLowerRight, kNone, kBelow };
 
 /// Figure-wide settings.
 struct FigureOptions {
@@ -211,5 +213,16 @@ class Figure {
   std::string title_;
   std::vector<Axes> axes_;
 };
+
+/// PNG bytes of `image` at zlib level `compression` in [0, 9] (no time stamp: the same image
+/// gives the same bytes). Throws biped::InputError for a bad level or an inconsistent image.
+std::vector<std::uint8_t> encode_png(const Image& image, int compression = 6);
+
+/// The images stacked top to bottom, left-aligned; narrower ones are padded on the right with
+/// `background`. An empty list gives an empty image.
+Image stack_images(const std::vector<Image>& images, const Color& background = {255, 255, 255});
+
+/// Writes `bytes` to `path` (created or truncated); throws biped::InputError naming the path.
+void write_file(const std::string& path, const std::vector<std::uint8_t>& bytes);
 
 }  // namespace biped::plot
