@@ -1,7 +1,9 @@
 // bench_controller: cost of the walking controller and of the whole closed loop.
 //  1. Controller tick time (median, 99th percentile, max; one core): a closed-loop flat walk
 //     (data/scenarios/flat.yaml) is run tick by tick like the walk loop, and only the
-//     WalkingController::step calls are timed (std::chrono::steady_clock).
+//     WalkingController::step calls are timed (std::chrono::steady_clock; also the thread's CPU
+//     time, which excludes the time other processes took the core). The run with the lowest
+//     99th percentile of N is printed.
 //  2. Closed-loop real-time factor of flat.yaml through app::run_walk, without recording and
 //     with recording to a temporary MCAP file, in both upper-body modes (best of N runs):
 //     the recorder overhead in % of the recording run's wall time, and the log size per
@@ -32,6 +34,7 @@ using namespace biped;
 struct TickStats {
   std::size_t ticks = 0;
   double median_us = 0, p99_us = 0, max_us = 0, mean_us = 0;
+  double cpu_median_us = 0, cpu_p99_us = 0;  ///< the same from the thread's CPU time
   bool fell = false;
 };
 
@@ -43,15 +46,19 @@ TickStats time_ticks(const app::Scenario& sc, const app::ParamSet& params, const
   sim::Simulation sim(model, app::sim_setup(sc, sp));
   controller::WalkingController ctrl(model, cp, plan);
   const auto ticks = static_cast<std::size_t>(std::llround(sc.duration_s / kControlPeriod_s));
-  std::vector<double> us;
+  std::vector<double> us, cpu_us;
   us.reserve(ticks);
+  cpu_us.reserve(ticks);
   TickStats st;
   for (std::size_t k = 0; k < ticks; ++k) {
     const SensorFrame frame = sim.sensors();
+    const double c0 = bench::thread_cpu_s();
     const auto t0 = std::chrono::steady_clock::now();
     const controller::ControllerOutput& out = ctrl.step(frame);
     const auto t1 = std::chrono::steady_clock::now();
+    const double c1 = bench::thread_cpu_s();
     us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    cpu_us.push_back(1e6 * (c1 - c0));
     sim.step(out.command);
     const sim::GroundTruth& t = sim.truth();
     if (t.X_W_waist.linear()(2, 2) < std::cos(app::kFallTilt_deg * M_PI / 180.0) ||
@@ -61,12 +68,16 @@ TickStats time_ticks(const app::Scenario& sc, const app::ParamSet& params, const
     }
   }
   st.ticks = us.size();
-  st.median_us = bench::quantile(us, 0.5);
-  st.p99_us = bench::quantile(us, 0.99);
-  st.max_us = bench::quantile(us, 1.0);
   double sum = 0;
   for (double v : us) sum += v;
   st.mean_us = us.empty() ? 0 : sum / static_cast<double>(us.size());
+  std::sort(us.begin(), us.end());
+  std::sort(cpu_us.begin(), cpu_us.end());
+  st.median_us = bench::quantile_sorted(us, 0.5);
+  st.p99_us = bench::quantile_sorted(us, 0.99);
+  st.max_us = bench::quantile_sorted(us, 1.0);
+  st.cpu_median_us = bench::quantile_sorted(cpu_us, 0.5);
+  st.cpu_p99_us = bench::quantile_sorted(cpu_us, 0.99);
   return st;
 }
 
@@ -89,7 +100,8 @@ int main(int argc, char** argv) {
                                   ("biped_bench_controller_" + std::to_string(getpid()) + ".mcap")).string();
     std::printf("bench_controller: %s, one core, best of %d (load average %.2f)\n", flat.c_str(), repeats,
                 bench::load_average_1min());
-    std::printf("\n%-8s %7s %11s %9s %9s %9s\n", "model", "ticks", "median us", "p99 us", "max us", "mean us");
+    std::printf("\n%-8s %7s %11s %9s %9s %9s %15s %12s\n", "model", "ticks", "median us", "p99 us", "max us",
+                "mean us", "CPU median us", "CPU p99 us");
     for (const char* mode : {"locked", "full"}) {
       std::vector<app::SetArg> sets = base_sets;
       sets.push_back(app::parse_set_argument(std::string("robot.upper_body=") + mode));
@@ -99,11 +111,13 @@ int main(int argc, char** argv) {
       TickStats best;
       for (int r = 0; r < repeats; ++r) {
         const TickStats st = time_ticks(sc, params, model);
-        if (r == 0 || st.median_us < best.median_us) best = st;
+        if (r == 0 || st.p99_us < best.p99_us) best = st;  // the run least disturbed by other processes
       }
-      std::printf("%-8s %7zu %11.1f %9.1f %9.1f %9.1f%s\n", mode, best.ticks, best.median_us, best.p99_us,
-                  best.max_us, best.mean_us, best.fell ? "  (FELL)" : "");
-      std::printf("RESULT tick_us model=%s median=%.1f p99=%.1f\n", mode, best.median_us, best.p99_us);
+      std::printf("%-8s %7zu %11.1f %9.1f %9.1f %9.1f %15.1f %12.1f%s\n", mode, best.ticks, best.median_us,
+                  best.p99_us, best.max_us, best.mean_us, best.cpu_median_us, best.cpu_p99_us,
+                  best.fell ? "  (FELL)" : "");
+      std::printf("RESULT tick_us model=%s median=%.1f p99=%.1f cpu_median=%.1f cpu_p99=%.1f\n", mode,
+                  best.median_us, best.p99_us, best.cpu_median_us, best.cpu_p99_us);
     }
 
     std::printf("\n%-8s %12s %12s %11s %13s %12s %s\n", "model", "RTF no log", "RTF log", "overhead %",

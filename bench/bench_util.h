@@ -30,10 +30,10 @@ inline double thread_cpu_s() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-/// The q-quantile (q in [0, 1]) of `values` by the nearest-rank rule; NaN when empty.
-inline double quantile(std::vector<double> values, double q) {
+/// The q-quantile (q in [0, 1]) of `values`, sorted ascending, by the nearest-rank rule; NaN
+/// when empty.
+inline double quantile_sorted(const std::vector<double>& values, double q) {
   if (values.empty()) return std::nan("");
-  std::sort(values.begin(), values.end());
   const double rank = std::ceil(q * static_cast<double>(values.size()));
   const std::size_t i = rank < 1.0 ? 0 : static_cast<std::size_t>(rank) - 1;
   return values[std::min(i, values.size() - 1)];

@@ -3,9 +3,8 @@
 # a Markdown table of the figures with the command that produced each.
 #   bash bench/run_all.sh            # everything (bench_memory alone takes a few minutes)
 #   bash bench/run_all.sh --quick    # without bench_memory
-# Every program prints its own detailed table too; the full output is kept in
-# ${BIPED_BUILD_DIR:-build}/bench-results.txt. The figures depend on the machine's load: the
-# load average is printed with each.
+# Every program prints its own detailed table too, kept in ${BIPED_BUILD_DIR:-build}/bench-NAME.txt.
+# The figures depend on the machine's load: the load average is printed with each.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 build_dir=${BIPED_BUILD_DIR:-build}
@@ -17,13 +16,14 @@ cmake --build "$build_dir" -j2 --target bench_sim bench_controller bench_replay 
 
 out="$build_dir/bench-results.txt"
 : >"$out"
-run() {  # run NAME ARGS...: runs one benchmark, echoes its output, tags its RESULT lines
+run() {  # run NAME ARGS...: runs one benchmark, shows its output, collects its RESULT lines
   local name=$1
   shift
   local cmd="$build_dir/bench/$name${*:+ $*}"
   echo "== $cmd  (load average $(cut -d' ' -f1-3 /proc/loadavg))"
-  "$build_dir/bench/$name" "$@" | tee /dev/stderr | sed -n "s|^RESULT |CMD=$cmd\t|p" >>"$out"
-} 2>&1
+  "$build_dir/bench/$name" "$@" | tee "$build_dir/bench-$name.txt"
+  sed -n "s|^RESULT |CMD=$cmd\t|p" "$build_dir/bench-$name.txt" >>"$out"
+}
 
 run bench_sim --seconds 10 --repeats 3
 run bench_controller --repeats 3
