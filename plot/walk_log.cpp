@@ -158,14 +158,10 @@ std::vector<std::string> default_run_labels(const std::vector<std::string>& path
     if (fp.filename() == "walk.mcap" && !fp.parent_path().filename().empty()) l = fp.parent_path().filename().string();
     labels.push_back(l);
   }
-  for (std::size_t i = 0; i < labels.size(); ++i) {
-    for (std::size_t j = 0; j < labels.size(); ++j) {
-      if (i != j && labels[i] == labels[j]) {
-        for (std::size_t k = 0; k < labels.size(); ++k)
-          if (labels[k] == labels[i]) labels[k] = paths[k];
-      }
-    }
-  }
+  std::map<std::string, int> count;
+  for (const std::string& l : labels) ++count[l];
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    if (count[labels[i]] > 1) labels[i] = paths[i];
   return labels;
 }
 
