@@ -737,11 +737,11 @@ Figure contact_figure(const std::vector<WalkLog>& runs, const WalkFigureOptions&
     xc.thresholds.push_back({v, name + " = +-" + fmt(v * 1000.0, 1) + " mm", pick(name)});
     xc.thresholds.push_back({-v, "", pick(name)});
   }
-  std::string title = figure_title(runs, "Contact detection: ankle forces and admittance");
+  const std::string title = figure_title(runs, runs.size() > 1 ? "Contact detection" : "Contact detection: ankle forces and admittance");
   if (runs.size() > 1) {
-    title += " (event labels ";
-    for (std::size_t r = 0; r < runs.size(); ++r) title += (r ? ", " : "") + std::to_string(r + 1) + ": " + runs[r].label;
-    title += ")";
+    std::string key = "event labels:";
+    for (std::size_t r = 0; r < runs.size(); ++r) key += (r ? ", " : " ") + std::to_string(r + 1) + " = " + runs[r].label;
+    fz.thresholds.push_back({kNaN, key, style({255, 255, 255}, LineStyle::kNone)});
   }
   Figure fig = time_figure(panels, title, figure_options(options, 1500), t);
   for (int i = 0; i < 3; ++i) fig.axes(i, 0).set_legend(LegendLocation::kBelow);
@@ -1022,9 +1022,8 @@ std::vector<Figure> snapshot_figures(const std::vector<WalkLog>& runs, const Wal
     fo.height_px = rows * row_h + 60;
     parts.emplace_back(rows, cols, fo);
     Figure& fig = parts.back();
-    fig.set_title("Close-ups at contact events of " + runs[0].label +
-                  (runs.size() > 1 ? " (other runs drawn as outlines at the same time)" : "") +
-                  "; line: that foot's path, triangle: its planned landing");
+    fig.set_title("Contact events of " + runs[0].label + (runs.size() > 1 ? " (outlines: other runs)" : "") +
+                  ": foot path, triangle = planned landing");
     for (int i = 0; i < rows * cols; ++i) {
       Axes& ax = fig.axes(i / cols, i % cols);
       if (i >= n) {
