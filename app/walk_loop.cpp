@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -23,6 +24,31 @@
 namespace biped::app {
 namespace {
 
+// Ticks on either side of a phase change that the ZMP-in-polygon check leaves out.
+constexpr std::uint64_t kTransitionTicks = 10;
+
+struct PendingZmp {
+  std::uint64_t tick = 0;
+  Eigen::Vector2d zmp = Eigen::Vector2d::Zero();
+  std::array<Eigen::Vector2d, controller::kTelemetryPolygonVertices> poly;
+  int count = 0;
+};
+
+// Distance of p outside a convex counter-clockwise polygon (0 inside).
+double polygon_outside(const std::array<Eigen::Vector2d, controller::kTelemetryPolygonVertices>& v, int n,
+                       const Eigen::Vector2d& p) {
+  bool inside = true;
+  double best = 1e9;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d a = v[static_cast<std::size_t>(i)], b = v[static_cast<std::size_t>((i + 1) % n)];
+    const Eigen::Vector2d ab = b - a;
+    if (ab.x() * (p - a).y() - ab.y() * (p - a).x() < -1e-12) inside = false;
+    const double t = std::clamp((p - a).dot(ab) / std::max(1e-12, ab.squaredNorm()), 0.0, 1.0);
+    best = std::min(best, (a + t * ab - p).norm());
+  }
+  return inside ? 0.0 : best;
+}
+
 std::uint64_t fnv(std::uint64_t h, const void* p, std::size_t n) {
   const auto* b = static_cast<const unsigned char*>(p);
   for (std::size_t i = 0; i < n; ++i) {
@@ -37,48 +63,6 @@ const char* phase_name(int phase, int swing) {
     return swing == kRight ? "single support (right swings)" : "single support (left swings)";
   }
   return phase == static_cast<int>(controller::WalkPhase::kDoubleSupport) ? "double support" : "standing";
-}
-
-// Distance of p outside the convex hull of the given sole rectangles (0 inside), from truth.
-double outside_distance(const std::array<Eigen::Isometry3d, 2>& soles, int loaded_mask, const Eigen::Vector2d& p,
-                        double hl, double hw) {
-  std::vector<Eigen::Vector2d> pts;
-  for (int f = 0; f < 2; ++f) {
-    if (!(loaded_mask & (1 << f))) continue;
-    for (int c = 0; c < 4; ++c) {
-      const Eigen::Vector3d q = soles[static_cast<std::size_t>(f)] *
-                                Eigen::Vector3d((c & 1) ? hl : -hl, (c & 2) ? hw : -hw, 0.0);
-      pts.emplace_back(q.x(), q.y());
-    }
-  }
-  // Monotone chain hull.
-  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  std::vector<Eigen::Vector2d> h(2 * pts.size());
-  std::size_t k = 0;
-  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-  };
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross(h[k - 2], h[k - 1], pts[i - 1]) <= 0) --k;
-    h[k++] = pts[i - 1];
-  }
-  h.resize(k > 0 ? k - 1 : 0);
-  double worst = 0.0;
-  bool inside = true;
-  double best = 1e9;
-  for (std::size_t i = 0; i < h.size(); ++i) {
-    const Eigen::Vector2d a = h[i], b = h[(i + 1) % h.size()];
-    if (cross(a, b, p) < 0) inside = false;
-    const Eigen::Vector2d ab = b - a;
-    const double t = std::clamp((p - a).dot(ab) / std::max(1e-12, ab.squaredNorm()), 0.0, 1.0);
-    best = std::min(best, (a + t * ab - p).norm());
-  }
-  if (!inside) worst = best;
-  return worst;
 }
 
 }  // namespace
@@ -140,15 +124,10 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
   const auto wall0 = std::chrono::steady_clock::now();
   std::uint64_t hash = 1469598103934665603ull;
   double next_progress = 0.0;
-  const Frame& rs = model.frame(FrameNames::kRightSole);
-  double hl = 0.1086, hw = 0.069;
-  for (const Geometry& g : model.links[static_cast<std::size_t>(rs.link)].collisions) {
-    if (g.type == Geometry::Type::kBox) {
-      hl = 0.5 * g.box_size_m.x();
-      hw = 0.5 * g.box_size_m.y();
-    }
-  }
   std::uint64_t k = 0;
+  int last_phase = -1;
+  std::uint64_t last_change = 0;
+  std::deque<PendingZmp> pending_zmp;
   for (; k < ticks; ++k) {
     const SensorFrame frame = sim.sensors();
     const controller::ControllerOutput& out = ctrl.step(frame);
@@ -164,11 +143,30 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
       }
     }
     for (int e = 0; e < out.event_count; ++e) s.events.push_back(out.events[static_cast<std::size_t>(e)]);
-    if (out.telemetry.phase == static_cast<int>(controller::WalkPhase::kSingleSupport)) {
-      const sim::GroundTruth& t = sim.truth();
-      if (std::isfinite(t.zmp_m.x())) {
-        const int mask = out.telemetry.swing_foot == kRight ? 2 : 1;
-        s.max_zmp_outside_m = std::max(s.max_zmp_outside_m, outside_distance(t.X_W_sole, mask, t.zmp_m, hl, hw));
+    // The measured ZMP (ankle sensors) against the controller's support polygon, away from phase
+    // transitions (within kTransitionTicks of a phase change the load is still moving across).
+    {
+      const controller::Telemetry& tm = out.telemetry;
+      if (tm.phase != last_phase) {
+        last_phase = tm.phase;
+        last_change = k;
+      }
+      if (tm.measured_zmp_valid && k >= last_change + kTransitionTicks && tm.support_vertex_count >= 3) {
+        std::array<Eigen::Vector2d, controller::kTelemetryPolygonVertices> poly;
+        for (int i = 0; i < tm.support_vertex_count; ++i) poly[static_cast<std::size_t>(i)] = {tm.support_polygon_m[2 * i], tm.support_polygon_m[2 * i + 1]};
+        pending_zmp.push_back({k, Eigen::Vector2d(tm.measured_zmp_m[0], tm.measured_zmp_m[1]), poly, tm.support_vertex_count});
+      }
+      // A sample counts once the next kTransitionTicks are known to hold no phase change either.
+      while (!pending_zmp.empty() && pending_zmp.front().tick + kTransitionTicks <= k) {
+        const PendingZmp& z = pending_zmp.front();
+        if (z.tick + kTransitionTicks <= last_change || last_change <= z.tick) {
+          if (last_change <= z.tick || z.tick + kTransitionTicks < last_change) {
+            // The logged polygon is the soles shrunk by the support margin: measure against the soles.
+            s.max_zmp_outside_m = std::max(s.max_zmp_outside_m,
+                                           std::max(0.0, polygon_outside(z.poly, z.count, z.zmp) - ctrl_params.support_margin_m));
+          }
+        }
+        pending_zmp.pop_front();
       }
     }
     sim.step(out.command);

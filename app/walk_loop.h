@@ -38,7 +38,7 @@ struct WalkSummary {
   int steps_planned = 0;
   double max_tilt_deg = 0.0;
   double min_waist_height_m = 0.0;
-  double max_zmp_outside_m = 0.0;   ///< largest distance of the true ZMP outside the sole hull, single support
+  double max_zmp_outside_m = 0.0;   ///< largest distance of the measured ZMP outside the stance soles' hull, 50 ms or more from a phase change
   std::uint64_t ticks = 0;
   std::uint64_t ik_failures = 0;
   std::vector<controller::Event> events;

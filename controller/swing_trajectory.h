@@ -109,7 +109,7 @@ AxisSample quintic_sample(const AxisSample& from, const AxisSample& to, double d
 /// Parameters of the swing-foot motion. Times in seconds, lengths in metres.
 struct SwingParams {
   double dt_s = 0.005;                  ///< control period (the paper's dT)
-  double swing_height_m = 0.05;         ///< apex above the higher of start and target soles
+  double swing_height_m = 0.035;         ///< apex above the higher of start and target soles
   double descent_speed_m_s = 0.25;      ///< constant vertical speed before (and after) landing
   double constant_descent_s = 0.06;     ///< duration of the constant-velocity period before landing
   /// Share of [lift-off, start of the constant descent] spent rising to the apex, in (0, 1).
@@ -118,7 +118,7 @@ struct SwingParams {
   /// vertically; eq. (14) also uses this end time). 0 ends it at the landing.
   double horizontal_end_before_landing_s = 0.05;
   double stop_time_s = 0.05;            ///< t_stop of eq. (13)
-  double release_speed_limit_m_s = 0.5; ///< v_lim of eq. (14)
+  double release_speed_limit_m_s = 2.0; ///< v_lim of eq. (14)
   /// A late landing keeps descending at descent_speed_m_s down to this far below the planned
   /// landing height, then holds.
   double late_descent_limit_m = 0.05;

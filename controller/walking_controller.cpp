@@ -8,6 +8,10 @@
 namespace biped::controller {
 namespace {
 
+// The swing foot counts as off the ground (compliant, watched for collisions) once it is
+// commanded this far above its lift-off height and carries no weight any more.
+constexpr double kAirborneClearance_m = 0.005;
+
 int to_ticks(double seconds) { return static_cast<int>(std::lround(seconds / kControlPeriod_s)); }
 
 double smoothstep(double s) {
@@ -33,7 +37,16 @@ WalkingController::WalkingController(const RobotModel& model, const ControllerPa
       kin_state_(kin_.make_state()),
       est_state_(kin_.make_state()),
       pg_((params.validate(), walk.validate(), params.pattern), Eigen::Vector2d::Zero()),
-      swing_(params.swing) {
+      swing_(params.swing),
+      admittance_{FootAdmittance(FootAdmittanceParams{kControlPeriod_s, {params.reactive.max_displacement_m,
+                                                                         params.reactive.max_displacement_m,
+                                                                         params.reactive.max_displacement_m}},
+                                 params.reactive.stance_gains()),
+                  FootAdmittance(FootAdmittanceParams{kControlPeriod_s, {params.reactive.max_displacement_m,
+                                                                         params.reactive.max_displacement_m,
+                                                                         params.reactive.max_displacement_m}},
+                                 params.reactive.stance_gains())},
+      detector_{ContactDetector(params.reactive.detector()), ContactDetector(params.reactive.detector())} {
   for (int f = 0; f < 2; ++f) {
     const Frame& sole = model_.frame(f == kRight ? FrameNames::kRightSole : FrameNames::kLeftSole);
     const Frame& ft = model_.frame(f == kRight ? FrameNames::kRightAnkleFt : FrameNames::kLeftAnkleFt);
@@ -48,6 +61,7 @@ WalkingController::WalkingController(const RobotModel& model, const ControllerPa
     }
   }
   X_BI_ = model_.frame(FrameNames::kImu).X_LF;
+  foot_mass_kg_ = model_.links[static_cast<std::size_t>(model_.frame(FrameNames::kRightSole).link)].mass_kg;
   mass_kg_ = model_.total_mass_kg();
   waist_options_.com_tolerance_m = 1e-7;
   waist_options_.max_iterations = 20;
@@ -184,16 +198,16 @@ void WalkingController::replan() {
 void WalkingController::enter_phase(std::size_t index) {
   const WalkPhaseSpec& prev = phases_[phase_index_];
   const double t = static_cast<double>(tick_) * kControlPeriod_s;
-  if (prev.type == WalkPhase::kSingleSupport) {
-    // Landing at the planned time (the reactive controller of part 2 detects it instead).
-    const int f = prev.swing_foot;
-    foot_planned_[static_cast<std::size_t>(f)] = footprints_[static_cast<std::size_t>(prev.footprint)].sole_m;
-    ++steps_completed_;
-    add_event(EventKind::kLanding, f, 2, fz_[static_cast<std::size_t>(f)], foot_planned_[static_cast<std::size_t>(f)],
-              foot_planned_[static_cast<std::size_t>(f)]);
+  if (prev.type == WalkPhase::kSingleSupport && !swing_contact_) {
+    // The single support ended on time without a detected contact (update_timing off, or a
+    // forced landing): the foot is where it was commanded, at the planned height.
+    Eigen::Vector3d p = swing_command_;
+    p.z() = footprints_[static_cast<std::size_t>(prev.footprint)].sole_m.z();
+    land(prev.swing_foot, p, false);
   }
   phase_index_ = index;
   phase_tick_ = 0;
+  phase_start_tick_ = static_cast<int>(tick_);
   const WalkPhaseSpec& ph = phases_[phase_index_];
   if (ph.type == WalkPhase::kSingleSupport) {
     SwingStep st;
@@ -202,6 +216,13 @@ void WalkingController::enter_phase(std::size_t index) {
     st.lift_off_s = t;
     st.landing_s = t + ph.ticks * kControlPeriod_s;
     swing_.start(st);
+    swing_command_ = st.start_m;
+    swing_start_z_ = st.start_m.z();
+    planned_ss_ticks_ = ph.ticks;
+    swing_contact_ = false;
+    airborne_ = false;
+    admittance_[static_cast<std::size_t>(ph.swing_foot)].reset();
+    detector_[static_cast<std::size_t>(ph.swing_foot)].reset(false);
     add_event(EventKind::kLiftOff, ph.swing_foot, -1, 0.0, st.start_m, st.target_m);
   }
   pending_replan_ = true;
@@ -218,6 +239,119 @@ void WalkingController::add_event(EventKind kind, int foot, int axis, double val
   e.value = value;
   e.position_m = {position.x(), position.y(), position.z()};
   e.target_m = {target.x(), target.y(), target.z()};
+}
+
+void WalkingController::land(int foot, const Eigen::Vector3d& position, bool contact) {
+  const WalkPhaseSpec& ph = phases_[phase_index_];
+  const std::size_t fi = static_cast<std::size_t>(ph.footprint);
+  const Eigen::Vector3d planned = footprints_[fi].sole_m;
+  foot_planned_[static_cast<std::size_t>(foot)] = position;
+  // Whatever the admittance had displaced is now part of the foot's placement.
+  x_c_[static_cast<std::size_t>(foot)].setZero();
+  admittance_[static_cast<std::size_t>(foot)].reset();
+  detector_[static_cast<std::size_t>(foot)].reset(true);
+  // The following steps are replanned from where the foot really landed: the same step
+  // lengths from there. Their heights stay as planned: the controller knows nothing of the
+  // terrain, and each landing finds its own height.
+  const Eigen::Vector3d delta = position - planned;
+  footprints_[fi].sole_m = position;
+  if (params_.reactive.swing_replan) {
+    for (std::size_t k = fi + 1; k < footprints_.size(); ++k) footprints_[k].sole_m.head<2>() += delta.head<2>();
+  }
+  ++steps_completed_;
+  add_event(EventKind::kLanding, foot, 2, fz_[static_cast<std::size_t>(foot)], position, planned);
+  pending_replan_ = true;
+}
+
+void WalkingController::react(double t) {
+  const WalkPhaseSpec& ph = phases_[phase_index_];
+  const ReactiveParams& rp = params_.reactive;
+  for (int f = 0; f < 2; ++f) {
+    const bool swinging = ph.type == WalkPhase::kSingleSupport && ph.swing_foot == f && !swing_contact_;
+    FootAdmittance& adm = admittance_[static_cast<std::size_t>(f)];
+    // Contact force on the foot: the sensor reading minus what the foot's own weight and
+    // acceleration below the sensor account for (reading = contact + m (g - a)).
+    const Wrench& w = last_wrench_[static_cast<std::size_t>(f)];
+    const Eigen::Vector3d reading =
+        X_sole_ft_[static_cast<std::size_t>(f)].linear() * Eigen::Vector3d(w.force_n[0], w.force_n[1], w.force_n[2]);
+    const Eigen::Vector3d g(0.0, 0.0, -params_.pattern.gravity_m_s2);
+    const Eigen::Vector3d a = swinging ? swing_.state().acceleration_m_s2 : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d contact = reading - foot_mass_kg_ * (g - a);
+    // The swing foot becomes compliant once it has left the ground: while it still unloads,
+    // the friction of the push-off is not a collision.
+    if (swinging && !airborne_ && contact.z() < rp.vertical_release_n &&
+        swing_.state().position_m.z() - swing_start_z_ > kAirborneClearance_m) {
+      airborne_ = true;
+    }
+    const VerticalPhase vp = swing_.vertical_phase();
+    const bool descending = vp == VerticalPhase::kDescent || vp == VerticalPhase::kConstant;
+    if (!(swinging && airborne_ && rp.phase_gains)) {
+      adm.set_gains(rp.stance_gains());
+    } else {
+      adm.set_gains(descending ? rp.descent_gains() : rp.swing_gains());
+    }
+    if (!swinging || !airborne_) {
+      x_c_[static_cast<std::size_t>(f)] = adm.step(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+      continue;
+    }
+    // Eq. (17): the foot applies -contact to the environment, the reference is no force.
+    x_c_[static_cast<std::size_t>(f)] = adm.step(Eigen::Vector3d::Zero(), -contact);
+    // Vertical contact is looked for once the foot comes down (not while it leaves the ground).
+    const ContactEvents ev = detector_[static_cast<std::size_t>(f)].step(
+        x_c_[static_cast<std::size_t>(f)].head<2>(), descending ? contact.z() : 0.0);
+    for (int i = 0; i < ev.count; ++i) {
+      const ContactEvent& e = ev.event[static_cast<std::size_t>(i)];
+      const int axis = static_cast<int>(e.axis);
+      if (e.axis != ContactAxis::kZ) {
+        if (e.kind == ContactEventKind::kDetected) {
+          if (rp.swing_replan) swing_.on_horizontal_contact(axis);
+          add_event(EventKind::kHorizontalContact, f, axis, e.value, swing_command_, swing_.target_m());
+        } else {
+          if (rp.swing_replan) {
+            // Eq. (14): new landing target under the speed limit, to the pattern generator at once.
+            const Eigen::Vector3d target = swing_.on_horizontal_release(axis, t);
+            footprints_[static_cast<std::size_t>(ph.footprint)].sole_m.head<2>() = target.head<2>();
+            pending_replan_ = true;
+          }
+          add_event(EventKind::kHorizontalRelease, f, axis, e.value, swing_command_, swing_.target_m());
+        }
+        continue;
+      }
+      if (e.kind != ContactEventKind::kDetected || !rp.update_timing) continue;
+      // Landing detected (eq. (23)): stop the swing, end the single support now (eq. (15)) and
+      // size the next double support (eq. (16)).
+      swing_.on_vertical_contact(t);
+      swing_contact_ = true;
+      const double t_land = (phase_start_tick_ + planned_ss_ticks_) * kControlPeriod_s;
+      const double early_s = t_land - t;
+      WalkPhaseSpec& cur = phases_[phase_index_];
+      cur.ticks = phase_tick_ + 1;
+      if (phase_index_ + 1 < phases_.size()) {
+        WalkPhaseSpec& next = phases_[phase_index_ + 1];
+        const bool regular_ds = next.type == WalkPhase::kDoubleSupport && phase_index_ + 2 < phases_.size() &&
+                                phases_[phase_index_ + 2].type == WalkPhase::kSingleSupport;
+        if (regular_ds && early_s > 0.5 * kControlPeriod_s) {
+          // Eq. (16) as the text means it: the foot-rolling (and weight transfer) time is kept,
+          // so the next double support grows by what the single support lost, twice
+          // (T_ds + 2 (T_land - T_contact)). The formula as printed, 2 (T_land - T_contact),
+          // would leave almost no double support for a contact just before the plan.
+          next.ticks = std::max(to_ticks(rp.min_next_double_support_s), next.ticks + to_ticks(2.0 * early_s));
+        }
+      }
+      // The foot is where the encoders say it is (kinematics from the stance foot): commanding
+      // it there, not at the possibly deeper command, avoids pressing it into the ground.
+      const Eigen::Vector3d p = measured_sole_[static_cast<std::size_t>(f)];
+      // Within a tick and a half of the plan counts as on time: a foot that reaches the ground
+      // exactly at the planned landing is detected on the next tick.
+      if (early_s > 1.5 * kControlPeriod_s) {
+        add_event(EventKind::kEarlyLanding, f, 2, contact.z(), p, footprints_[static_cast<std::size_t>(ph.footprint)].sole_m);
+      } else if (early_s < -1.5 * kControlPeriod_s) {
+        add_event(EventKind::kLateLanding, f, 2, contact.z(), p, footprints_[static_cast<std::size_t>(ph.footprint)].sole_m);
+      }
+      land(f, p, true);
+      pending_replan_ = true;
+    }
+  }
 }
 
 void WalkingController::initialise(const SensorFrame& s) {
@@ -263,6 +397,7 @@ void WalkingController::estimate(const SensorFrame& s) {
   roll_pitch_[1] = std::asin(std::clamp(-R_WB(2, 0), -1.0, 1.0));
 
   // Foot forces and centres of pressure from the ankle sensors.
+  last_wrench_ = s.ankle_ft;
   for (int f = 0; f < 2; ++f) {
     const Wrench& w = s.ankle_ft[static_cast<std::size_t>(f)];
     const Eigen::Isometry3d& X = X_sole_ft_[static_cast<std::size_t>(f)];
@@ -307,6 +442,9 @@ void WalkingController::estimate(const SensorFrame& s) {
     offset += w * (foot_planned_[static_cast<std::size_t>(f)] - p);
   }
   measured_cog_ = est_state_.com_W + offset;
+  for (int f = 0; f < 2; ++f) {
+    measured_sole_[static_cast<std::size_t>(f)] = kin_.frame_pose(est_state_, kin_.sole_frame(f)).translation() + offset;
+  }
   const Eigen::Vector2d v_raw = (measured_cog_.head<2>() - measured_cog_prev_) / kControlPeriod_s;
   measured_cog_prev_ = measured_cog_.head<2>();
   const double tc = 1.0 / (2.0 * M_PI * params_.stabilizer.cog_velocity_filter_hz);
@@ -400,8 +538,24 @@ const ControllerOutput& WalkingController::step(const SensorFrame& s) {
   if (!initialised_) initialise(s);
   const double t = static_cast<double>(tick_) * kControlPeriod_s;
 
-  // Walking phase state machine.
-  if (phase_tick_ >= phases_[phase_index_].ticks && phase_index_ + 1 < phases_.size()) enter_phase(phase_index_ + 1);
+  // Walking phase state machine. A single support that reaches its planned end without a
+  // detected landing is extended by one tick per tick (eq. (15)) while the foot keeps
+  // descending at constant speed, up to max_extension_s.
+  if (phase_tick_ >= phases_[phase_index_].ticks && phase_index_ + 1 < phases_.size()) {
+    WalkPhaseSpec& cur = phases_[phase_index_];
+    const bool extend = cur.type == WalkPhase::kSingleSupport && !swing_contact_ && params_.reactive.update_timing &&
+                        cur.ticks - planned_ss_ticks_ < to_ticks(params_.reactive.max_extension_s);
+    if (extend) {
+      ++cur.ticks;
+      swing_.extend_one_tick();
+      pending_replan_ = true;
+    } else {
+      enter_phase(phase_index_ + 1);
+    }
+  }
+  estimate(s);
+  react(t);
+  // The phase may have been shortened by a landing in react(): it still ends after this tick.
   const WalkPhaseSpec& ph = phases_[phase_index_];
   if (pending_replan_) {
     replan();
@@ -416,7 +570,6 @@ const ControllerOutput& WalkingController::step(const SensorFrame& s) {
                                       sole_polygon(foot_planned_[kLeft], params_.support_margin_m));
   }
 
-  estimate(s);
   const PatternGeneratorOutput pg = pg_.step(support_);
   stabilize(pg);
 
@@ -424,7 +577,10 @@ const ControllerOutput& WalkingController::step(const SensorFrame& s) {
   std::array<Eigen::Isometry3d, 2> X_WS;
   for (int f = 0; f < 2; ++f) {
     Eigen::Vector3d p = foot_planned_[static_cast<std::size_t>(f)];
-    if (ph.type == WalkPhase::kSingleSupport && ph.swing_foot == f) p = swing_.advance(t).position_m;
+    if (ph.type == WalkPhase::kSingleSupport && ph.swing_foot == f && !swing_contact_) {
+      p = swing_.advance(t).position_m + x_c_[static_cast<std::size_t>(f)];
+      swing_command_ = p;
+    }
     foot_command_[static_cast<std::size_t>(f)] = p;
     p.z() += (f == kRight ? 0.5 : -0.5) * force_difference_;
     X_WS[static_cast<std::size_t>(f)] = Eigen::Isometry3d::Identity();
@@ -435,8 +591,11 @@ const ControllerOutput& WalkingController::step(const SensorFrame& s) {
   // COG target: the pattern's reference COG at the walking height above the stance soles.
   double ground_z = 0.5 * (foot_planned_[kRight].z() + foot_planned_[kLeft].z());
   if (ph.type == WalkPhase::kSingleSupport) ground_z = foot_planned_[static_cast<std::size_t>(1 - ph.swing_foot)].z();
+  // The ground under the robot moves when a foot lands higher or lower than planned: follow it
+  // smoothly (first order), never in one tick, or the stiff servos would jerk the body.
+  ground_z_ += (ground_z - ground_z_) * kControlPeriod_s / (kControlPeriod_s + params_.ground_height_time_constant_s);
   const double settle = params_.com_settle_s > 0.0 ? smoothstep(t / params_.com_settle_s) : 1.0;
-  const double com_z = ground_z + initial_com_z_m_ + settle * (params_.com_height_m - initial_com_z_m_);
+  const double com_z = ground_z_ + initial_com_z_m_ + settle * (params_.com_height_m - initial_com_z_m_);
   const Eigen::Vector3d com_des(pg.ref_cog_m.x(), pg.ref_cog_m.y(), com_z);
   const Eigen::Matrix3d R_WB = roll_pitch(posture_[0], posture_[1]);
   const WaistForComResult ik = kin_.solve_waist_for_com(com_des, R_WB, X_WS[kRight], X_WS[kLeft], waist_position_,
@@ -498,8 +657,24 @@ const ControllerOutput& WalkingController::step(const SensorFrame& s) {
   tm.ik_converged = ik.converged ? 1 : 0;
   tm.ik_limit_joint = ik.leg[0].limit_hit ? ik.leg[0].limit_joint : (ik.leg[1].limit_hit ? ik.leg[1].limit_joint : -1);
   tm.ik_failures = ik_failures_;
-  tm.single_support_duration_s = walk_.single_support_s;
-  tm.next_double_support_s = walk_.double_support_s;
+  for (int f = 0; f < 2; ++f) {
+    for (int i = 0; i < 3; ++i) tm.admittance_m[3 * f + i] = x_c_[static_cast<std::size_t>(f)][i];
+    tm.contact_state[3 * f] = detector_[static_cast<std::size_t>(f)].horizontal_contact(0) ? 1.0 : 0.0;
+    tm.contact_state[3 * f + 1] = detector_[static_cast<std::size_t>(f)].horizontal_contact(1) ? 1.0 : 0.0;
+    tm.contact_state[3 * f + 2] = detector_[static_cast<std::size_t>(f)].vertical_contact() ? 1.0 : 0.0;
+  }
+  {
+    double ss = 0.0, ds = 0.0;
+    for (std::size_t i = phase_index_; i < phases_.size(); ++i) {
+      if (ss == 0.0 && phases_[i].type == WalkPhase::kSingleSupport) ss = phases_[i].ticks * kControlPeriod_s;
+      if (ss != 0.0 && phases_[i].type == WalkPhase::kDoubleSupport) {
+        ds = phases_[i].ticks * kControlPeriod_s;
+        break;
+      }
+    }
+    tm.single_support_duration_s = ss;
+    tm.next_double_support_s = ds;
+  }
 
   out_.command = q_command_;
   ++tick_;

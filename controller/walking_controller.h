@@ -13,6 +13,8 @@
 #include <array>
 #include <vector>
 
+#include "controller/contact_detector.h"
+#include "controller/foot_admittance.h"
 #include "controller/kinematics.h"
 #include "controller/pattern_generator.h"
 #include "controller/support_polygon.h"
@@ -79,6 +81,8 @@ class WalkingController {
   ConvexPolygon sole_polygon(const Eigen::Vector3d& sole_m, double margin_m) const;
   void estimate(const SensorFrame& s);
   void stabilize(const PatternGeneratorOutput& pg);
+  void react(double t);
+  void land(int foot, const Eigen::Vector3d& position, bool contact);
   void add_event(EventKind kind, int foot, int axis, double value, const Eigen::Vector3d& position,
                  const Eigen::Vector3d& target);
 
@@ -106,6 +110,7 @@ class WalkingController {
   std::vector<WalkPhaseSpec> phases_;
   std::size_t phase_index_ = 0;
   int phase_tick_ = 0;
+  int phase_start_tick_ = 0;
   int steps_completed_ = 0;
 
   // State.
@@ -114,12 +119,14 @@ class WalkingController {
   std::array<Eigen::Vector3d, 2> foot_planned_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< current planned sole position per foot
   std::array<Eigen::Vector3d, 2> foot_command_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< sole position sent to IK (before corrections)
   double initial_com_z_m_ = 0.0;
+  double ground_z_ = 0.0;  ///< smoothed height of the stance soles (COG height reference)
   JointCommand q_command_;
   Eigen::Vector3d waist_position_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d measured_cog_ = Eigen::Vector3d::Zero();
   Eigen::Vector2d measured_cog_prev_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d measured_cog_vel_ = Eigen::Vector2d::Zero();
   std::array<double, 2> fz_{};
+  std::array<Wrench, 2> last_wrench_{};
   std::array<Eigen::Vector2d, 2> cop_sole_{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  ///< measured COP per foot in its sole frame
   Eigen::Vector2d measured_zmp_ = Eigen::Vector2d::Zero();
   bool measured_zmp_valid_ = false;
@@ -128,6 +135,17 @@ class WalkingController {
   double force_difference_ = 0.0;
   std::array<double, 2> posture_{};
   bool pending_replan_ = false;
+  // Reactive swing control.
+  std::array<FootAdmittance, 2> admittance_;
+  std::array<ContactDetector, 2> detector_;
+  std::array<Eigen::Vector3d, 2> x_c_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  double foot_mass_kg_ = 0.0;
+  int planned_ss_ticks_ = 0;          ///< single support duration as planned at lift-off
+  bool swing_contact_ = false;        ///< vertical contact detected in this single support
+  bool airborne_ = false;
+  double swing_start_z_ = 0.0;             ///< the swing foot has unloaded since lift-off
+  Eigen::Vector3d swing_command_ = Eigen::Vector3d::Zero();
+  std::array<Eigen::Vector3d, 2> measured_sole_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< from the encoders  ///< last swing sole command (with x_c)
   std::uint32_t ik_failures_ = 0;
   ConvexPolygon support_;
   ControllerOutput out_;

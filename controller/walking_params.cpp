@@ -54,10 +54,64 @@ void StabilizerParams::validate() const {
   range(p + "posture_limit_rad", posture_limit_rad, 0.0, 0.5);
 }
 
+void ReactiveParams::validate() const {
+  const std::string p = "controller.reactive.";
+  range(p + "swing_mass_kg", swing_mass_kg, 0.01, 100.0);
+  range(p + "swing_damping_ns_m", swing_damping_ns_m, 0.0, 1e5);
+  range(p + "swing_stiffness_n_m", swing_stiffness_n_m, 0.0, 1e6);
+  range(p + "swing_force_gain", swing_force_gain, 0.0, 10.0);
+  range(p + "landing_vertical_force_gain", landing_vertical_force_gain, 0.0, 10.0);
+  range(p + "max_displacement_m", max_displacement_m, 0.001, 0.2);
+  range(p + "horizontal_detect_m", horizontal_detect_m, 1e-4, 0.2);
+  range(p + "horizontal_release_m", horizontal_release_m, 0.0, horizontal_detect_m);
+  check(horizontal_release_ticks >= 1 && horizontal_release_ticks <= 200, p + "horizontal_release_ticks",
+        horizontal_release_ticks, "an integer in [1, 200]");
+  range(p + "vertical_detect_n", vertical_detect_n, 1.0, 2000.0);
+  range(p + "vertical_release_n", vertical_release_n, 0.0, vertical_detect_n);
+  check(min_hold_ticks >= 0 && min_hold_ticks <= 200, p + "min_hold_ticks", min_hold_ticks, "an integer in [0, 200]");
+  range(p + "min_next_double_support_s", min_next_double_support_s, 0.0, 2.0);
+  range(p + "max_extension_s", max_extension_s, 0.0, 2.0);
+  swing_gains().validate();
+  detector().validate();
+}
+
+FootAdmittanceGains ReactiveParams::swing_gains() const {
+  FootAdmittanceGains g;
+  for (int i = 0; i < 2; ++i) {
+    g.axis[static_cast<std::size_t>(i)] = {swing_mass_kg, swing_damping_ns_m, swing_stiffness_n_m, swing_force_gain};
+  }
+  g.axis[2] = {swing_mass_kg, swing_damping_ns_m, swing_stiffness_n_m, 0.0};
+  return g;
+}
+
+FootAdmittanceGains ReactiveParams::descent_gains() const {
+  FootAdmittanceGains g = swing_gains();
+  g.axis[2].force_gain = landing_vertical_force_gain;
+  return g;
+}
+
+FootAdmittanceGains ReactiveParams::stance_gains() const {
+  FootAdmittanceGains g;
+  for (auto& a : g.axis) a = {swing_mass_kg, swing_damping_ns_m, swing_stiffness_n_m, 0.0};
+  return g;
+}
+
+ContactDetectorParams ReactiveParams::detector() const {
+  ContactDetectorParams d;
+  d.horizontal_detect_m = horizontal_detect_m;
+  d.horizontal_release_m = horizontal_release_m;
+  d.horizontal_release_ticks = horizontal_release_ticks;
+  d.vertical_detect_n = vertical_detect_n;
+  d.vertical_release_n = vertical_release_n;
+  d.min_hold_ticks = min_hold_ticks;
+  return d;
+}
+
 void ControllerParams::validate() const {
   const std::string p = "controller.";
   range(p + "com_height_m", com_height_m, 0.5, 0.9);
   range(p + "com_settle_s", com_settle_s, 0.0, 10.0);
+  range(p + "ground_height_time_constant_s", ground_height_time_constant_s, 0.0, 10.0);
   range(p + "first_shift_s", first_shift_s, 0.05, 5.0);
   range(p + "final_shift_s", final_shift_s, 0.05, 5.0);
   check(lookahead_steps >= 1 && lookahead_steps <= 12, p + "lookahead_steps", lookahead_steps,
@@ -67,6 +121,7 @@ void ControllerParams::validate() const {
   pattern.validate();
   swing.validate();
   stabilizer.validate();
+  reactive.validate();
 }
 
 }  // namespace biped::controller

@@ -5,6 +5,8 @@
 
 #include <vector>
 
+#include "controller/contact_detector.h"
+#include "controller/foot_admittance.h"
 #include "controller/pattern_generator.h"
 #include "controller/swing_trajectory.h"
 
@@ -49,10 +51,52 @@ struct StabilizerParams {
   void validate() const;
 };
 
+/// The paper's reactive swing-foot control (Sections III-IV) and its ablation switches.
+///
+/// Which admittance (eq. (17)) gains are on in which phase, and why:
+///  - swing foot, horizontal x and y: ON and compliant (swing_* gains). A collision of the
+///    swinging foot with the terrain then yields instead of pushing the robot over, and shows
+///    up as the displacement x_c that eq. (22) detects.
+///  - swing foot, vertical: OFF (K_f = 0) while the foot rises (the paper blocks the external
+///    force in single support), ON (landing_vertical_force_gain) once it comes down: an early
+///    or late touch-down on terrain the controller cannot see is absorbed for the tick or two
+///    before eq. (23) detects it and the foot stops.
+///  - stance foot (single support) and both feet in double support: OFF on every axis, so the
+///    support is stiff; balance there is the stabilizer's job (damping and force difference
+///    control). A displacement left from the swing decays to zero on the springs.
+/// With phase_gains false the swing foot gets the stance gains (stiff, K_f = 0) too: nothing
+/// yields, x_c stays 0 and no horizontal collision can be detected.
+struct ReactiveParams {
+  bool phase_gains = true;      ///< phase-dependent foot admittance (key component 1)
+  bool swing_replan = true;     ///< stop on collision, retarget on release (Section III-B)
+  bool update_timing = true;    ///< end single support on contact / extend it (eqs. (15)-(16))
+  double swing_mass_kg = 1.5;           ///< M of eq. (17), swing foot x and y
+  double swing_damping_ns_m = 150.0;    ///< D_T
+  double swing_stiffness_n_m = 1500.0;  ///< K_T
+  double swing_force_gain = 1.0;        ///< K_f
+  double landing_vertical_force_gain = 1.0;  ///< K_f of the swing foot's z axis while it descends
+  double max_displacement_m = 0.04;     ///< |x_c| limit per axis
+  double horizontal_detect_m = 0.012;   ///< x_contact of eq. (22)
+  double horizontal_release_m = 0.006;  ///< hysteresis: release below this
+  int horizontal_release_ticks = 6;
+  double vertical_detect_n = 60.0;      ///< F_z contact of eq. (23)
+  double vertical_release_n = 25.0;
+  int min_hold_ticks = 4;               ///< no state change of an axis faster than this
+  double min_next_double_support_s = 0.1;  ///< floor on eq. (16)'s shortened double support
+  double max_extension_s = 0.25;        ///< a late landing is forced after this extension
+
+  void validate() const;
+  FootAdmittanceGains swing_gains() const;
+  FootAdmittanceGains descent_gains() const;
+  FootAdmittanceGains stance_gains() const;
+  ContactDetectorParams detector() const;
+};
+
 /// Everything the walking controller needs besides the model.
 struct ControllerParams {
   double com_height_m = 0.79;               ///< COG height above the stance soles while walking
   double com_settle_s = 0.5;                ///< time to move the COG from its initial height
+  double ground_height_time_constant_s = 0.2;  ///< the COG follows a change of stance height this slowly
   double first_shift_s = 0.6;               ///< first double support (weight to the stance foot)
   double final_shift_s = 0.8;               ///< last double support (back to both feet)
   int lookahead_steps = 4;                  ///< single supports planned ahead (terminal rest after)
@@ -61,6 +105,7 @@ struct ControllerParams {
   PatternGeneratorParams pattern;
   SwingParams swing;
   StabilizerParams stabilizer;
+  ReactiveParams reactive;
 
   void validate() const;
 };

@@ -3,6 +3,7 @@
 controller:
   com_height_m: 0.79             # COG height above the stance soles while walking
   com_settle_s: 0.5              # time to bring the COG from its initial height
+  ground_height_time_constant_s: 0.2  # the COG follows a change of stance height this slowly
   first_shift_s: 0.6             # first double support (weight onto the stance foot)
   final_shift_s: 0.8             # last double support (back onto both feet)
   lookahead_steps: 4             # single supports planned ahead; the COG comes to rest after them
@@ -11,13 +12,13 @@ controller:
   pattern:
     feedback_fast_pole_per_s: 50.0   # feedback poles {-w, -w, -this}
   swing:
-    swing_height_m: 0.05
+    swing_height_m: 0.035
     descent_speed_m_s: 0.25
     constant_descent_s: 0.06
     lift_fraction: 0.5
     horizontal_end_before_landing_s: 0.05
     stop_time_s: 0.05
-    release_speed_limit_m_s: 0.5
+    release_speed_limit_m_s: 2.0
     late_descent_limit_m: 0.05
   stabilizer:
     enabled: true
@@ -35,3 +36,21 @@ controller:
     posture_gain_1_s: 0.5
     posture_time_constant_s: 1.0
     posture_limit_rad: 0.1
+  reactive:                          # the paper's reactive swing-foot control (Sections III-IV)
+    phase_gains: true                # ablation switch: phase-dependent foot admittance
+    swing_replan: true               # ablation switch: stop on collision, retarget on release
+    update_timing: true              # ablation switch: end / extend single support on contact
+    swing_mass_kg: 1.5               # swing foot admittance (x, y): M, D_T, K_T, K_f of eq. (17)
+    swing_damping_ns_m: 150.0
+    swing_stiffness_n_m: 1500.0
+    swing_force_gain: 1.0
+    landing_vertical_force_gain: 1.0 # swing foot z compliance while it comes down
+    max_displacement_m: 0.04
+    horizontal_detect_m: 0.012       # x_contact of eq. (22)
+    horizontal_release_m: 0.006      # released below this (hysteresis)
+    horizontal_release_ticks: 6
+    vertical_detect_n: 60.0          # F_z contact of eq. (23)
+    vertical_release_n: 25.0
+    min_hold_ticks: 4
+    min_next_double_support_s: 0.1   # floor on eq. (16)
+    max_extension_s: 0.25            # a late landing is forced after this extension
