@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "app/params.h"
 #include "robot/urdf_loader.h"
 
@@ -104,6 +106,88 @@ TEST(Summary, JsonHasTheDocumentedKeys) {
     EXPECT_NE(j.find(key), std::string::npos) << key;
   }
   EXPECT_NE(j.find("\"landing\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace biped::app
+
+namespace biped::app {
+namespace {
+
+using controller::EventKind;
+
+std::vector<controller::Event> events_of(const WalkSummary& s, int foot, EventKind kind) {
+  std::vector<controller::Event> out;
+  for (const controller::Event& e : s.events) {
+    if (e.foot == foot && e.kind == static_cast<int>(kind)) out.push_back(e);
+  }
+  return out;
+}
+
+// The paper's Section V, first terrain 2 cm: the right foot's second swing hits the block's
+// edge early in single support, the admittance absorbs it, the collision is detected, the foot
+// stops, rises, is released and lands close to its original target.
+TEST(Reactive, PaperTwoCentimetreBlockIsHitReleasedAndTheFootLandsNearThePlan) {
+  const WalkRun r = walk("data/scenarios/paper_2cm.yaml", {});
+  EXPECT_FALSE(r.summary.fell);
+  EXPECT_TRUE(r.summary.walk_completed);
+  const auto contacts = events_of(r.summary, kRight, EventKind::kHorizontalContact);
+  const auto releases = events_of(r.summary, kRight, EventKind::kHorizontalRelease);
+  ASSERT_FALSE(contacts.empty());
+  ASSERT_FALSE(releases.empty());
+  const auto lift_offs = events_of(r.summary, kRight, EventKind::kLiftOff);
+  ASSERT_GE(lift_offs.size(), 2u);
+  const controller::Event& second = lift_offs[1];
+  // Early in the second right single support (0.7 s long).
+  EXPECT_GT(contacts.front().t_s, second.t_s);
+  EXPECT_LT(contacts.front().t_s - second.t_s, 0.25);
+  EXPECT_EQ(contacts.front().axis, 0);
+  EXPECT_GT(releases.front().t_s, contacts.front().t_s);
+  // The landing of that swing, within 5 cm of the target planned at lift-off.
+  const auto landings = events_of(r.summary, kRight, EventKind::kLanding);
+  const controller::Event* land = nullptr;
+  for (const auto& e : landings) {
+    if (e.t_s > releases.front().t_s) {
+      land = &e;
+      break;
+    }
+  }
+  ASSERT_NE(land, nullptr);
+  EXPECT_LT(releases.front().t_s, land->t_s);
+  const double err = std::hypot(land->position_m[0] - second.target_m[0], land->position_m[1] - second.target_m[1]);
+  EXPECT_LT(err, 0.05) << "landed " << err << " m from the plan";
+}
+
+// A raised landing spot: the landing is felt about 0.1 s early and the single support ends
+// there (0.7 -> about 0.6 s).
+TEST(Reactive, EarlyContactShortensTheSingleSupport) {
+  const WalkRun r = walk("data/scenarios/early_contact.yaml", {});
+  EXPECT_FALSE(r.summary.fell);
+  const auto early = events_of(r.summary, kRight, EventKind::kEarlyLanding);
+  ASSERT_EQ(early.size(), 1u);
+  const auto lift_offs = events_of(r.summary, kRight, EventKind::kLiftOff);
+  double lift = -1;
+  for (const auto& e : lift_offs) {
+    if (e.t_s < early.front().t_s) lift = e.t_s;
+  }
+  ASSERT_GE(lift, 0.0);
+  EXPECT_NEAR(early.front().t_s - lift, 0.6, 0.03);
+  // The foot stopped on the tile, 2.3 cm up, which the controller was never told about.
+  EXPECT_NEAR(early.front().position_m[2], 0.023, 0.004);
+}
+
+// Ablations on paper_2cm: without phase-dependent gains the swing foot is as stiff as the
+// stance foot, nothing is absorbed or detected, the foot keeps pushing and the robot falls (as
+// the paper says); without the swing replanning the foot pushes on along its plan, which the
+// robot survives here but with a larger torso tilt than the method.
+TEST(Reactive, AblationsOnPaperTwoCentimetresDifferFromTheMethod) {
+  const WalkRun method = walk("data/scenarios/paper_2cm.yaml", {});
+  const WalkRun no_gains = walk("data/scenarios/paper_2cm.yaml", {"controller.reactive.phase_gains=false"});
+  const WalkRun no_replan = walk("data/scenarios/paper_2cm.yaml", {"controller.reactive.swing_replan=false"});
+  EXPECT_FALSE(method.summary.fell);
+  EXPECT_TRUE(no_gains.summary.fell);
+  EXPECT_TRUE(events_of(no_gains.summary, kRight, EventKind::kHorizontalContact).empty());
+  EXPECT_GT(no_replan.summary.max_tilt_deg, method.summary.max_tilt_deg);
 }
 
 }  // namespace
