@@ -203,7 +203,7 @@ void WalkingController::enter_phase(std::size_t index) {
     // forced landing): the foot is where it was commanded, at the planned height.
     Eigen::Vector3d p = swing_command_;
     p.z() = footprints_[static_cast<std::size_t>(prev.footprint)].sole_m.z();
-    land(prev.swing_foot, p, false);
+    land(prev.swing_foot, p);
   }
   phase_index_ = index;
   phase_tick_ = 0;
@@ -241,7 +241,7 @@ void WalkingController::add_event(EventKind kind, int foot, int axis, double val
   e.target_m = {target.x(), target.y(), target.z()};
 }
 
-void WalkingController::land(int foot, const Eigen::Vector3d& position, bool contact) {
+void WalkingController::land(int foot, const Eigen::Vector3d& position) {
   const WalkPhaseSpec& ph = phases_[phase_index_];
   const std::size_t fi = static_cast<std::size_t>(ph.footprint);
   const Eigen::Vector3d planned = footprints_[fi].sole_m;
@@ -348,7 +348,7 @@ void WalkingController::react(double t) {
       } else if (early_s < -1.5 * kControlPeriod_s) {
         add_event(EventKind::kLateLanding, f, 2, contact.z(), p, footprints_[static_cast<std::size_t>(ph.footprint)].sole_m);
       }
-      land(f, p, true);
+      land(f, p);
       pending_replan_ = true;
     }
   }

@@ -82,7 +82,7 @@ class WalkingController {
   void estimate(const SensorFrame& s);
   void stabilize(const PatternGeneratorOutput& pg);
   void react(double t);
-  void land(int foot, const Eigen::Vector3d& position, bool contact);
+  void land(int foot, const Eigen::Vector3d& position);
   void add_event(EventKind kind, int foot, int axis, double value, const Eigen::Vector3d& position,
                  const Eigen::Vector3d& target);
 
