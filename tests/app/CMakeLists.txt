@@ -1,9 +1,14 @@
 # Tests of the app folder: configuration and scenario loading, and (once they exist) the
 # parameter binders, the walk loop and the run summary.
 if(TARGET biped::app)
-  foreach(t config_test scenario_test params_test walk_loop_test summary_test)
+  foreach(t config_test scenario_test params_test walk_loop_test summary_test main_test)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
       biped_test(${t} SOURCES ${t}.cpp LIBS biped::app)
     endif()
   endforeach()
+endif()
+
+# The command line is exercised through the real binary.
+if(TARGET main_test)
+  add_dependencies(main_test biped)
 endif()
