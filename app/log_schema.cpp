@@ -4,6 +4,12 @@ namespace biped::app {
 
 TruthRecord make_truth_record(const sim::GroundTruth& t) {
   TruthRecord r;
+  make_truth_record(t, &r);
+  return r;
+}
+
+void make_truth_record(const sim::GroundTruth& t, TruthRecord* out) {
+  TruthRecord& r = *out;
   r.tick = t.tick;
   r.time_s = t.time_s;
   auto put3 = [](std::array<double, 3>& a, const Eigen::Vector3d& v) { a = {v.x(), v.y(), v.z()}; };
@@ -29,6 +35,8 @@ TruthRecord make_truth_record(const sim::GroundTruth& t) {
   put3(r.right_contact_torque_origin_nm, t.contact_torque_origin_nm[0]);
   put3(r.left_contact_torque_origin_nm, t.contact_torque_origin_nm[1]);
   r.contact_count = {static_cast<double>(t.contact_count[0]), static_cast<double>(t.contact_count[1])};
+  r.right_contact_points_m.fill(0.0);  // slots past the contact count stay zero, as in a fresh record
+  r.left_contact_points_m.fill(0.0);
   for (int f = 0; f < 2; ++f) {
     auto& pts = f == 0 ? r.right_contact_points_m : r.left_contact_points_m;
     for (int i = 0; i < t.contact_count[static_cast<std::size_t>(f)] && i < sim::kMaxTruthContacts; ++i) {
@@ -43,7 +51,6 @@ TruthRecord make_truth_record(const sim::GroundTruth& t) {
   pose(r.left_sole_pose.data(), t.X_W_sole[1]);
   r.link_poses.resize(7 * t.link_poses.size());
   for (std::size_t i = 0; i < t.link_poses.size(); ++i) pose(&r.link_poses[7 * i], t.link_poses[i]);
-  return r;
 }
 
 namespace {

@@ -60,6 +60,9 @@ struct TruthRecord {
 };
 
 TruthRecord make_truth_record(const sim::GroundTruth& t);
+/// The same into `out`, reusing its link_poses storage (no allocation once it has the size):
+/// for the per-tick recording.
+void make_truth_record(const sim::GroundTruth& t, TruthRecord* out);
 
 template <class T, class V>
 void visit_truth_fields(T& r, V&& v) {
@@ -168,6 +171,51 @@ void decode(const recorder::DecodedMessage& m, T& value, Visit visit, const std:
       for (std::size_t i = 0; i < f.size(); ++i) f[i] = bits_to_double(d->raw[i]);
     }
   });
+}
+
+/// Decodes a message written in this binary's own layout of T (the caller has checked that the
+/// channel's schema text equals the one field_specs(T, visit) generates) straight from its
+/// bytes, without the generic decoder: every field in visit order at its wire size, exactly as
+/// encode() wrote it. Returns false (value unspecified) when `size` is not the layout's size.
+/// std::vector fields are read with their current size.
+template <class T, class Visit>
+bool decode_own_layout(const std::uint8_t* data, std::size_t size, T& value, Visit visit) {
+  std::size_t expected = 0;
+  visit(value, [&](const char*, const char*, const auto& f) {
+    using F = std::decay_t<decltype(f)>;
+    if constexpr (std::is_arithmetic_v<F>) {
+      expected += sizeof(F);
+    } else {
+      expected += sizeof(double) * f.size();
+    }
+  });
+  if (expected != size) return false;
+  std::size_t pos = 0;
+  visit(value, [&](const char*, const char*, auto& f) {
+    using F = std::decay_t<decltype(f)>;
+    static_assert(std::is_arithmetic_v<F> || std::is_same_v<typename F::value_type, double>,
+                  "arrays are logged as float64[N]");
+    auto load = [&](auto* out, std::size_t n) {
+      using E = std::remove_pointer_t<decltype(out)>;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+      if (n > 0) std::memcpy(out, data + pos, sizeof(E) * n);
+      pos += sizeof(E) * n;
+#else
+      for (std::size_t i = 0; i < n; ++i) {
+        std::uint64_t bits = 0;
+        for (std::size_t b = 0; b < sizeof(E); ++b) bits |= static_cast<std::uint64_t>(data[pos + b]) << (8 * b);
+        pos += sizeof(E);
+        std::memcpy(&out[i], &bits, sizeof(E));
+      }
+#endif
+    };
+    if constexpr (std::is_arithmetic_v<F>) {
+      load(&f, 1);
+    } else {
+      load(f.data(), f.size());
+    }
+  });
+  return true;
 }
 
 // Visit adaptors for the structs of a walk log.

@@ -80,6 +80,7 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
   std::unique_ptr<recorder::McapWriter> log;
   std::unique_ptr<recorder::MessageBuilder> b_sensors, b_command, b_tel, b_truth, b_event;
   std::uint16_t ch_sensors = 0, ch_command = 0, ch_tel = 0, ch_truth = 0, ch_event = 0;
+  TruthRecord truth_record;
   if (!options.log_path.empty()) {
     recorder::McapWriterOptions wo;
     wo.profile = "";
@@ -137,7 +138,8 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
       log->write(ch_sensors, t_ns, t_ns, encode(*b_sensors, frame, visit_sensors));
       log->write(ch_command, t_ns, t_ns, encode(*b_command, out.command, visit_command));
       log->write(ch_tel, t_ns, t_ns, encode(*b_tel, out.telemetry, visit_telemetry));
-      log->write(ch_truth, t_ns, t_ns, encode(*b_truth, make_truth_record(sim.truth()), visit_truth));
+      make_truth_record(sim.truth(), &truth_record);  // reuses the record's storage
+      log->write(ch_truth, t_ns, t_ns, encode(*b_truth, truth_record, visit_truth));
       for (int e = 0; e < out.event_count; ++e) {
         log->write(ch_event, t_ns, t_ns, encode(*b_event, out.events[static_cast<std::size_t>(e)], visit_event));
       }
