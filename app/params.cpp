@@ -85,6 +85,8 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   r.max_displacement_m = p.get_double(q + "max_displacement_m", 0.001, 0.2);
   r.horizontal_detect_m = p.get_double(q + "horizontal_detect_m", 1e-4, 0.2);
   r.horizontal_release_m = p.get_double(q + "horizontal_release_m", 0.0, 0.2);
+  r.release_min_time_to_landing_s = p.get_double(q + "release_min_time_to_landing_s", 0.0, 5.0);
+  r.retreat_m = p.get_double(q + "retreat_m", 0.0, 0.2);
   r.horizontal_release_ticks = p.get_int(q + "horizontal_release_ticks", 1, 200);
   r.vertical_detect_n = p.get_double(q + "vertical_detect_n", 1.0, 2000.0);
   r.vertical_release_n = p.get_double(q + "vertical_release_n", 0.0, 2000.0);

@@ -304,9 +304,30 @@ void WalkingController::react(double t) {
       const int axis = static_cast<int>(e.axis);
       if (e.axis != ContactAxis::kZ) {
         if (e.kind == ContactEventKind::kDetected) {
+          // Where the sole really was when it touched (the encoders' view), and which way it was
+          // going.
+          contact_position_[static_cast<std::size_t>(axis)] = measured_sole_[static_cast<std::size_t>(f)][axis];
+          contact_direction_[static_cast<std::size_t>(axis)] =
+              swing_.target_m()[axis] >= swing_command_[axis] ? 1.0 : -1.0;
           if (rp.swing_replan) swing_.on_horizontal_contact(axis);
           add_event(EventKind::kHorizontalContact, f, axis, e.value, swing_command_, swing_.target_m());
         } else {
+          // A release this close to the planned landing cannot carry the foot over what it hit:
+          // the foot stays stopped and lands where it is (the paper's 3 cm case).
+          const double t_land = (phase_start_tick_ + phases_[phase_index_].ticks) * kControlPeriod_s;
+          if (rp.swing_replan && t_land - t < rp.release_min_time_to_landing_s) {
+            // The foot is not released. It has sprung forward as the contact force vanished
+            // (the obstacle is now below it): bring it back to where it touched, a little
+            // behind, so that it lands in front of the obstacle, not on its edge.
+            swing_.on_horizontal_release(axis, t);
+            Eigen::Vector3d target = swing_.target_m();
+            target[axis] = contact_position_[static_cast<std::size_t>(axis)] -
+                           contact_direction_[static_cast<std::size_t>(axis)] * rp.retreat_m;
+            swing_.set_target(target);
+            footprints_[static_cast<std::size_t>(ph.footprint)].sole_m.head<2>() = target.head<2>();
+            pending_replan_ = true;
+            continue;
+          }
           if (rp.swing_replan) {
             // Eq. (14): new landing target under the speed limit, to the pattern generator at once.
             const Eigen::Vector3d target = swing_.on_horizontal_release(axis, t);

@@ -143,7 +143,9 @@ class WalkingController {
   int planned_ss_ticks_ = 0;          ///< single support duration as planned at lift-off
   bool swing_contact_ = false;        ///< vertical contact detected in this single support
   bool airborne_ = false;
-  double swing_start_z_ = 0.0;             ///< the swing foot has unloaded since lift-off
+  double swing_start_z_ = 0.0;
+  std::array<double, 2> contact_position_{};   ///< sole x, y when a horizontal collision was detected
+  std::array<double, 2> contact_direction_{};  ///< +1 / -1: the way the sole moved on that axis             ///< the swing foot has unloaded since lift-off
   Eigen::Vector3d swing_command_ = Eigen::Vector3d::Zero();
   std::array<Eigen::Vector3d, 2> measured_sole_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< from the encoders  ///< last swing sole command (with x_c)
   std::uint32_t ik_failures_ = 0;

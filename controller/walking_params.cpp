@@ -64,6 +64,8 @@ void ReactiveParams::validate() const {
   range(p + "max_displacement_m", max_displacement_m, 0.001, 0.2);
   range(p + "horizontal_detect_m", horizontal_detect_m, 1e-4, 0.2);
   range(p + "horizontal_release_m", horizontal_release_m, 0.0, horizontal_detect_m);
+  range(p + "release_min_time_to_landing_s", release_min_time_to_landing_s, 0.0, 5.0);
+  range(p + "retreat_m", retreat_m, 0.0, 0.2);
   check(horizontal_release_ticks >= 1 && horizontal_release_ticks <= 200, p + "horizontal_release_ticks",
         horizontal_release_ticks, "an integer in [1, 200]");
   range(p + "vertical_detect_n", vertical_detect_n, 1.0, 2000.0);

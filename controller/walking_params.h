@@ -78,6 +78,10 @@ struct ReactiveParams {
   double max_displacement_m = 0.04;     ///< |x_c| limit per axis
   double horizontal_detect_m = 0.012;   ///< x_contact of eq. (22)
   double horizontal_release_m = 0.006;  ///< hysteresis: release below this
+  /// A release later than this before the planned landing is not acted on: the foot stays
+  /// stopped and lands where it is (there is no time left to carry it over the obstacle).
+  double release_min_time_to_landing_s = 0.3;
+  double retreat_m = 0.02;  ///< a foot not released lands this far behind where it touched
   int horizontal_release_ticks = 6;
   double vertical_detect_n = 60.0;      ///< F_z contact of eq. (23)
   double vertical_release_n = 25.0;

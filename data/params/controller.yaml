@@ -49,6 +49,8 @@ controller:
     horizontal_detect_m: 0.012       # x_contact of eq. (22)
     horizontal_release_m: 0.006      # released below this (hysteresis)
     horizontal_release_ticks: 6
+    release_min_time_to_landing_s: 0.3  # a later release is not acted on: the foot lands where it stopped
+    retreat_m: 0.02                  # ... this far behind where it touched
     vertical_detect_n: 60.0          # F_z contact of eq. (23)
     vertical_release_n: 25.0
     min_hold_ticks: 4
