@@ -10,22 +10,37 @@ namespace biped::recorder::mcap {
 const std::uint8_t kMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
 
 namespace {
-std::array<std::uint32_t, 256> make_crc_table() {
-  std::array<std::uint32_t, 256> table{};
+// Slicing-by-8 tables: kTables[0] is the classic byte table; kTables[k][i] is the CRC of byte i
+// followed by k zero bytes, so eight input bytes are folded per step.
+using CrcTables = std::array<std::array<std::uint32_t, 256>, 8>;
+CrcTables make_crc_tables() {
+  CrcTables t{};
   for (std::uint32_t i = 0; i < 256; ++i) {
     std::uint32_t c = i;
     for (int k = 0; k < 8; ++k) c = (c & 1u) ? (0xEDB88320u ^ (c >> 1)) : (c >> 1);
-    table[i] = c;
+    t[0][i] = c;
   }
-  return table;
+  for (std::size_t k = 1; k < 8; ++k) {
+    for (std::size_t i = 0; i < 256; ++i) t[k][i] = t[0][t[k - 1][i] & 0xFFu] ^ (t[k - 1][i] >> 8);
+  }
+  return t;
 }
 }  // namespace
 
 std::uint32_t crc32_update(std::uint32_t crc, const void* data, std::size_t size) {
-  static const std::array<std::uint32_t, 256> kTable = make_crc_table();  // constant, not state
+  static const CrcTables kT = make_crc_tables();  // constant, not state
   const auto* p = static_cast<const std::uint8_t*>(data);
   std::uint32_t c = crc ^ 0xFFFFFFFFu;
-  for (std::size_t i = 0; i < size; ++i) c = kTable[(c ^ p[i]) & 0xFFu] ^ (c >> 8);
+  while (size >= 8) {
+    // Little-endian assembly of the next 8 bytes (independent of the host's byte order).
+    const std::uint32_t lo = c ^ (static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
+                                  static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24);
+    c = kT[7][lo & 0xFFu] ^ kT[6][(lo >> 8) & 0xFFu] ^ kT[5][(lo >> 16) & 0xFFu] ^ kT[4][lo >> 24] ^
+        kT[3][p[4]] ^ kT[2][p[5]] ^ kT[1][p[6]] ^ kT[0][p[7]];
+    p += 8;
+    size -= 8;
+  }
+  for (std::size_t i = 0; i < size; ++i) c = kT[0][(c ^ p[i]) & 0xFFu] ^ (c >> 8);
   return c ^ 0xFFFFFFFFu;
 }
 
@@ -68,7 +83,7 @@ void ByteWriter::end_record(std::size_t start) {
 
 void ByteReader::need(std::uint64_t n) const {
   if (n > size_ - pos_) {
-    throw InputError(context_ + ": field at byte " + std::to_string(pos_) + " needs " +
+    throw InputError((context_ref_ ? *context_ref_ : context_) + ": field at byte " + std::to_string(pos_) + " needs " +
                      std::to_string(n) + " bytes, only " + std::to_string(size_ - pos_) +
                      " remain in the record");
   }
@@ -118,7 +133,7 @@ const std::uint8_t* ByteReader::bytes64(std::uint64_t* size) {
 std::map<std::string, std::string> ByteReader::str_map() {
   std::uint32_t len = 0;
   const std::uint8_t* p = bytes32(&len);
-  ByteReader sub(p, len, context_ + " (map)");
+  ByteReader sub(p, len, (context_ref_ ? *context_ref_ : context_) + " (map)");
   std::map<std::string, std::string> m;
   while (sub.remaining() > 0) {
     std::string k = sub.str();

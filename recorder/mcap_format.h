@@ -70,6 +70,10 @@ class ByteReader {
  public:
   ByteReader(const std::uint8_t* data, std::size_t size, std::string context)
       : data_(data), size_(size), context_(std::move(context)) {}
+  /// The same without copying the context: `*context` must outlive the reader (for readers
+  /// made per record in a loop).
+  ByteReader(const std::uint8_t* data, std::size_t size, const std::string* context)
+      : data_(data), size_(size), context_ref_(context) {}
   std::uint8_t u8();
   std::uint16_t u16();
   std::uint32_t u32();
@@ -91,6 +95,7 @@ class ByteReader {
   std::size_t size_;
   std::size_t pos_ = 0;
   std::string context_;
+  const std::string* context_ref_ = nullptr;  ///< used instead of context_ when set
 };
 
 }  // namespace biped::recorder::mcap

@@ -41,6 +41,7 @@ McapReader::McapReader(McapReaderOptions options) : options_(options) { options_
 
 McapReader::~McapReader() {
   if (file_) std::fclose(file_);
+  if (zstd_dctx_) ZSTD_freeDCtx(static_cast<ZSTD_DCtx*>(zstd_dctx_));
 }
 
 void McapReader::read_at(std::uint64_t offset, std::size_t size, std::uint8_t* out) {
@@ -483,9 +484,14 @@ void McapReader::load_chunk(const ChunkInfo& info, std::vector<std::uint8_t>* ou
     out->resize(usize);
     read_at(data_at, usize, out->data());
   } else if (compression == "zstd") {
-    const std::vector<std::uint8_t> comp = read_vec(data_at, csize);
+    // The compressed bytes go to a reused buffer (csize is within the file: checked above).
+    compressed_.resize(static_cast<std::size_t>(csize));
+    read_at(data_at, compressed_.size(), compressed_.data());
     out->resize(usize);
-    const std::size_t got = ZSTD_decompress(out->data(), out->size(), comp.data(), comp.size());
+    if (!zstd_dctx_) zstd_dctx_ = ZSTD_createDCtx();
+    if (!zstd_dctx_) throw InputError(name + ": cannot create a zstd decompression context");
+    const std::size_t got = ZSTD_decompressDCtx(static_cast<ZSTD_DCtx*>(zstd_dctx_), out->data(), out->size(),
+                                                compressed_.data(), compressed_.size());
     if (ZSTD_isError(got)) {
       throw InputError(name + ": zstd decompression failed: " + ZSTD_getErrorName(got));
     }
@@ -510,12 +516,13 @@ void McapReader::parse_chunk_records(const ChunkInfo& info,
                                      const std::vector<std::uint8_t>& records, bool register_defs,
                                      const std::function<void(const MessageView&)>& fn) {
   const std::string name = chunk_name(info);
-  ByteReader all(records.data(), records.size(), name);
+  const std::string record_name = name + " record";
+  ByteReader all(records.data(), records.size(), &name);
   while (all.remaining() > 0) {
     const std::uint8_t op = all.u8();
     std::uint64_t len = 0;
     const std::uint8_t* body = all.bytes64(&len);
-    ByteReader r(body, len, name + " record");
+    ByteReader r(body, len, &record_name);
     if (op == static_cast<std::uint8_t>(Op::kMessage)) {
       MessageView m;
       m.channel_id = r.u16();
@@ -605,68 +612,84 @@ void McapReader::rewind() {
   cursor_ready_ = true;
 }
 
-bool McapReader::next_batch(std::vector<MessageRecord>* batch) {
-  if (!file_) throw std::logic_error("McapReader::next_batch: no open file");
+bool McapReader::next_batch_views(std::vector<MessageView>* batch) {
+  if (!file_) throw std::logic_error("McapReader::next_batch_views: no open file");
   if (!cursor_ready_) rewind();
   batch->clear();
+  const auto loose_view = [&](std::size_t i) {
+    const MessageRecord& r = loose_[loose_order_[i]].record;
+    MessageView v;
+    v.channel_id = r.channel_id;
+    v.sequence = r.sequence;
+    v.log_time_ns = r.log_time_ns;
+    v.publish_time_ns = r.publish_time_ns;
+    v.data = r.data.data();
+    v.size = r.data.size();
+    return v;
+  };
   if (cursor_chunk_ >= cursor_order_.size()) {
-    for (; cursor_loose_ < loose_order_.size(); ++cursor_loose_) {
-      batch->push_back(loose_[loose_order_[cursor_loose_]].record);
-    }
+    for (; cursor_loose_ < loose_order_.size(); ++cursor_loose_) batch->push_back(loose_view(cursor_loose_));
     return !batch->empty();
   }
   // One group of chunks whose log-time ranges overlap, merged by log time (ties: file order).
+  // Each chunk of the group is decompressed into its own reused buffer, which the views point
+  // into until the next call.
   std::uint64_t group_end = chunks_[cursor_order_[cursor_chunk_]].end_ns;
   std::size_t j = cursor_chunk_;
+  std::size_t buffers_used = 0;
   while (j < cursor_order_.size() &&
          (j == cursor_chunk_ || chunks_[cursor_order_[j]].start_ns <= group_end)) {
     const ChunkInfo& c = chunks_[cursor_order_[j]];
     group_end = std::max(group_end, c.end_ns);
     ++j;
     if (c.ordinal < bad_chunk_.size() && bad_chunk_[c.ordinal]) continue;
+    if (group_records_.size() <= buffers_used) group_records_.emplace_back();
+    std::vector<std::uint8_t>& records = group_records_[buffers_used];
     try {
-      load_chunk(c, &records_, nullptr);
+      load_chunk(c, &records, nullptr);
     } catch (const InputError& e) {
       if (!options_.skip_bad_chunks) throw;
       warnings_.push_back(std::string("skipped: ") + e.what());
       continue;
     }
-    parse_chunk_records(c, records_, false, [&](const MessageView& m) {
-      MessageRecord r;
-      r.channel_id = m.channel_id;
-      r.sequence = m.sequence;
-      r.log_time_ns = m.log_time_ns;
-      r.publish_time_ns = m.publish_time_ns;
-      r.data.assign(m.data, m.data + m.size);
-      batch->push_back(std::move(r));
-    });
+    parse_chunk_records(c, records, false, [&](const MessageView& m) { batch->push_back(m); });
+    ++buffers_used;
   }
   cursor_chunk_ = j;
   while (cursor_loose_ < loose_order_.size() &&
          loose_[loose_order_[cursor_loose_]].record.log_time_ns <= group_end) {
-    batch->push_back(loose_[loose_order_[cursor_loose_]].record);
+    batch->push_back(loose_view(cursor_loose_));
     ++cursor_loose_;
   }
-  std::stable_sort(batch->begin(), batch->end(), [](const MessageRecord& a, const MessageRecord& b) {
-    return a.log_time_ns < b.log_time_ns;
-  });
+  const auto by_time = [](const MessageView& a, const MessageView& b) { return a.log_time_ns < b.log_time_ns; };
+  if (!std::is_sorted(batch->begin(), batch->end(), by_time)) {
+    std::stable_sort(batch->begin(), batch->end(), by_time);
+  }
+  return true;
+}
+
+bool McapReader::next_batch(std::vector<MessageRecord>* batch) {
+  if (!file_) throw std::logic_error("McapReader::next_batch: no open file");
+  batch->clear();
+  if (!next_batch_views(&views_)) return false;
+  batch->reserve(views_.size());
+  for (const MessageView& m : views_) {
+    MessageRecord r;
+    r.channel_id = m.channel_id;
+    r.sequence = m.sequence;
+    r.log_time_ns = m.log_time_ns;
+    r.publish_time_ns = m.publish_time_ns;
+    r.data.assign(m.data, m.data + m.size);
+    batch->push_back(std::move(r));
+  }
   return true;
 }
 
 void McapReader::read_messages(const std::function<void(const MessageView&)>& fn) {
   rewind();
-  std::vector<MessageRecord> batch;
-  while (next_batch(&batch)) {
-    for (const MessageRecord& r : batch) {
-      MessageView v;
-      v.channel_id = r.channel_id;
-      v.sequence = r.sequence;
-      v.log_time_ns = r.log_time_ns;
-      v.publish_time_ns = r.publish_time_ns;
-      v.data = r.data.data();
-      v.size = r.data.size();
-      fn(v);
-    }
+  std::vector<MessageView> batch;
+  while (next_batch_views(&batch)) {
+    for (const MessageView& v : batch) fn(v);
   }
   rewind();
 }

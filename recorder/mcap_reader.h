@@ -151,6 +151,10 @@ class McapReader {
   /// Pull-style iteration in the same order as read_messages(): fills `batch` with the next
   /// group of messages (one group of time-overlapping chunks); returns false at the end.
   bool next_batch(std::vector<MessageRecord>* batch);
+  /// next_batch() without copying the messages: the views point into the reader's buffers and
+  /// stay valid until the next call of next_batch_views(), next_batch(), rewind() or
+  /// read_messages() (no allocation once the buffers have grown).
+  bool next_batch_views(std::vector<MessageView>* batch);
   /// Restarts next_batch() from the first message.
   void rewind();
   /// read_messages() collected into records (the whole log in memory: for small logs/tests).
@@ -201,7 +205,10 @@ class McapReader {
   bool cursor_ready_ = false;
   std::vector<std::size_t> cursor_order_, loose_order_;
   std::size_t cursor_chunk_ = 0, cursor_loose_ = 0;
-  std::vector<std::uint8_t> records_;
+  std::vector<std::vector<std::uint8_t>> group_records_;  ///< decompressed chunks of the group
+  std::vector<MessageView> views_;                         ///< next_batch()'s views
+  std::vector<std::uint8_t> compressed_;                   ///< compressed bytes of one chunk
+  void* zstd_dctx_ = nullptr;                              ///< ZSTD_DCtx, made on first use
 };
 
 }  // namespace biped::recorder

@@ -200,9 +200,13 @@ const FieldSpec& MessageBuilder::next(FieldType type, bool array) {
   return f;
 }
 
-void MessageBuilder::put(const void* data, std::size_t size) {
+void MessageBuilder::reserve_more(std::size_t size) {
   if (used_ + size > buffer_.size()) buffer_.resize(std::max(used_ + size, 2 * buffer_.size()));
-  std::memcpy(buffer_.data() + used_, data, size);
+}
+
+void MessageBuilder::put(const void* data, std::size_t size) {
+  reserve_more(size);
+  if (size > 0) std::memcpy(buffer_.data() + used_, data, size);
   used_ += size;
 }
 
@@ -255,11 +259,17 @@ MessageBuilder& MessageBuilder::add_float64_array(const double* values, std::siz
                            std::to_string(f.array_len) + " elements, given " +
                            std::to_string(count));
   }
+  reserve_more(8 * count);
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+  // The host's doubles are already the little-endian wire format: one copy.
+  if (count > 0) std::memcpy(buffer_.data() + used_, values, 8 * count);
+  used_ += 8 * count;
+#else
   for (std::size_t i = 0; i < count; ++i) {
-    std::uint8_t b[8];
-    to_le<double>(values[i], b);
-    put(b, 8);
+    to_le<double>(values[i], buffer_.data() + used_);
+    used_ += 8;
   }
+#endif
   return *this;
 }
 

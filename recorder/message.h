@@ -76,6 +76,8 @@ class MessageBuilder {
  private:
   const FieldSpec& next(FieldType type, bool array);
   void put(const void* data, std::size_t size);
+  /// Grows the buffer so that `size` more bytes fit after used_.
+  void reserve_more(std::size_t size);
 
   MessageSpec spec_;
   std::vector<std::uint8_t> buffer_;
