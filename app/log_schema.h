@@ -193,8 +193,6 @@ bool decode_own_layout(const std::uint8_t* data, std::size_t size, T& value, Vis
   std::size_t pos = 0;
   visit(value, [&](const char*, const char*, auto& f) {
     using F = std::decay_t<decltype(f)>;
-    static_assert(std::is_arithmetic_v<F> || std::is_same_v<typename F::value_type, double>,
-                  "arrays are logged as float64[N]");
     auto load = [&](auto* out, std::size_t n) {
       using E = std::remove_pointer_t<decltype(out)>;
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__

@@ -85,6 +85,7 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
     recorder::McapWriterOptions wo;
     wo.profile = "";
     wo.library = std::string("biped ") + BIPED_VERSION;
+    wo.zstd_level = 1;  // level 3 cost ~4 % of a walk's CPU time for 2 % smaller logs
     log = std::make_unique<recorder::McapWriter>(wo);
     log->open(options.log_path);
     const recorder::MessageSpec specs[] = {sensors_spec(), command_spec(), telemetry_spec(),
