@@ -11,40 +11,13 @@
 
 #include "robot/input_error.h"
 
-// ---- Allocation counter: every global operator new is replaced; counting is switched on only
-// between the markers of the no-allocation test.
+#include "tests/support/alloc_counter.h"
+
 namespace {
-std::atomic<bool> g_count_allocations{false};
-std::atomic<long> g_allocations{0};
-void* counted_alloc(std::size_t n) {
-  if (g_count_allocations.load()) ++g_allocations;
-  void* p = std::malloc(n == 0 ? 1 : n);
-  if (!p) throw std::bad_alloc();
-  return p;
-}
-void* counted_aligned_alloc(std::size_t n, std::size_t align) {
-  if (g_count_allocations.load()) ++g_allocations;
-  void* p = nullptr;
-  if (posix_memalign(&p, std::max(align, sizeof(void*)), n == 0 ? 1 : n) != 0) throw std::bad_alloc();
-  return p;
-}
+using biped::test::g_allocations;
+auto& g_count_allocations = biped::test::g_counting;
 }  // namespace
-void* operator new(std::size_t n) { return counted_alloc(n); }
-void* operator new[](std::size_t n) { return counted_alloc(n); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  return counted_aligned_alloc(n, static_cast<std::size_t>(a));
-}
-void* operator new[](std::size_t n, std::align_val_t a) {
-  return counted_aligned_alloc(n, static_cast<std::size_t>(a));
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
 
 namespace biped::controller {
 namespace {

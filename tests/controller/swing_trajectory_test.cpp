@@ -15,19 +15,12 @@
 
 #include "robot/input_error.h"
 
-// Counting replacement of the global allocation functions (this test executable only). GCC's
-// inliner cannot see that the replaced new and delete pair malloc with free.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#include "tests/support/alloc_counter.h"
+
 namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+using biped::test::g_allocations;
+}  // namespace
+
 
 namespace biped::controller {
 namespace {

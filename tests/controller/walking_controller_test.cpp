@@ -12,18 +12,13 @@
 #include "robot/urdf_loader.h"
 #include "sim/simulation.h"
 
+#include "tests/support/alloc_counter.h"
+
 namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
+using biped::test::g_allocations;
+using biped::test::g_counting;
 }  // namespace
 
-void* operator new(std::size_t n) {
-  if (g_counting.load()) ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }  // NOLINT: pairs with the malloc above
 
 namespace biped::controller {
 namespace {
