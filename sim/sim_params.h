@@ -27,6 +27,11 @@ struct ContactParams {
 struct ServoParams {
   double position_gain_1_s = 200.0;        ///< velocity command per rad of error
   double effort_scale = 1.0;               ///< multiplies the URDF effort limits
+  /// With world_step, a servo's motor row is normally left unbounded while its torque stays
+  /// within the effort limit and bounded only when it would exceed it (the same solution, much
+  /// faster). True solves every motor row bounded every step: the reference formulation, for
+  /// cross-checks. quick_step always solves them bounded.
+  bool always_bounded = false;
 
   void validate() const;
 };

@@ -148,6 +148,7 @@ Simulation::Simulation(const RobotModel& model, const SimSetup& setup)
   ensure_ode_ready();
   dRandSetSeed(static_cast<unsigned long>(setup_.seed));
   substeps_ = static_cast<int>(std::lround(kControlPeriod_s / setup_.params.physics_step_s));
+  unbounded_servos_ = setup_.params.stepper == "world_step" && !setup_.params.servo.always_bounded;
 
   foot_link_ = {model_.frame(FrameNames::kRightSole).link, model_.frame(FrameNames::kLeftSole).link};
   ft_frame_ = {model_.frame_index(FrameNames::kRightAnkleFt), model_.frame_index(FrameNames::kLeftAnkleFt)};
@@ -332,6 +333,7 @@ void Simulation::place_initial() {
     set_body_pose(bodies_[bi].body, X);
   }
   hinge_of_actuated_.fill(-1);
+  hinge_feedback_.assign(model_.joints.size(), dJointFeedback{});  // never reallocated: ODE keeps pointers
   for (std::size_t ji = 0; ji < model_.joints.size(); ++ji) {
     const Joint& j = model_.joints[ji];
     const int child_body = body_of_link_[static_cast<std::size_t>(j.child_link)];
@@ -360,14 +362,18 @@ void Simulation::place_initial() {
     for (int f = 0; f < 2; ++f) {
       if (j.child_link == foot_link_[static_cast<std::size_t>(f)]) {
         ankle_hinge_[static_cast<std::size_t>(f)] = h;
-        dJointSetFeedback(h, &ankle_feedback_[static_cast<std::size_t>(f)]);
+        ankle_hinge_index_[static_cast<std::size_t>(f)] = static_cast<int>(hinges_.size());
       }
     }
+    dJointSetFeedback(h, &hinge_feedback_[hinges_.size()]);
     HingeInfo info;
     info.joint = h;
     info.actuated = j.actuated_index;
     info.effort_nm = j.effort_nm * setup_.params.servo.effort_scale;
     info.velocity_limit_rad_s = j.velocity_rad_s;
+    info.lower_rad = j.lower_rad;
+    info.upper_rad = j.upper_rad;
+    info.bounded = true;
     hinge_of_actuated_[static_cast<std::size_t>(j.actuated_index)] = static_cast<int>(hinges_.size());
     hinges_.push_back(info);
   }
@@ -427,35 +433,107 @@ void Simulation::near_callback(void* data, dGeomID o1, dGeomID o2) {
   }
 }
 
+void Simulation::save_bodies() {
+  saved_bodies_.resize(bodies_.size());
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    const dBodyID b = bodies_[i].body;
+    BodyState& st = saved_bodies_[i];
+    std::copy_n(dBodyGetPosition(b), 3, st.position);
+    std::copy_n(dBodyGetQuaternion(b), 4, st.quaternion);
+    std::copy_n(dBodyGetLinearVel(b), 3, st.linear_velocity);
+    std::copy_n(dBodyGetAngularVel(b), 3, st.angular_velocity);
+  }
+}
+
+void Simulation::restore_bodies() {
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    const dBodyID b = bodies_[i].body;
+    const BodyState& st = saved_bodies_[i];
+    dBodySetPosition(b, st.position[0], st.position[1], st.position[2]);
+    dBodySetQuaternion(b, st.quaternion);
+    dBodySetLinearVel(b, st.linear_velocity[0], st.linear_velocity[1], st.linear_velocity[2]);
+    dBodySetAngularVel(b, st.angular_velocity[0], st.angular_velocity[1], st.angular_velocity[2]);
+  }
+}
+
+double Simulation::motor_torque_nm(std::size_t hinge) const {
+  // The hinge's rows act on the parent (body 1) as: a force at the anchor (the three ball rows),
+  // torques perpendicular to the axis (two rows), and a torque along the axis (the motor and
+  // the limit row, if any). The feedback holds their sum about the parent's centre of mass;
+  // moving it to the anchor and projecting on the axis leaves the motor + limit torque.
+  const dJointFeedback& fb = hinge_feedback_[hinge];
+  const HingeInfo& h = hinges_[hinge];
+  const Eigen::Vector3d t_anchor = vec(fb.t1) - h.lever_W_m.cross(vec(fb.f1));
+  return t_anchor.dot(h.axis_W);
+}
+
 void Simulation::physics_step(double alpha) {
   // Servos: velocity motors tracking the interpolated command, torque limited by the URDF.
+  // A motor row is unbounded unless its joint is at a limit (ODE then applies FMax as an
+  // explicit torque, which must stay finite) or it was saturated in the last step.
   const double gain = setup_.params.servo.position_gain_1_s;
-  for (const HingeInfo& h : hinges_) {
+  constexpr double kLimitMargin_rad = 1e-6;
+  for (HingeInfo& h : hinges_) {
     const std::size_t a = static_cast<std::size_t>(h.actuated);
     const double q_prev = previous_command_.q_des_rad[a];
     const double q_cmd = command_.q_des_rad[a];
     const double q_target = q_prev + alpha * (q_cmd - q_prev);
     const double dq_ff = (q_cmd - q_prev) / kControlPeriod_s;
-    double vel = gain * (q_target - dJointGetHingeAngle(h.joint)) + dq_ff;
+    const double q = dJointGetHingeAngle(h.joint);
+    double vel = gain * (q_target - q) + dq_ff;
     vel = std::clamp(vel, -h.velocity_limit_rad_s, h.velocity_limit_rad_s);
     dJointSetHingeParam(h.joint, dParamVel, vel);
-  }
-  if (push_active_) {
-    dBodyAddForceAtPos(bodies_[0].body, push_force_.x(), push_force_.y(), push_force_.z(), push_point_.x(),
-                       push_point_.y(), push_point_.z());
+    if (!unbounded_servos_) continue;
+    const bool at_limit = q <= h.lower_rad + kLimitMargin_rad || q >= h.upper_rad - kLimitMargin_rad;
+    const bool bounded = h.keep_bounded || at_limit;
+    if (bounded != h.bounded) {
+      dJointSetHingeParam(h.joint, dParamFMax, bounded ? h.effort_nm : dInfinity);
+      h.bounded = bounded;
+    }
+    dVector3 axis, anchor;
+    dJointGetHingeAxis(h.joint, axis);
+    dJointGetHingeAnchor(h.joint, anchor);
+    h.axis_W = vec(axis);
+    h.lever_W_m = vec(anchor) - vec(dBodyGetPosition(dJointGetBody(h.joint, 0)));
   }
   feedback_used_ = 0;
   dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space_), reinterpret_cast<dGeomID>(env_space_), this,
                  &Simulation::near_callback);
-  if (setup_.params.stepper == "quick_step") {
-    dWorldQuickStep(world_, setup_.params.physics_step_s);
-  } else {
-    dWorldStep(world_, setup_.params.physics_step_s);
+  if (unbounded_servos_) save_bodies();
+  for (;;) {
+    if (push_active_) {
+      dBodyAddForceAtPos(bodies_[0].body, push_force_.x(), push_force_.y(), push_force_.z(), push_point_.x(),
+                         push_point_.y(), push_point_.z());
+    }
+    if (setup_.params.stepper == "quick_step") {
+      dWorldQuickStep(world_, setup_.params.physics_step_s);
+    } else {
+      dWorldStep(world_, setup_.params.physics_step_s);
+    }
+    // An unbounded motor that needed more than its effort: bound it and solve the step again
+    // from the same state (and the same contacts). The bounded set only grows, so this ends;
+    // the result is the solution with every motor bounded.
+    bool again = false;
+    for (std::size_t i = 0; unbounded_servos_ && i < hinges_.size(); ++i) {
+      HingeInfo& h = hinges_[i];
+      if (h.bounded || std::fabs(motor_torque_nm(i)) <= h.effort_nm) continue;
+      dJointSetHingeParam(h.joint, dParamFMax, h.effort_nm);
+      h.bounded = true;
+      again = true;
+    }
+    if (!again) break;
+    ++repeated_steps_;
+    restore_bodies();
+  }
+  // Keep a servo bounded while it stays near its limit torque, to avoid repeating steps.
+  for (std::size_t i = 0; unbounded_servos_ && i < hinges_.size(); ++i) {
+    HingeInfo& h = hinges_[i];
+    h.keep_bounded = h.bounded && std::fabs(motor_torque_nm(i)) >= 0.95 * h.effort_nm;
   }
   // The ankle force sensors: the wrench the foot side transmits to the leg side through the
   // ankle hinge (constraint and motor rows together), as torque about the world origin.
   for (int f = 0; f < 2; ++f) {
-    const dJointFeedback& fb = ankle_feedback_[static_cast<std::size_t>(f)];
+    const dJointFeedback& fb = hinge_feedback_[static_cast<std::size_t>(ankle_hinge_index_[static_cast<std::size_t>(f)])];
     const Eigen::Vector3d force = vec(fb.f1);
     const Eigen::Vector3d c1 = vec(dBodyGetPosition(dJointGetBody(ankle_hinge_[static_cast<std::size_t>(f)], 0)));
     acc_ft_force_[static_cast<std::size_t>(f)] += force;

@@ -83,6 +83,9 @@ class Simulation {
   double time_s() const;
   std::uint64_t tick() const { return tick_; }
   int physics_steps_per_tick() const { return substeps_; }
+  /// Physics steps so far that were solved a second time because an unbounded servo would have
+  /// exceeded its torque limit (diagnostics and tests).
+  std::uint64_t repeated_physics_steps() const { return repeated_steps_; }
 
   /// Test only: a constant external force (world frame, N) applied at `point_W` (world) on the
   /// waist body at every physics step until cleared. Used by the sensor tests; no command uses it.
@@ -95,11 +98,30 @@ class Simulation {
     int link = -1;                                   ///< the link whose frame the body follows
     Eigen::Vector3d com_in_link = Eigen::Vector3d::Zero();
   };
+  /// One simulated hinge and its servo. The servo is ODE's hinge motor (a velocity row whose
+  /// torque is bounded by the URDF effort). A bounded row costs the Dantzig solver an incremental
+  /// update per step, an unbounded one joins the initial factorisation almost for free, so the
+  /// motor runs unbounded (dParamFMax = dInfinity) while its torque stays within the effort and
+  /// switches to the bounded form only when it would exceed it (see physics_step): the same
+  /// LCP solution as always bounded, at a fraction of the cost.
   struct HingeInfo {
     dJointID joint = nullptr;
     int actuated = -1;
     double effort_nm = 0.0;
     double velocity_limit_rad_s = 0.0;
+    double lower_rad = 0.0;         ///< joint limits (URDF)
+    double upper_rad = 0.0;
+    bool bounded = true;            ///< motor row currently has dParamFMax = effort_nm
+    bool keep_bounded = false;      ///< saturated at the end of the last physics step
+    Eigen::Vector3d axis_W = Eigen::Vector3d::Zero();    ///< parent-side axis at step start
+    Eigen::Vector3d lever_W_m = Eigen::Vector3d::Zero();  ///< anchor - parent centre of mass, step start
+  };
+  /// Saved state of one body, to repeat a physics step.
+  struct BodyState {
+    dVector3 position;
+    dQuaternion quaternion;
+    dVector3 linear_velocity;
+    dVector3 angular_velocity;
   };
   struct GeomTag {
     int foot = -1;  ///< Foot index for sole geoms, -1 otherwise
@@ -109,6 +131,9 @@ class Simulation {
   void build_bodies();
   void place_initial();
   void physics_step(double alpha);
+  void save_bodies();
+  void restore_bodies();
+  double motor_torque_nm(std::size_t hinge) const;
   void sample_sensors();
   void sample_truth();
   static void near_callback(void* data, dGeomID o1, dGeomID o2);
@@ -140,7 +165,11 @@ class Simulation {
 
   std::array<int, 2> foot_link_{};
   std::array<dJointID, 2> ankle_hinge_{};          ///< hinge between each foot and the leg above it
-  std::array<dJointFeedback, 2> ankle_feedback_{};  ///< what that hinge transmits (the F/T sensor)
+  std::array<int, 2> ankle_hinge_index_{};         ///< its index in hinges_ (its feedback: the F/T sensor)
+  std::vector<dJointFeedback> hinge_feedback_;     ///< what each hinge transmits (hinges_ order)
+  std::vector<BodyState> saved_bodies_;            ///< state at the start of the physics step
+  bool unbounded_servos_ = false;                  ///< world_step and not servo.always_bounded
+  std::uint64_t repeated_steps_ = 0;               ///< physics steps solved again with more bounded servos
   std::array<Eigen::Vector3d, 2> acc_ft_force_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::array<Eigen::Vector3d, 2> acc_ft_torque_origin_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::array<int, 2> ft_frame_{};

@@ -248,6 +248,48 @@ TEST(Determinism, NoiseChangesTheStreamAndTheSeedMatters) {
   EXPECT_NE(fa.q_rad[3], fb.q_rad[3]);
 }
 
+// The servo rows left unbounded while within their torque limit (the fast path) must give the
+// solution of the reference formulation with every servo row bounded.
+double max_encoder_difference(double effort_scale, double amplitude_rad, int ticks, std::uint64_t* repeats) {
+  auto setup = [&](bool always_bounded) {
+    SimSetup s = standing_setup(UpperBody::kFull);
+    s.params.servo.effort_scale = effort_scale;
+    s.params.servo.always_bounded = always_bounded;
+    return s;
+  };
+  Simulation ref(model(), setup(true)), fast(model(), setup(false));
+  JointCommand c = hold();
+  double max_diff = 0.0;
+  for (int k = 0; k < ticks; ++k) {
+    const double sway = amplitude_rad * std::sin(2.0 * M_PI * k * kControlPeriod_s);
+    for (int a = 0; a < kNumJoints; ++a) {
+      c.q_des_rad[static_cast<std::size_t>(a)] = half_sitting_posture()[static_cast<std::size_t>(a)] + ((a % 2) ? sway : -sway);
+    }
+    const SensorFrame& fr = ref.step(c);
+    const SensorFrame& ff = fast.step(c);
+    for (int a = 0; a < kNumJoints; ++a) {
+      max_diff = std::max(max_diff, std::fabs(fr.q_rad[static_cast<std::size_t>(a)] - ff.q_rad[static_cast<std::size_t>(a)]));
+    }
+  }
+  *repeats = fast.repeated_physics_steps();
+  return max_diff;
+}
+
+TEST(Servos, UnboundedFastPathMatchesAllBoundedWhenNoServoSaturates) {
+  std::uint64_t repeats = 99;
+  EXPECT_LT(max_encoder_difference(1.0, 0.0, 400, &repeats), 1e-9);
+  EXPECT_EQ(repeats, 0u);
+}
+
+TEST(Servos, SaturatedServosAreBoundedAndMatchTheReference) {
+  // Weak servos (a fifth of the URDF efforts) driven hard: several saturate, so the fast path
+  // must bound them (solving those steps again); the motion must still follow the reference.
+  std::uint64_t repeats = 0;
+  const double diff = max_encoder_difference(0.2, 0.3, 60, &repeats);
+  EXPECT_GT(repeats, 0u);
+  EXPECT_LT(diff, 1e-4);
+}
+
 TEST(BadInput, InvalidParametersAreRejectedWithTheirKey) {
   SimSetup s = standing_setup(UpperBody::kLocked);
   s.params.physics_step_s = 0.003;  // 5 ms is not a multiple
