@@ -216,16 +216,30 @@ InChannel open_channel(const recorder::McapReader& r, const std::string& path, c
   return c;
 }
 
+// Decodes a message into `value`: straight from the bytes when the log's schema is this
+// binary's (the common case: no generic DecodedMessage), through the schema decoder otherwise
+// (and for the error message when the bytes do not fit the layout).
 template <class T, class V>
-T decode_message(const InChannel& c, const recorder::MessageRecord& m, V visit, const std::string& path) {
-  T value{};
+void decode_message_into(const InChannel& c, const recorder::MessageView& m, V visit, const std::string& path, T& value) {
+  if (c.same_schema && app::decode_own_layout(m.data, m.size, value, visit)) return;
+  value = T{};
   try {
-    const recorder::DecodedMessage d = c.decoder->decode(m.data.data(), m.data.size());
+    const recorder::DecodedMessage d = c.decoder->decode(m.data, m.size);
     app::decode(d, value, visit, c.info->topic);
   } catch (const InputError& e) {
     throw InputError(path + ": message at log time " + std::to_string(m.log_time_ns) + " ns: " + e.what());
   }
+}
+
+template <class T, class V>
+T decode_message(const InChannel& c, const recorder::MessageView& m, V visit, const std::string& path) {
+  T value{};
+  decode_message_into(c, m, visit, path, value);
   return value;
+}
+
+bool same_bytes(const recorder::MessageView& m, const std::vector<std::uint8_t>& b) {
+  return m.size == b.size() && (m.size == 0 || std::memcmp(m.data, b.data(), m.size) == 0);
 }
 
 const recorder::MetadataRecord* find_metadata(const std::vector<recorder::MetadataRecord>& md, const std::string& name) {
@@ -348,10 +362,11 @@ ReplayResult replay_log(const ReplayOptions& options) {
   }
 
   // ---- channels ----------------------------------------------------------------------------
+  const recorder::MessageSpec spec_sensors = app::sensors_spec();
   const recorder::MessageSpec spec_command = app::command_spec();
   const recorder::MessageSpec spec_tel = app::telemetry_spec();
   const recorder::MessageSpec spec_event = app::event_spec();
-  const InChannel in_sensors = open_channel(reader, path, app::Topics::kSensors, nullptr, true);
+  const InChannel in_sensors = open_channel(reader, path, app::Topics::kSensors, &spec_sensors, true);
   const InChannel in_command = open_channel(reader, path, app::Topics::kCommand, &spec_command, true);
   const InChannel in_tel = open_channel(reader, path, app::Topics::kController, &spec_tel, true);
   const InChannel in_events = open_channel(reader, path, app::Topics::kEvents, &spec_event, false);
@@ -417,7 +432,10 @@ ReplayResult replay_log(const ReplayOptions& options) {
   Comparator<JointCommand, decltype(app::visit_command)> cmp_command(app::visit_command);
   Comparator<controller::Telemetry, decltype(app::visit_telemetry)> cmp_tel(app::visit_telemetry);
   Comparator<controller::Event, decltype(app::visit_event)> cmp_event(app::visit_event);
-  std::vector<std::uint8_t> enc_command, enc_tel;
+  SensorFrame frame{};
+  // This tick's outputs encoded, in the builders' own buffers (valid until the next encode).
+  const std::vector<std::uint8_t>* enc_command = nullptr;
+  const std::vector<std::uint8_t>* enc_tel = nullptr;
 
   struct Tick {
     bool active = false;
@@ -492,17 +510,17 @@ ReplayResult replay_log(const ReplayOptions& options) {
     tick.active = false;
   };
 
-  std::vector<recorder::MessageRecord> batch;
+  std::vector<recorder::MessageView> batch;
   std::uint64_t index = 0;
   const auto wall0 = std::chrono::steady_clock::now();
-  while (!stop && reader.next_batch(&batch)) {
-    for (const recorder::MessageRecord& m : batch) {
+  while (!stop && reader.next_batch_views(&batch)) {
+    for (const recorder::MessageView& m : batch) {
       if (stop) break;
       const double t = static_cast<double>(m.log_time_ns) * 1e-9;
       if (m.channel_id == in_sensors.id) {
         finish_tick(false);
         if (stop) break;
-        const SensorFrame frame = decode_message<SensorFrame>(in_sensors, m, app::visit_sensors, path);
+        decode_message_into(in_sensors, m, app::visit_sensors, path, frame);
         const controller::ControllerOutput& out = ctrl.step(frame);
         tick.active = true;
         tick.index = index++;
@@ -511,12 +529,12 @@ ReplayResult replay_log(const ReplayOptions& options) {
         tick.command_seen = tick.tel_seen = 0;
         tick.logged_events.clear();
         tick.diverged = false;
-        enc_command = app::encode(b_command, out.command, app::visit_command);
-        enc_tel = app::encode(b_tel, out.telemetry, app::visit_telemetry);
+        enc_command = &app::encode(b_command, out.command, app::visit_command);
+        enc_tel = &app::encode(b_tel, out.telemetry, app::visit_telemetry);
         if (writer) {
-          writer->write(out_id.at(m.channel_id), m.log_time_ns, m.publish_time_ns, m.data);
-          writer->write(out_command, m.log_time_ns, m.log_time_ns, enc_command);
-          writer->write(out_tel, m.log_time_ns, m.log_time_ns, enc_tel);
+          writer->write(out_id.at(m.channel_id), m.log_time_ns, m.publish_time_ns, m.data, m.size);
+          writer->write(out_command, m.log_time_ns, m.log_time_ns, *enc_command);
+          writer->write(out_tel, m.log_time_ns, m.log_time_ns, *enc_tel);
           res.messages_written += 3;
         }
         continue;
@@ -526,12 +544,12 @@ ReplayResult replay_log(const ReplayOptions& options) {
       const bool is_event = in_events.info != nullptr && m.channel_id == in_events.id;
       if (!is_command && !is_tel && !is_event) {
         if (writer) {
-          writer->write(out_id.at(m.channel_id), m.log_time_ns, m.publish_time_ns, m.data);
+          writer->write(out_id.at(m.channel_id), m.log_time_ns, m.publish_time_ns, m.data, m.size);
           ++res.messages_written;
         }
         continue;
       }
-      const std::string& topic = reader.channels().at(m.channel_id).topic;
+      const std::string& topic = (is_command ? in_command : is_tel ? in_tel : in_events).info->topic;
       if (!tick.active || m.log_time_ns != tick.time_ns) {
         // An output without a /sensors frame of the same tick: the log is not a walk log.
         if (!tick.active) {
@@ -545,13 +563,13 @@ ReplayResult replay_log(const ReplayOptions& options) {
       const controller::ControllerOutput& out = *tick.out;
       if (is_command) {
         if (++tick.command_seen > 1) continue;
-        if (in_command.same_schema && m.data == enc_command) continue;
+        if (in_command.same_schema && same_bytes(m, *enc_command)) continue;
         const JointCommand logged = decode_message<JointCommand>(in_command, m, app::visit_command, path);
         const long e = cmp_command.compare(logged, out.command, tick.index, t);
         if (e >= 0) diverge(topic, cmp_command.name(e), cmp_command.logged_text(e), cmp_command.replayed_text(e));
       } else if (is_tel) {
         if (++tick.tel_seen > 1) continue;
-        if (in_tel.same_schema && m.data == enc_tel) continue;
+        if (in_tel.same_schema && same_bytes(m, *enc_tel)) continue;
         const controller::Telemetry logged = decode_message<controller::Telemetry>(in_tel, m, app::visit_telemetry, path);
         const long e = cmp_tel.compare(logged, out.telemetry, tick.index, t);
         if (e >= 0) diverge(topic, cmp_tel.name(e), cmp_tel.logged_text(e), cmp_tel.replayed_text(e));
