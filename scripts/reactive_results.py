@@ -36,7 +36,8 @@ def collision_row(summary):
     foot = hit["foot"]
     lift = [e for e in ev if e["kind"] == "lift_off" and e["foot"] == foot and e["t_s"] <= hit["t_s"]][-1]
     land = [e for e in ev if e["kind"] == "landing" and e["foot"] == foot and e["t_s"] > hit["t_s"]]
-    released = any(e["kind"] == "horizontal_release" and e["foot"] == foot and e["t_s"] > hit["t_s"]
+    released = any(e["kind"] == "horizontal_release" and e["foot"] == foot and e.get("axis") == hit.get("axis")
+                   and e["t_s"] > hit["t_s"]
                    and (not land or e["t_s"] < land[0]["t_s"]) for e in ev)
     err = "-"
     if land:
