@@ -119,13 +119,7 @@ sim::SimSetup sim_setup(const Scenario& s, const sim::SimParams& params) {
   setup.upper_body = s.robot.upper_body == UpperBody::kFull ? sim::UpperBody::kFull : sim::UpperBody::kLocked;
   setup.seed = s.seed;
   setup.initial_q_rad = half_sitting_posture();
-  for (const TerrainTile& t : s.terrain.tiles) {
-    sim::TerrainTile st;
-    st.center_xy_m = t.center_xy_m;
-    st.size_m = t.size_m;
-    st.corner_heights_m = t.corner_heights_m;
-    setup.terrain.push_back(st);
-  }
+  setup.terrain = s.terrain.tiles;
   return setup;
 }
 

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "app/config.h"
+#include "robot/terrain.h"
 #include "robot/robot_model.h"
 
 namespace biped::app {
@@ -58,20 +59,8 @@ struct RobotConfig {
   }
 };
 
-/// A square tile on the floor (z = 0), world frame, x forward, z up: a solid block from the
-/// floor to its top surface, the top being the two triangles through its four corners split
-/// along the (-x,-y)-(+x,+y) diagonal. Same fields as biped::sim::TerrainTile.
-struct TerrainTile {
-  std::array<double, 2> center_xy_m{};  ///< centre of the tile in the world xy plane, m
-  double size_m = 0.3;                  ///< side length, m, > 0
-  /// Heights of the top corners at (-x,-y), (+x,-y), (+x,+y), (-x,+y), m, >= 0.
-  std::array<double, 4> corner_heights_m{};
-
-  bool operator==(const TerrainTile& o) const {
-    return center_xy_m == o.center_xy_m && size_m == o.size_m &&
-           corner_heights_m == o.corner_heights_m;
-  }
-};
+/// A terrain tile (robot/terrain.h: the same type the simulator builds its geometry from).
+using TerrainTile = biped::TerrainTile;
 
 /// Static terrain on top of the floor plane.
 struct Terrain {

@@ -5,27 +5,6 @@
 
 namespace biped::sim {
 
-bool TerrainTile::is_flat() const {
-  return corner_heights_m[0] == corner_heights_m[1] && corner_heights_m[1] == corner_heights_m[2] &&
-         corner_heights_m[2] == corner_heights_m[3];
-}
-
-double terrain_height_at(const std::vector<TerrainTile>& tiles, double x_m, double y_m) {
-  double h = 0.0;
-  for (const TerrainTile& t : tiles) {
-    const double half = 0.5 * t.size_m;
-    const double u = (x_m - t.center_xy_m[0] + half) / t.size_m;  // 0 at -x, 1 at +x
-    const double v = (y_m - t.center_xy_m[1] + half) / t.size_m;  // 0 at -y, 1 at +y
-    if (u < 0.0 || u > 1.0 || v < 0.0 || v > 1.0) continue;
-    const auto& c = t.corner_heights_m;
-    // Triangles (c0, c1, c2) below the diagonal (u >= v) and (c0, c2, c3) above it.
-    const double z = u >= v ? c[0] + u * (c[1] - c[0]) + v * (c[2] - c[1])
-                            : c[0] + u * (c[2] - c[3]) + v * (c[3] - c[0]);
-    h = std::max(h, z);
-  }
-  return h;
-}
-
 Terrain::Terrain(dSpaceID space, const std::vector<TerrainTile>& tiles) : tiles_(tiles) {
   geoms_.push_back(dCreatePlane(space, 0, 0, 1, 0));
   for (const TerrainTile& t : tiles_) {

@@ -6,22 +6,13 @@
 #include <array>
 #include <vector>
 
+#include "robot/terrain.h"
+
 namespace biped::sim {
 
-/// A square tile on the floor (z = 0), world frame, x forward, z up. The tile is a solid block
-/// from the floor to its top surface; the top is the two triangles through its four corners,
-/// split along the (-x,-y)-(+x,+y) diagonal.
-struct TerrainTile {
-  std::array<double, 2> center_xy_m{};
-  double size_m = 0.3;  ///< side length
-  /// Heights of the top corners at (-x,-y), (+x,-y), (+x,+y), (-x,+y).
-  std::array<double, 4> corner_heights_m{};
-
-  bool is_flat() const;
-};
-
-/// Height of the terrain's top surface at (x, y): the highest tile covering the point, or 0.
-double terrain_height_at(const std::vector<TerrainTile>& tiles, double x_m, double y_m);
+/// The shared tile description (robot/terrain.h).
+using TerrainTile = biped::TerrainTile;
+using biped::terrain_height_at;
 
 /// Owns the ODE geometry of the terrain (plane and tiles) in `space`. Flat tiles are boxes;
 /// sloped ones are closed triangle meshes. Geoms are created in tile order, so the collision
