@@ -545,16 +545,22 @@ void McapReader::parse_chunk_records(const ChunkInfo& info,
   }
 }
 
+std::vector<std::uint8_t> McapReader::read_located(const Located& l, std::uint8_t opcode, const char* kind,
+                                                   std::string* where) {
+  *where = path_ + ": " + kind + " record at offset " + std::to_string(l.offset);
+  if (l.length < mcap::kRecordPrefixSize) throw InputError(*where + ": too short");
+  std::vector<std::uint8_t> b = read_vec(l.offset, l.length);
+  if (b[0] != opcode || le_at(b.data() + 1, 8) != l.length - mcap::kRecordPrefixSize) {
+    throw InputError(*where + ": not " + (kind[0] == 'a' ? "an " : "a ") + kind + " record");
+  }
+  return b;
+}
+
 std::vector<MetadataRecord> McapReader::metadata() {
   std::vector<MetadataRecord> out;
   for (const Located& l : metadata_at_) {
-    const std::string where = path_ + ": metadata record at offset " + std::to_string(l.offset);
-    if (l.length < mcap::kRecordPrefixSize) throw InputError(where + ": too short");
-    const std::vector<std::uint8_t> b = read_vec(l.offset, l.length);
-    if (b[0] != static_cast<std::uint8_t>(Op::kMetadata) ||
-        le_at(b.data() + 1, 8) != l.length - mcap::kRecordPrefixSize) {
-      throw InputError(where + ": not a metadata record");
-    }
+    std::string where;
+    const std::vector<std::uint8_t> b = read_located(l, static_cast<std::uint8_t>(Op::kMetadata), "metadata", &where);
     ByteReader r(b.data() + mcap::kRecordPrefixSize, b.size() - mcap::kRecordPrefixSize, where);
     MetadataRecord m;
     m.name = r.str();
@@ -567,13 +573,8 @@ std::vector<MetadataRecord> McapReader::metadata() {
 std::vector<AttachmentRecord> McapReader::attachments() {
   std::vector<AttachmentRecord> out;
   for (const Located& l : attachments_at_) {
-    const std::string where = path_ + ": attachment record at offset " + std::to_string(l.offset);
-    if (l.length < mcap::kRecordPrefixSize) throw InputError(where + ": too short");
-    const std::vector<std::uint8_t> b = read_vec(l.offset, l.length);
-    if (b[0] != static_cast<std::uint8_t>(Op::kAttachment) ||
-        le_at(b.data() + 1, 8) != l.length - mcap::kRecordPrefixSize) {
-      throw InputError(where + ": not an attachment record");
-    }
+    std::string where;
+    const std::vector<std::uint8_t> b = read_located(l, static_cast<std::uint8_t>(Op::kAttachment), "attachment", &where);
     ByteReader r(b.data() + mcap::kRecordPrefixSize, b.size() - mcap::kRecordPrefixSize, where);
     AttachmentRecord a;
     a.log_time_ns = r.u64();

@@ -171,6 +171,8 @@ class McapReader {
 
   void read_at(std::uint64_t offset, std::size_t size, std::uint8_t* out);
   std::vector<std::uint8_t> read_vec(std::uint64_t offset, std::uint64_t size);
+  /// Reads an indexed record and checks its opcode and length; `where` names it for errors.
+  std::vector<std::uint8_t> read_located(const Located& l, std::uint8_t opcode, const char* kind, std::string* where);
   bool try_summary(std::uint64_t header_end);
   void scan(std::uint64_t header_end);
   /// Decompresses the chunk record at `info` into `out`, checking sizes and CRC.
