@@ -93,6 +93,16 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   r.min_hold_ticks = p.get_int(q + "min_hold_ticks", 0, 200);
   r.min_next_double_support_s = p.get_double(q + "min_next_double_support_s", 0.0, 2.0);
   r.max_extension_s = p.get_double(q + "max_extension_s", 0.0, 2.0);
+  r.landing_hold_angle = p.get_bool(q + "landing_hold_angle");
+  r.landing_compliance_s = p.get_double(q + "landing_compliance_s", 0.0, 2.0);
+  r.landing_flat_fraction = p.get_double(q + "landing_flat_fraction", 0.0, 1.0);
+  r.landing_edge_damping_nms_rad = p.get_double(q + "landing_edge_damping_nms_rad", 0.1, 1e5);
+  r.landing_edge_rate_limit_rad_s = p.get_double(q + "landing_edge_rate_limit_rad_s", 0.0, 20.0);
+  r.landing_height_tolerance_m = p.get_double(q + "landing_height_tolerance_m", 0.0, 0.5);
+  r.landing_time_tolerance_s = p.get_double(q + "landing_time_tolerance_s", 0.0, 1.0);
+  r.landing_settle_speed_m_s = p.get_double(q + "landing_settle_speed_m_s", 0.0, 1.0);
+  r.landing_settle_force_n = p.get_double(q + "landing_settle_force_n", 0.0, 2000.0);
+  r.landing_settle_delay_s = p.get_double(q + "landing_settle_delay_s", 0.0, 2.0);
   (void)kBig;
   c.validate();
   return c;

@@ -246,6 +246,18 @@ void WalkingController::land(int foot, const Eigen::Vector3d& position) {
   const std::size_t fi = static_cast<std::size_t>(ph.footprint);
   const Eigen::Vector3d planned = footprints_[fi].sole_m;
   foot_planned_[static_cast<std::size_t>(foot)] = position;
+  // Landing phase (soft sole rotation) only on ground that was not where the plan expected it:
+  // a landing off the planned time or height. On the expected ground the foot is stiff at once.
+  const double t_plan = (phase_start_tick_ + planned_ss_ticks_) * kControlPeriod_s;
+  const bool unexpected = std::abs(position.z() - planned.z()) > params_.reactive.landing_height_tolerance_m ||
+                          std::abs(static_cast<double>(tick_) * kControlPeriod_s - t_plan) > params_.reactive.landing_time_tolerance_s;
+  // Only the foot that landed last may reach down for the ground (the other one, now trailing,
+  // unloads as it should before its lift-off).
+  settle_allowed_[static_cast<std::size_t>(foot)] = true;
+  settle_allowed_[static_cast<std::size_t>(1 - foot)] = false;
+  if (params_.reactive.phase_gains && unexpected) {
+    landing_ticks_left_[static_cast<std::size_t>(foot)] = to_ticks(params_.reactive.landing_compliance_s);
+  }
   // Whatever the admittance had displaced is now part of the foot's placement.
   x_c_[static_cast<std::size_t>(foot)].setZero();
   admittance_[static_cast<std::size_t>(foot)].reset();
@@ -511,17 +523,44 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
     tm.cop_ref_m[2 * f + 1] = cop_ref[static_cast<std::size_t>(f)].y();
   }
 
-  // Foot damping control of the ankle torques (eq. (18)), via the centre of pressure.
+  // Foot damping control of the ankle torques (eq. (18)), via the centre of pressure. In the
+  // landing phase (a landing off the planned ground) a centre of pressure on the rim of the sole
+  // means the sole is not flat on the ground (it rests on an edge or a corner of terrain the
+  // controller cannot see): the foot then turns toward that edge quickly until it is flat (edge
+  // damping), and keeps the angle it settled at as its reference while it supports. Otherwise
+  // the stiff damping toward the distributor's reference applies.
+  const ReactiveParams& rp = params_.reactive;
   for (int f = 0; f < 2; ++f) {
-    auto& d = damping_[static_cast<std::size_t>(f)];
-    const double fz = fz_[static_cast<std::size_t>(f)];
-    const bool loaded = sp.enabled && share[static_cast<std::size_t>(f)] > 0.0 && fz > sp.damping_min_force_n;
-    if (loaded) {
-      const Eigen::Vector2d err = cop_ref[static_cast<std::size_t>(f)] - foot_planned_[static_cast<std::size_t>(f)].head<2>() -
-                                  cop_sole_[static_cast<std::size_t>(f)];
-      d[1] += dt * (err.x() * fz / sp.damping_nms_rad - d[1] / sp.damping_time_constant_s);   // pitch
-      d[0] += dt * (-err.y() * fz / sp.damping_nms_rad - d[0] / sp.damping_time_constant_s);  // roll
-    } else {
+    const std::size_t fi = static_cast<std::size_t>(f);
+    auto& d = damping_[fi];
+    auto& hold = damping_hold_[fi];
+    const double fz = fz_[fi];
+    const bool landing = landing_ticks_left_[fi] > 0;
+    const bool swinging = ph.type == WalkPhase::kSingleSupport && ph.swing_foot == f;
+    const bool touching = sp.enabled && (landing || !swinging) && fz > (landing ? rp.vertical_release_n : sp.damping_min_force_n);
+    if (touching && landing) {
+      const Eigen::Vector2d c = cop_sole_[fi];
+      const double ex = rp.landing_flat_fraction * sole_half_length_m_, ey = rp.landing_flat_fraction * sole_half_width_m_;
+      const Eigen::Vector2d err(std::clamp(c.x(), -ex, ex) - c.x(), std::clamp(c.y(), -ey, ey) - c.y());
+      const double lim = rp.landing_edge_rate_limit_rad_s;
+      d[1] += dt * std::clamp(err.x() * fz / rp.landing_edge_damping_nms_rad, -lim, lim);   // pitch
+      d[0] += dt * std::clamp(-err.y() * fz / rp.landing_edge_damping_nms_rad, -lim, lim);  // roll
+    }
+    // A supporting foot that should carry weight but does not touch the ground (it bounced off
+    // at touch-down, or the ground under it is lower than where it stopped) reaches down.
+    const bool unsupported = rp.phase_gains && settle_allowed_[fi] && !swinging && tm.force_ref_n[fi] > rp.landing_settle_force_n &&
+                             fz < rp.vertical_release_n;
+    unsupported_ticks_[fi] = unsupported ? unsupported_ticks_[fi] + 1 : 0;
+    if (unsupported_ticks_[fi] > to_ticks(rp.landing_settle_delay_s)) foot_planned_[fi].z() -= dt * rp.landing_settle_speed_m_s;
+    if (landing) {
+      if (--landing_ticks_left_[fi] == 0 && rp.landing_hold_angle) hold = d;
+    } else if (touching && share[fi] > 0.0) {
+      const Eigen::Vector2d err = cop_ref[fi] - foot_planned_[fi].head<2>() - cop_sole_[fi];
+      d[1] += dt * (err.x() * fz / sp.damping_nms_rad - (d[1] - hold[1]) / sp.damping_time_constant_s);   // pitch
+      d[0] += dt * (-err.y() * fz / sp.damping_nms_rad - (d[0] - hold[0]) / sp.damping_time_constant_s);  // roll
+    } else if (swinging) {
+      // In the air: back to a flat sole for the next landing.
+      hold = {0.0, 0.0};
       d[0] -= dt * d[0] / 0.2;
       d[1] -= dt * d[1] / 0.2;
     }

@@ -132,6 +132,10 @@ class WalkingController {
   bool measured_zmp_valid_ = false;
   std::array<double, 2> roll_pitch_ = {0.0, 0.0};
   std::array<std::array<double, 2>, 2> damping_{};  ///< per foot (roll, pitch)
+  std::array<std::array<double, 2>, 2> damping_hold_{};  ///< per foot: the angle found at landing
+  std::array<int, 2> landing_ticks_left_{};
+  std::array<bool, 2> settle_allowed_{};
+  std::array<int, 2> unsupported_ticks_{};  ///< ticks a supporting foot has not touched the ground  ///< the foot that landed last, until the other lands  ///< landing compliance ticks remaining, per foot
   double force_difference_ = 0.0;
   std::array<double, 2> posture_{};
   bool pending_replan_ = false;

@@ -73,6 +73,15 @@ void ReactiveParams::validate() const {
   check(min_hold_ticks >= 0 && min_hold_ticks <= 200, p + "min_hold_ticks", min_hold_ticks, "an integer in [0, 200]");
   range(p + "min_next_double_support_s", min_next_double_support_s, 0.0, 2.0);
   range(p + "max_extension_s", max_extension_s, 0.0, 2.0);
+  range(p + "landing_compliance_s", landing_compliance_s, 0.0, 2.0);
+  range(p + "landing_flat_fraction", landing_flat_fraction, 0.0, 1.0);
+  range(p + "landing_edge_damping_nms_rad", landing_edge_damping_nms_rad, 0.1, 1e5);
+  range(p + "landing_edge_rate_limit_rad_s", landing_edge_rate_limit_rad_s, 0.0, 20.0);
+  range(p + "landing_height_tolerance_m", landing_height_tolerance_m, 0.0, 0.5);
+  range(p + "landing_time_tolerance_s", landing_time_tolerance_s, 0.0, 1.0);
+  range(p + "landing_settle_speed_m_s", landing_settle_speed_m_s, 0.0, 1.0);
+  range(p + "landing_settle_force_n", landing_settle_force_n, 0.0, 2000.0);
+  range(p + "landing_settle_delay_s", landing_settle_delay_s, 0.0, 2.0);
   swing_gains().validate();
   detector().validate();
 }

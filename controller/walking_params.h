@@ -64,6 +64,10 @@ struct StabilizerParams {
 ///  - stance foot (single support) and both feet in double support: OFF on every axis, so the
 ///    support is stiff; balance there is the stabilizer's job (damping and force difference
 ///    control). A displacement left from the swing decays to zero on the springs.
+///  - landing phase, only after a landing off the planned ground (time or height): the sole's
+///    roll and pitch are soft (edge damping below) for landing_compliance_s, so a flat sole on
+///    an unseen slope turns flat on it instead of tipping the robot; and the foot that landed
+///    reaches down if it is not touching the ground while it should carry weight.
 /// With phase_gains false the swing foot gets the stance gains (stiff, K_f = 0) too: nothing
 /// yields, x_c stays 0 and no horizontal collision can be detected.
 struct ReactiveParams {
@@ -88,6 +92,32 @@ struct ReactiveParams {
   int min_hold_ticks = 4;               ///< no state change of an axis faster than this
   double min_next_double_support_s = 0.1;  ///< floor on eq. (16)'s shortened double support
   double max_extension_s = 0.25;        ///< a late landing is forced after this extension
+  /// Landing: for landing_compliance_s after a foot touches down it turns flat on the rim of
+  /// its sole from vertical_release_n of load on (the stabilizer's edge damping), and with
+  /// landing_hold_angle the angle it settles at becomes its reference for the rest of its
+  /// support. With phase_gains false there is no landing phase: the foot is stiff as soon as it
+  /// lands. Any supporting foot expected to carry more than landing_settle_force_n that carries
+  /// less than vertical_release_n for landing_settle_delay_s (it bounced off at touch-down, or
+  /// the ground is lower than where it stopped) is lowered at landing_settle_speed_m_s; only the
+  /// foot that landed last does this.
+  double landing_compliance_s = 0.25;
+  /// Edge damping in the landing phase: while the centre of pressure lies outside
+  /// landing_flat_fraction of the sole's half length or width, the sole rests on an edge (not
+  /// flat on the ground) and turns toward that edge at (excess x F_z) / landing_edge_damping,
+  /// at most landing_edge_rate_limit, until it is flat.
+  double landing_flat_fraction = 0.7;
+  double landing_edge_damping_nms_rad = 10.0;
+  double landing_edge_rate_limit_rad_s = 1.5;
+  /// The landing phase is entered only off the planned ground: a landing more than
+  /// landing_height_tolerance_m above or below the planned height, or more than
+  /// landing_time_tolerance_s off the planned time (on flat ground a landing is detected a few
+  /// ticks late, a few millimetres low).
+  double landing_height_tolerance_m = 0.005;
+  double landing_time_tolerance_s = 0.03;
+  bool landing_hold_angle = true;
+  double landing_settle_speed_m_s = 0.03;
+  double landing_settle_force_n = 100.0;
+  double landing_settle_delay_s = 0.03;  ///< ... after this long without touching
 
   void validate() const;
   FootAdmittanceGains swing_gains() const;

@@ -176,6 +176,22 @@ TEST(Reactive, EarlyContactShortensTheSingleSupport) {
   EXPECT_NEAR(early.front().position_m[2], 0.023, 0.004);
 }
 
+// An unseen 2.2 deg slope under one landing: in the landing phase the sole turns flat on the
+// ramp (edge damping) and keeps that angle, so the body stays upright. Without phase-dependent
+// gains there is no landing phase: the stiff sole tips the robot by the slope and it falls.
+TEST(Reactive, LandingOnAnUnseenSlopeTurnsTheSoleNotTheBody) {
+  const WalkRun method = walk("data/scenarios/slope_landing.yaml", {});
+  EXPECT_FALSE(method.summary.fell) << "fell at " << method.summary.fall_time_s << " s";
+  EXPECT_TRUE(method.summary.walk_completed);
+  EXPECT_EQ(method.summary.steps_completed, method.summary.steps_planned);
+  EXPECT_LT(method.summary.max_tilt_deg, 2.0);
+  const auto early = events_of(method.summary, kLeft, EventKind::kEarlyLanding);
+  ASSERT_FALSE(early.empty());
+  EXPECT_GT(early.front().position_m[2], 0.002);  // the left foot came down on the ramp
+  const WalkRun no_gains = walk("data/scenarios/slope_landing.yaml", {"controller.reactive.phase_gains=false"});
+  EXPECT_TRUE(no_gains.summary.fell);
+}
+
 // Ablations on paper_2cm: without phase-dependent gains the swing foot is as stiff as the
 // stance foot, nothing is absorbed or detected, the foot keeps pushing and the robot falls (as
 // the paper says); without the swing replanning the foot pushes on along its plan, which the
