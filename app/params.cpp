@@ -86,6 +86,7 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   r.horizontal_detect_m = p.get_double(q + "horizontal_detect_m", 1e-4, 0.2);
   r.horizontal_release_m = p.get_double(q + "horizontal_release_m", 0.0, 0.2);
   r.release_min_time_to_landing_s = p.get_double(q + "release_min_time_to_landing_s", 0.0, 5.0);
+  r.replan_on_contact = p.get_bool(q + "replan_on_contact");
   r.retreat_m = p.get_double(q + "retreat_m", 0.0, 0.2);
   r.horizontal_release_ticks = p.get_int(q + "horizontal_release_ticks", 1, 200);
   r.vertical_detect_n = p.get_double(q + "vertical_detect_n", 1.0, 2000.0);

@@ -218,6 +218,7 @@ void WalkingController::enter_phase(std::size_t index) {
     swing_.start(st);
     swing_command_ = st.start_m;
     swing_start_z_ = st.start_m.z();
+    swing_planned_target_ = st.target_m;
     planned_ss_ticks_ = ph.ticks;
     swing_contact_ = false;
     airborne_ = false;
@@ -263,9 +264,10 @@ void WalkingController::land(int foot, const Eigen::Vector3d& position) {
   admittance_[static_cast<std::size_t>(foot)].reset();
   detector_[static_cast<std::size_t>(foot)].reset(true);
   // The following steps are replanned from where the foot really landed: the same step
-  // lengths from there. Their heights stay as planned: the controller knows nothing of the
-  // terrain, and each landing finds its own height.
-  const Eigen::Vector3d delta = position - planned;
+  // lengths from there (measured from the footprint as planned at lift-off, before any contact
+  // moved it). Their heights stay as planned: the controller knows nothing of the terrain, and
+  // each landing finds its own height.
+  const Eigen::Vector3d delta = position - (ph.type == WalkPhase::kSingleSupport ? swing_planned_target_ : planned);
   footprints_[fi].sole_m = position;
   if (params_.reactive.swing_replan) {
     for (std::size_t k = fi + 1; k < footprints_.size(); ++k) footprints_[k].sole_m.head<2>() += delta.head<2>();
@@ -321,7 +323,12 @@ void WalkingController::react(double t) {
           contact_position_[static_cast<std::size_t>(axis)] = measured_sole_[static_cast<std::size_t>(f)][axis];
           contact_direction_[static_cast<std::size_t>(axis)] =
               swing_.target_m()[axis] >= swing_command_[axis] ? 1.0 : -1.0;
-          if (rp.swing_replan) swing_.on_horizontal_contact(axis);
+          if (rp.swing_replan && swing_.on_horizontal_contact(axis) && rp.replan_on_contact) {
+            // Key component 2: the landing position goes to the pattern generator as soon as
+            // the contact is detected: the foot lands where it stopped unless it is released.
+            footprints_[static_cast<std::size_t>(ph.footprint)].sole_m[axis] = contact_position_[static_cast<std::size_t>(axis)];
+            pending_replan_ = true;
+          }
           add_event(EventKind::kHorizontalContact, f, axis, e.value, swing_command_, swing_.target_m());
         } else {
           // A release this close to the planned landing cannot carry the foot over what it hit:

@@ -148,6 +148,7 @@ class WalkingController {
   bool swing_contact_ = false;        ///< vertical contact detected in this single support
   bool airborne_ = false;
   double swing_start_z_ = 0.0;
+  Eigen::Vector3d swing_planned_target_ = Eigen::Vector3d::Zero();  ///< the swing's footprint as planned at lift-off
   std::array<double, 2> contact_position_{};   ///< sole x, y when a horizontal collision was detected
   std::array<double, 2> contact_direction_{};  ///< +1 / -1: the way the sole moved on that axis             ///< the swing foot has unloaded since lift-off
   Eigen::Vector3d swing_command_ = Eigen::Vector3d::Zero();

@@ -85,7 +85,13 @@ struct ReactiveParams {
   /// A release later than this before the planned landing is not acted on: the foot stays
   /// stopped and lands where it is (there is no time left to carry it over the obstacle).
   double release_min_time_to_landing_s = 0.3;
-  double retreat_m = 0.02;  ///< a foot not released lands this far behind where it touched
+  double retreat_m = 0.02;
+  /// The paper's variant of key component 2: the stop position of a detected horizontal contact
+  /// goes to the pattern generator at once (not only the release target). Off by default:
+  /// measured, it lets paper_3cm survive its first collision (the COG stops behind the stopped
+  /// foot) but makes paper_2cm fall (after the release the foot lands straddling the block's
+  /// far edge); see README, results.
+  bool replan_on_contact = false;  ///< a foot not released lands this far behind where it touched
   int horizontal_release_ticks = 6;
   double vertical_detect_n = 60.0;      ///< F_z contact of eq. (23)
   double vertical_release_n = 25.0;

@@ -50,6 +50,7 @@ controller:
     horizontal_release_m: 0.006      # released below this (hysteresis)
     horizontal_release_ticks: 6
     release_min_time_to_landing_s: 0.3  # a later release is not acted on: the foot lands where it stopped
+    replan_on_contact: false         # true: the stop position goes to the pattern generator at detection
     retreat_m: 0.02                  # ... this far behind where it touched
     vertical_detect_n: 60.0          # F_z contact of eq. (23)
     vertical_release_n: 25.0
