@@ -1,9 +1,12 @@
 #!/usr/bin/env python3
 """The results table of the reactive swing-foot control (README): every paper scenario with the
-method and each ablation, plus the robustness counts over seeded random tile fields.
+method and each ablation, the robustness counts over seeded random tile fields (the issue's
+20 fields, corner heights 0-3 cm), and, with --classes, counts per kind of terrain (single
+ramps, flat steps, warped fields) that show which capability fails.
 
-Usage: python3 scripts/reactive_results.py [--biped build/app/biped] [--fields 20] [--out runs/results]
-Prints a Markdown table. Each run is a real closed-loop `biped walk` (no plots, no log).
+Usage: python3 scripts/reactive_results.py [--biped build/app/biped] [--fields 20] [--classes 8]
+                                           [--out runs/results]
+Prints Markdown tables. Each run is a real closed-loop `biped walk` (no plots, no log).
 """
 import argparse, json, math, os, random, subprocess, sys
 
@@ -12,8 +15,9 @@ VARIANTS = [
     ("no swing_replan", ["controller.reactive.swing_replan=false"]),
     ("no phase_gains", ["controller.reactive.phase_gains=false"]),
     ("no update_timing", ["controller.reactive.update_timing=false"]),
+    ("replan at detection", ["controller.reactive.replan_on_contact=true"]),
 ]
-SCENARIOS = ["paper_2cm", "paper_3cm", "early_contact", "late_contact", "rough"]
+SCENARIOS = ["paper_2cm", "paper_3cm", "early_contact", "late_contact", "slope_landing", "rough"]
 
 
 def walk(biped, scenario, sets, out):
@@ -46,15 +50,41 @@ def collision_row(summary):
     return "%.3f" % hit["t_s"], "yes" if released else "no", err, "%s foot" % foot
 
 
-def random_field(seed, path):
+def corners(kind, rng):
+    """Corner heights of one 0.3 m tile of a field of the given kind."""
+    if kind == "random":  # the issue's fields: every corner 0-3 cm
+        return [round(rng.uniform(0.0, 0.03), 4) for _ in range(4)]
+    if kind == "steps_1cm" or kind == "steps_3cm":  # flat tiles, a step between tiles
+        h = round(rng.uniform(0.0, 0.01 if kind == "steps_1cm" else 0.03), 4)
+        return [h] * 4
+    if kind == "warped_1.5cm":  # every corner 0-1.5 cm: slopes and folds, steps up to 1.5 cm
+        return [round(rng.uniform(0.0, 0.015), 4) for _ in range(4)]
+    raise ValueError(kind)
+
+
+def random_field(seed, path, kind="random"):
     rng = random.Random(seed)
-    lines = ["name: random_%d" % seed, "duration_s: 16.0", "seed: %d" % seed, "terrain:", "  tiles:"]
+    lines = ["name: %s_%d" % (kind, seed), "duration_s: 16.0", "seed: %d" % seed, "terrain:", "  tiles:"]
     for i in range(10):
         for cy in (-0.15, 0.15):
-            c = [round(rng.uniform(0.0, 0.03), 4) for _ in range(4)]
+            c = corners(kind, rng)
             lines.append("    - center_xy_m: [%.2f, %.2f]\n      size_m: 0.30\n      corner_heights_m: [%s]"
                          % (0.55 + 0.3 * i, cy, ", ".join(str(v) for v in c)))
     lines += ["walk:", "  steps: 12", "  step_lengths_m: [0.25, 0.25, 0.30]"]
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+RAMPS = {"rising forward": [0, 1, 1, 0], "falling forward": [1, 0, 0, 1], "rising left": [0, 0, 1, 1],
+         "rising right": [1, 1, 0, 0]}
+
+
+def ramp(rise_m, shape, path):
+    """One 0.26 m ramp tile under the left foot's second landing, the floor flat elsewhere."""
+    lines = ["name: ramp", "duration_s: 9.0", "seed: 1", "terrain:", "  tiles:",
+             "    - center_xy_m: [0.525, 0.105]\n      size_m: 0.26\n      corner_heights_m: [%s]"
+             % ", ".join(str(rise_m * v) for v in RAMPS[shape]),
+             "walk:", "  steps: 5", "  step_lengths_m: [0.25, 0.25, 0.30]"]
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
 
@@ -63,6 +93,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--biped", default="build/app/biped")
     ap.add_argument("--fields", type=int, default=20)
+    ap.add_argument("--classes", type=int, default=0, help="fields per terrain kind (0: skip)")
     ap.add_argument("--out", default="runs/results")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
@@ -90,6 +121,32 @@ def main():
         print("|---|---|")
         for name, _ in VARIANTS:
             print("| %s | %d / %d |" % (name, counts[name], a.fields))
+    if a.classes > 0:
+        print()
+        print("By kind of terrain, walks completed without a fall (method / no phase_gains):")
+        print()
+        print("| terrain | method | no phase_gains |")
+        print("|---|---|---|")
+        base = [("method", []), ("no phase_gains", ["controller.reactive.phase_gains=false"])]
+        for rise in (0.01, 0.02):
+            ok = {n: 0 for n, _ in base}
+            for shape in RAMPS:
+                path = os.path.join(a.out, "ramp_%g_%s.yaml" % (rise, shape.replace(" ", "_")))
+                ramp(rise, shape, path)
+                for n, sets in base:
+                    s = walk(a.biped, path, sets, os.path.join(a.out, "ramp", n.replace(" ", "_")))
+                    ok[n] += 0 if s["fell"] else 1
+            print("| one ramp of %g cm under a landing (4 directions) | %d / 4 | %d / 4 |"
+                  % (rise * 100, ok["method"], ok["no phase_gains"]))
+        for kind in ("steps_1cm", "steps_3cm", "warped_1.5cm", "random"):
+            ok = {n: 0 for n, _ in base}
+            for seed in range(1, a.classes + 1):
+                path = os.path.join(a.out, "%s_%d.yaml" % (kind, seed))
+                random_field(seed, path, kind)
+                for n, sets in base:
+                    s = walk(a.biped, path, sets, os.path.join(a.out, kind, n.replace(" ", "_")))
+                    ok[n] += 0 if s["fell"] else 1
+            print("| field: %s | %d / %d | %d / %d |" % (kind, ok["method"], a.classes, ok["no phase_gains"], a.classes))
 
 
 if __name__ == "__main__":
