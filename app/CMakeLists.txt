@@ -16,7 +16,7 @@ target_compile_definitions(biped_app PRIVATE BIPED_VERSION="${PROJECT_VERSION}"
                                              BIPED_GIT_REV="${BIPED_GIT_REV}")
 
 set(BIPED_CLI_SOURCES main.cpp)
-foreach(src cmd_log.cpp cmd_plot.cpp cmd_replay.cpp cmd_tune.cpp)
+foreach(src cmd_log.cpp cmd_plot.cpp cmd_replay.cpp cmd_calib.cpp cmd_tune.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
     list(APPEND BIPED_CLI_SOURCES ${src})
   endif()

@@ -51,6 +51,7 @@ void add_log_commands(CLI::App& cli, int& rc) {
 
   add_replay_command(cli, rc);
   add_plot_command(cli, rc);
+  add_calib_command(cli, rc);
 }
 
 }  // namespace biped::app

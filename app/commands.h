@@ -1,4 +1,4 @@
-// Subcommands that work on logs (replay, diff, export, info, recover, plot), registered on the
+// Subcommands that work on logs (replay, diff, export, info, recover, plot, calib), registered on the
 // `biped` command line. Each sets `rc` to its exit code.
 #pragma once
 
@@ -10,11 +10,14 @@ class App;
 
 namespace biped::app {
 
-/// Adds diff, export, info, recover (cmd_log.cpp), then replay and plot.
+/// Adds diff, export, info, recover (cmd_log.cpp), then replay, plot and calib.
 void add_log_commands(CLI::App& cli, int& rc);
 
 /// Adds `biped replay` (cmd_replay.cpp).
 void add_replay_command(CLI::App& cli, int& rc);
+
+/// Adds `biped calib` (cmd_calib.cpp).
+void add_calib_command(CLI::App& cli, int& rc);
 
 /// Adds `biped plot` (cmd_plot.cpp).
 void add_plot_command(CLI::App& cli, int& rc);

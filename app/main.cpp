@@ -1,5 +1,5 @@
 // The `biped` command: one executable with subcommands (sim, walk, replay, diff, export, info,
-// recover, plot). Bad input is an InputError caught here: message on stderr, exit code 2.
+// recover, plot, calib). Bad input is an InputError caught here: message on stderr, exit code 2.
 #include <CLI/CLI.hpp>
 
 #include <unistd.h>

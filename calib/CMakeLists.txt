@@ -1,1 +1,6 @@
-# calib: see its issue
+# Calibration from walk logs (biped::calib): the swing-foot force sensing (mass below the ankle
+# sensor, force bias) fitted with Ceres, and the contact-detection thresholds it calls for.
+# Ceres is found here only: the one folder that needs it.
+find_package(Ceres REQUIRED)
+biped_library(calib SOURCES foot_sensor_fit.cpp log_calibration.cpp
+              PUBLIC_LIBS biped::app Eigen3::Eigen LIBS Ceres::ceres)

@@ -1,0 +1,6 @@
+# Calibration tests: the Ceres fit on synthetic samples with a known answer, and the calibration
+# of a real recorded flat walk (app::run_walk) against the model's foot mass.
+biped_test(calib_foot_sensor_fit_test SOURCES foot_sensor_fit_test.cpp LIBS biped::calib LABELS calib TIMEOUT 60)
+biped_test(calib_log_calibration_test SOURCES log_calibration_test.cpp LIBS biped::calib LABELS calib TIMEOUT 120)
+# The CLI is exercised through the real binary.
+add_dependencies(calib_log_calibration_test biped)
