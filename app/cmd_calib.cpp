@@ -19,14 +19,19 @@ namespace biped::app {
 void add_calib_command(CLI::App& cli, int& rc) {
   static std::vector<std::string> logs;
   static std::string out;
+  static int stencil = calib::LogCalibrationOptions{}.accel_stencil_ticks;
   auto* cmd = cli.add_subcommand(
       "calib",
       "Fit each foot's mass below the ankle sensor and the sensor's force bias to the free-swing ticks of walk "
       "logs; recommend contact-detection thresholds from the remaining noise (--out: as a YAML snippet)");
   cmd->add_option("LOG", logs, "MCAP logs written by `biped walk` (one or more)")->required();
   cmd->add_option("--out", out, "write the recommended controller.reactive thresholds to this YAML file");
+  cmd->add_option("--stencil-ticks", stencil,
+                  "half-width of the acceleration's central difference, control ticks [1, 20] (default 4)");
   cmd->callback([&rc] {
-    const calib::LogCalibration c = calib::calibrate_from_logs(logs);
+    calib::LogCalibrationOptions o;
+    o.accel_stencil_ticks = stencil;
+    const calib::LogCalibration c = calib::calibrate_from_logs(logs, o);
     std::fputs(calib::format_calibration(c).c_str(), stdout);
     if (!out.empty()) {
       std::ofstream f(out);

@@ -99,6 +99,7 @@ std::string list_paths(const std::vector<std::string>& paths) {
 void LogCalibrationOptions::validate() const {
   range("swing_margin_s", swing_margin_s, 0.0, 1.0);
   range("airborne_clearance_m", airborne_clearance_m, 0.0, 0.2);
+  range("accel_stencil_ticks", accel_stencil_ticks, 1.0, 20.0);
   fit.validate();
   rule.validate();
 }
@@ -231,7 +232,9 @@ LogSamples read_swing_samples(const std::string& path, const LogCalibrationOptio
     const double z0 = cb.sole_command_m[3 * fi + 2];
     const std::uint64_t t_first = ticks[b].s->t_ns, t_last = ticks[e - 1].s->t_ns;
     bool used = false;
-    for (std::size_t k = b + 1; k + 1 < e; ++k) {
+    const auto h = static_cast<std::size_t>(options.accel_stencil_ticks);
+    const double hdt = static_cast<double>(h) * kControlPeriod_s;
+    for (std::size_t k = b + h; k + h < e; ++k) {
       const ControllerTick& c = *ticks[k].c;
       const std::uint64_t t = ticks[k].s->t_ns;
       if (t < t_first + margin_ns || t + margin_ns > t_last) continue;
@@ -242,7 +245,7 @@ LogSamples read_swing_samples(const std::string& path, const LogCalibrationOptio
       const std::array<double, 3>& F = ticks[k].s->force_n[fi];
       smp.reading_sole_n = R_sole_ft[fi] * Eigen::Vector3d(F[0], F[1], F[2]);
       smp.R_world_sole = R_WS[i];
-      smp.accel_world_m_s2 = (p_rel[i + 1] - 2.0 * p_rel[i] + p_rel[i - 1]) / (kControlPeriod_s * kControlPeriod_s);
+      smp.accel_world_m_s2 = (p_rel[i + h] - 2.0 * p_rel[i] + p_rel[i - h]) / (hdt * hdt);
       out.samples[fi].push_back(smp);
       out.time_s[fi].push_back(static_cast<double>(t) * 1e-9);
       used = true;

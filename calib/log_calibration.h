@@ -14,9 +14,12 @@
 // (computed from the model's frames exactly as WalkingController's constructor does), the sole's
 // world orientation and the acceleration of the mass below the sensor, both from the logged
 // encoders q_rad and IMU attitude by the controller's own forward kinematics. The acceleration
-// is the central second difference over the 5 ms control period of the position of that mass's
-// centre (the sole link's COM) relative to the stance sole, which stands still on the ground
-// in single support: measured motion, not the commanded trajectory (the servos lag it).
+// is the central second difference, over accel_stencil_ticks control periods of 5 ms (default 4,
+// i.e. +-20 ms), of the position of that mass's centre (the sole link's COM) relative to the
+// stance sole, which stands still on the ground in single support: measured motion, not the
+// commanded trajectory sole_command_m (the servos lag it). On the flat walk a 1-tick stencil
+// fits the mass within 0.2 % without sensor noise but 30-40 % low with sim.sensor_noise (the
+// encoder noise, amplified by the difference, biases the mass low); 4 ticks: within 2 % in both.
 #pragma once
 
 #include <array>
@@ -32,6 +35,11 @@ namespace biped::calib {
 struct LogCalibrationOptions {
   double swing_margin_s = 0.05;        ///< skipped after lift-off and before landing, s, [0, 1]
   double airborne_clearance_m = 0.005; ///< commanded sole above its lift-off height by, m, [0, 0.2]
+  /// Half-width h of the acceleration's central difference (p[k+h] - 2 p[k] + p[k-h]) / (h T)^2,
+  /// in control ticks T = 5 ms, [1, 20]. Encoder noise enters the acceleration as 1/h^2; noise on
+  /// the acceleration biases the fitted mass low (it is errors in the regressor, and with a sole
+  /// held flat the mass is told from the z bias only by the acceleration's variation).
+  int accel_stencil_ticks = 4;
   /// Fit options; gravity_m_s2 is replaced by the log's controller.pattern.gravity_m_s2.
   FootFitOptions fit;
   /// Threshold rule; swing_stiffness_n_m is replaced by the log's

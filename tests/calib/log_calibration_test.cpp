@@ -113,6 +113,20 @@ TEST(LogCalibration, FlatWalkFitsTheModelFootMass) {
   std::cout << format_calibration(c);
 }
 
+TEST(LogCalibration, NoisySensorsStillFitTheMass) {
+  // Gaussian noise on every sensor (2 N on the forces, 1e-5 rad on the encoders): the default
+  // 4-tick stencil keeps the acceleration noise from biasing the mass.
+  const std::string log = record("noise", {"walk.steps=4", "duration_s=5.5", "sim.sensor_noise=true"});
+  const LogCalibration c = calibrate_from_logs({log});
+  const double m = model_foot_mass_kg();
+  for (const FootCalibration& f : c.feet) {
+    SCOPED_TRACE(foot_name(f.foot));
+    EXPECT_NEAR(f.fit.mass_kg, m, 0.10 * m);
+    EXPECT_LT(f.fit.residual_rms_n.maxCoeff(), c.current.vertical_detect_n / 6.0) << f.fit.residual_rms_n.transpose();
+    EXPECT_GT(f.fit.residual_spread_n.z(), 1.0);  // the force noise is seen
+  }
+}
+
 TEST(LogCalibration, SwingLabelsHaveNoContactInTheGroundTruth) {
   const LogSamples s = read_swing_samples(walk_log());
   recorder::McapReader r;
