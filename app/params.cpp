@@ -44,6 +44,10 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   c.first_shift_s = p.get_double("controller.first_shift_s", 0.05, 5.0);
   c.final_shift_s = p.get_double("controller.final_shift_s", 0.05, 5.0);
   c.lookahead_steps = p.get_int("controller.lookahead_steps", 1, 12);
+  c.measured_state_at_landing = p.get_bool("controller.measured_state_at_landing");
+  c.measured_state_gain = p.get_double("controller.measured_state_gain", 0.0, 1.0);
+  c.measured_state_band_m = p.get_double("controller.measured_state_band_m", 0.0, 1.0);
+  c.measured_state_band_m_s = p.get_double("controller.measured_state_band_m_s", 0.0, 10.0);
   c.zmp_forward_offset_m = p.get_double("controller.zmp_forward_offset_m", -0.1, 0.1);
   c.support_margin_m = p.get_double("controller.support_margin_m", 0.0, 0.05);
   c.pattern.feedback_fast_pole_per_s = p.get_double("controller.pattern.feedback_fast_pole_per_s", 0.1, 1000.0);
@@ -87,6 +91,7 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   r.horizontal_release_m = p.get_double(q + "horizontal_release_m", 0.0, 0.2);
   r.release_min_time_to_landing_s = p.get_double(q + "release_min_time_to_landing_s", 0.0, 5.0);
   r.replan_on_contact = p.get_bool(q + "replan_on_contact");
+  r.release_delay_max_s = p.get_double(q + "release_delay_max_s", 0.0, 1.0);
   r.retreat_m = p.get_double(q + "retreat_m", 0.0, 0.2);
   r.horizontal_release_ticks = p.get_int(q + "horizontal_release_ticks", 1, 200);
   r.vertical_detect_n = p.get_double(q + "vertical_detect_n", 1.0, 2000.0);

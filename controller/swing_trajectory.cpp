@@ -323,6 +323,14 @@ void SwingFootGenerator::on_vertical_contact(double t_s) {
   state_.acceleration_m_s2.setZero();
 }
 
+void SwingFootGenerator::delay_landing(double delay_s) {
+  if (!(delay_s > 0.0) || landed()) return;
+  step_.landing_s += delay_s;
+  horizontal_end_s_ += delay_s;
+  if (vertical_phase_ == VerticalPhase::kLift || vertical_phase_ == VerticalPhase::kDescent) constant_start_s_ += delay_s;
+  if (vertical_phase_ == VerticalPhase::kLift) apex_s_ += delay_s;
+}
+
 void SwingFootGenerator::extend_one_tick() {
   step_.landing_s += params_.dt_s;
   horizontal_end_s_ += params_.dt_s;

@@ -193,6 +193,9 @@ class SwingFootGenerator {
   /// Moves the planned landing time (and the horizontal end time) one tick later, for the
   /// late-landing extension of eq. (15). The vertical descent continues at constant speed
   /// regardless.
+  /// Moves the planned landing (and the end of the horizontal motion and of the descent) later
+  /// by delay_s: the foot stays up longer (used after a release, for the time it was held).
+  void delay_landing(double delay_s);
   void extend_one_tick();
 
   /// Overrides the landing target (for example a replanned footstep); the horizontal axes that

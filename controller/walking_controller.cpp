@@ -273,6 +273,7 @@ void WalkingController::land(int foot, const Eigen::Vector3d& position) {
     for (std::size_t k = fi + 1; k < footprints_.size(); ++k) footprints_[k].sole_m.head<2>() += delta.head<2>();
   }
   ++steps_completed_;
+  pending_state_reset_ = params_.measured_state_at_landing;
   add_event(EventKind::kLanding, foot, 2, fz_[static_cast<std::size_t>(foot)], position, planned);
   pending_replan_ = true;
 }
@@ -321,6 +322,7 @@ void WalkingController::react(double t) {
           // Where the sole really was when it touched (the encoders' view), and which way it was
           // going.
           contact_position_[static_cast<std::size_t>(axis)] = measured_sole_[static_cast<std::size_t>(f)][axis];
+          contact_time_s_[static_cast<std::size_t>(axis)] = t;
           contact_direction_[static_cast<std::size_t>(axis)] =
               swing_.target_m()[axis] >= swing_command_[axis] ? 1.0 : -1.0;
           if (rp.swing_replan && swing_.on_horizontal_contact(axis) && rp.replan_on_contact) {
@@ -348,7 +350,15 @@ void WalkingController::react(double t) {
             continue;
           }
           if (rp.swing_replan) {
-            // Eq. (14): new landing target under the speed limit, to the pattern generator at once.
+            // The landing comes later by the time the foot was held (at most release_delay_max_s),
+            // so that it has passed what it hit before it comes down; then eq. (14): new landing
+            // target under the speed limit. Both to the pattern generator at once.
+            const int delay = to_ticks(std::min(rp.release_delay_max_s, t - contact_time_s_[static_cast<std::size_t>(axis)]));
+            if (delay > 0 && rp.update_timing) {
+              phases_[phase_index_].ticks += delay;
+              planned_ss_ticks_ += delay;
+              swing_.delay_landing(delay * kControlPeriod_s);
+            }
             const Eigen::Vector3d target = swing_.on_horizontal_release(axis, t);
             footprints_[static_cast<std::size_t>(ph.footprint)].sole_m.head<2>() = target.head<2>();
             pending_replan_ = true;
@@ -637,6 +647,23 @@ const ControllerOutput& WalkingController::step(const SensorFrame& s) {
                                       sole_polygon(foot_planned_[kLeft], params_.support_margin_m));
   }
 
+  if (pending_state_reset_) {
+    // At a landing the pattern's reference COG (ideal + feedback) is put on the measured COG:
+    // its feedback, with the ZMP saturated into the new support, then plans the way back from
+    // where the robot really is.
+    pending_state_reset_ = false;
+    const IdealSample ideal = pg_.ideal_at(pg_.time_s());
+    const FeedbackState& e = pg_.feedback_state();
+    FeedbackState delta = FeedbackState::Zero();
+    // Only the part beyond a dead band: the small errors of an undisturbed walk (and sensor
+    // noise) stay with the stabilizer.
+    auto beyond = [](double d, double band) { return d > band ? d - band : (d < -band ? d + band : 0.0); };
+    for (int i = 0; i < 2; ++i) {
+      delta(0, i) = beyond(measured_cog_[i] - (ideal.cog_m[i] + e(0, i)), params_.measured_state_band_m);
+      delta(1, i) = beyond(measured_cog_vel_[i] - (ideal.cog_vel_m_s[i] + e(1, i)), params_.measured_state_band_m_s);
+    }
+    pg_.add_to_feedback_state(params_.measured_state_gain * delta);
+  }
   const PatternGeneratorOutput pg = pg_.step(support_);
   stabilize(pg);
 

@@ -135,6 +135,7 @@ class WalkingController {
   std::array<std::array<double, 2>, 2> damping_hold_{};  ///< per foot: the angle found at landing
   std::array<int, 2> landing_ticks_left_{};
   std::array<bool, 2> settle_allowed_{};
+  bool pending_state_reset_ = false;  ///< put the pattern's reference COG on the measured one
   std::array<int, 2> unsupported_ticks_{};  ///< ticks a supporting foot has not touched the ground  ///< the foot that landed last, until the other lands  ///< landing compliance ticks remaining, per foot
   double force_difference_ = 0.0;
   std::array<double, 2> posture_{};
@@ -150,7 +151,8 @@ class WalkingController {
   double swing_start_z_ = 0.0;
   Eigen::Vector3d swing_planned_target_ = Eigen::Vector3d::Zero();  ///< the swing's footprint as planned at lift-off
   std::array<double, 2> contact_position_{};   ///< sole x, y when a horizontal collision was detected
-  std::array<double, 2> contact_direction_{};  ///< +1 / -1: the way the sole moved on that axis             ///< the swing foot has unloaded since lift-off
+  std::array<double, 2> contact_direction_{};
+  std::array<double, 2> contact_time_s_{};  ///< when the horizontal collision on that axis was detected  ///< +1 / -1: the way the sole moved on that axis             ///< the swing foot has unloaded since lift-off
   Eigen::Vector3d swing_command_ = Eigen::Vector3d::Zero();
   std::array<Eigen::Vector3d, 2> measured_sole_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< from the encoders  ///< last swing sole command (with x_c)
   std::uint32_t ik_failures_ = 0;

@@ -66,6 +66,7 @@ void ReactiveParams::validate() const {
   range(p + "horizontal_release_m", horizontal_release_m, 0.0, horizontal_detect_m);
   range(p + "release_min_time_to_landing_s", release_min_time_to_landing_s, 0.0, 5.0);
   range(p + "retreat_m", retreat_m, 0.0, 0.2);
+  range(p + "release_delay_max_s", release_delay_max_s, 0.0, 1.0);
   check(horizontal_release_ticks >= 1 && horizontal_release_ticks <= 200, p + "horizontal_release_ticks",
         horizontal_release_ticks, "an integer in [1, 200]");
   range(p + "vertical_detect_n", vertical_detect_n, 1.0, 2000.0);
@@ -125,6 +126,9 @@ void ControllerParams::validate() const {
   range(p + "ground_height_time_constant_s", ground_height_time_constant_s, 0.0, 10.0);
   range(p + "first_shift_s", first_shift_s, 0.05, 5.0);
   range(p + "final_shift_s", final_shift_s, 0.05, 5.0);
+  range(p + "measured_state_gain", measured_state_gain, 0.0, 1.0);
+  range(p + "measured_state_band_m", measured_state_band_m, 0.0, 1.0);
+  range(p + "measured_state_band_m_s", measured_state_band_m_s, 0.0, 10.0);
   check(lookahead_steps >= 1 && lookahead_steps <= 12, p + "lookahead_steps", lookahead_steps,
         "an integer in [1, 12]");
   range(p + "zmp_forward_offset_m", zmp_forward_offset_m, -0.1, 0.1);

@@ -85,13 +85,18 @@ struct ReactiveParams {
   /// A release later than this before the planned landing is not acted on: the foot stays
   /// stopped and lands where it is (there is no time left to carry it over the obstacle).
   double release_min_time_to_landing_s = 0.3;
-  double retreat_m = 0.02;
+  double retreat_m = 0.02;  ///< a foot not released lands this far behind where it touched
   /// The paper's variant of key component 2: the stop position of a detected horizontal contact
   /// goes to the pattern generator at once (not only the release target). Off by default:
-  /// measured, it lets paper_3cm survive its first collision (the COG stops behind the stopped
-  /// foot) but makes paper_2cm fall (after the release the foot lands straddling the block's
-  /// far edge); see README, results.
-  bool replan_on_contact = false;  ///< a foot not released lands this far behind where it touched
+  /// measured, it walks paper_3cm (the COG stops behind the stopped foot) but makes paper_2cm
+  /// fall (after the release the pattern has to re-accelerate the stopped COG); see README,
+  /// results.
+  bool replan_on_contact = false;
+  /// On a release the single support (and the swing's descent) is extended by the time the foot
+  /// was held, at most this, and the pattern generator told at once (key component 2: landing
+  /// position and timing): the foot passes what it hit before it comes down, instead of
+  /// landing on its far edge. Needs update_timing.
+  double release_delay_max_s = 0.1;
   int horizontal_release_ticks = 6;
   double vertical_detect_n = 60.0;      ///< F_z contact of eq. (23)
   double vertical_release_n = 25.0;
@@ -139,6 +144,10 @@ struct ControllerParams {
   double ground_height_time_constant_s = 0.2;  ///< the COG follows a change of stance height this slowly
   double first_shift_s = 0.6;               ///< first double support (weight to the stance foot)
   double final_shift_s = 0.8;               ///< last double support (back to both feet)
+  bool measured_state_at_landing = true;  ///< at each landing the pattern's reference COG is reset to the measured one ...
+  double measured_state_gain = 1.0;       ///< ... by this fraction of the difference ...
+  double measured_state_band_m = 0.003;   ///< ... beyond this dead band on the position ...
+  double measured_state_band_m_s = 0.0;   ///< ... and this one on the velocity
   int lookahead_steps = 4;                  ///< single supports planned ahead (terminal rest after)
   double zmp_forward_offset_m = 0.01;       ///< planned ZMP ahead of the ankle, in the sole frame
   double support_margin_m = 0.01;           ///< support polygon shrunk by this from the sole edges

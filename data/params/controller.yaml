@@ -6,6 +6,10 @@ controller:
   ground_height_time_constant_s: 0.2  # the COG follows a change of stance height this slowly
   first_shift_s: 0.6             # first double support (weight onto the stance foot)
   final_shift_s: 0.8             # last double support (back onto both feet)
+  measured_state_at_landing: true  # at each landing the pattern's reference COG is put on the measured one
+  measured_state_gain: 1.0         # ... by this fraction of the difference ...
+  measured_state_band_m: 0.003     # ... beyond this dead band on the position ...
+  measured_state_band_m_s: 0.0    # ... and this one on the velocity
   lookahead_steps: 4             # single supports planned ahead; the COG comes to rest after them
   zmp_forward_offset_m: 0.01     # planned ZMP ahead of the ankle
   support_margin_m: 0.01         # support polygon shrunk by this from the sole edges
@@ -50,6 +54,7 @@ controller:
     horizontal_release_m: 0.006      # released below this (hysteresis)
     horizontal_release_ticks: 6
     release_min_time_to_landing_s: 0.3  # a later release is not acted on: the foot lands where it stopped
+    release_delay_max_s: 0.1         # on release the landing comes later by the time held, at most this
     replan_on_contact: false         # true: the stop position goes to the pattern generator at detection
     retreat_m: 0.02                  # ... this far behind where it touched
     vertical_detect_n: 60.0          # F_z contact of eq. (23)

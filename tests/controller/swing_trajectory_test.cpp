@@ -554,6 +554,36 @@ TEST(SwingFootGenerator, UnreleasedCollisionLandsWhereItStopped) {
   EXPECT_NEAR(gen.state().position_m.z(), 0.0, 1e-12);
 }
 
+// After a release the landing can be moved later: the foot stays up longer (at the old landing
+// time it is still in the air) and lands on its target at the new time.
+TEST(SwingFootGenerator, DelayedLandingKeepsTheFootUpAndLandsLater) {
+  const SwingParams params;
+  SwingFootGenerator plain(params), delayed(params);
+  const SwingStep step = make_step();
+  plain.start(step);
+  delayed.start(step);
+  const double delay = 0.1;
+  const int n_old = static_cast<int>(std::lround((step.landing_s - step.lift_off_s) / kDt));
+  const int n_new = n_old + static_cast<int>(std::lround(delay / kDt));
+  double z_plain = 0, z_delayed = 0;
+  for (int k = 1; k <= n_new; ++k) {
+    const double t = step.lift_off_s + k * kDt;
+    if (k == 30) delayed.delay_landing(delay);
+    if (k <= n_old) z_plain = plain.advance(t).position_m.z();
+    const SoleState& s = delayed.advance(t);
+    if (k == n_old) z_delayed = s.position_m.z();
+    if (k == n_new) {
+      EXPECT_NEAR(s.position_m.x(), step.target_m.x(), 1e-9);
+      EXPECT_NEAR(s.position_m.z(), step.target_m.z(), 1e-9);
+    }
+  }
+  EXPECT_NEAR(delayed.planned_landing_s(), step.landing_s + delay, 1e-12);
+  EXPECT_NEAR(z_plain, step.target_m.z(), 1e-9);
+  EXPECT_GT(z_delayed, step.target_m.z() + 0.01);
+  delayed.delay_landing(-1.0);  // a negative delay changes nothing
+  EXPECT_NEAR(delayed.planned_landing_s(), step.landing_s + delay, 1e-12);
+}
+
 TEST(SwingFootGenerator, InvalidParamsThrowInputError) {
   SwingParams p;
   p.swing_height_m = -0.01;
