@@ -205,7 +205,8 @@ TEST(Reactive, RoughFieldIsWalked) {
 // paper_3cm with the paper's variant of key component 2 (the stop position to the pattern
 // generator at detection, controller.reactive.replan_on_contact): the collision is detected and
 // not released, the foot lands near where it was stopped, well short of its plan, and the robot
-// walks on from there. (With the defaults it falls; with this variant paper_2cm falls: README.)
+// walks on from there. (With the defaults it falls; with this variant paper_2cm falls: README.
+// Fragile: with release_delay_max_s other than 0.1 this walk falls on a later step, 8.7-9.1 s.)
 TEST(Reactive, PaperThreeCentimetresWithReplanAtDetectionLandsWhereStoppedAndWalksOn) {
   const WalkRun r = walk("data/scenarios/paper_3cm.yaml", {"controller.reactive.replan_on_contact=true"});
   EXPECT_FALSE(r.summary.fell) << "fell at " << r.summary.fall_time_s << " s";
