@@ -3,11 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <memory>
-#include <optional>
 #include <sstream>
 
 #include "app/config.h"
+#include "app/log_input.h"
 #include "app/log_schema.h"
 #include "app/params.h"
 #include "controller/kinematics.h"
@@ -18,47 +17,13 @@
 #include "robot/input_error.h"
 #include "robot/robot_model.h"
 #include "robot/sensor_frame.h"
-#include "robot/urdf_loader.h"
 
 namespace biped::calib {
 namespace {
 
-// A channel of the log, decoded as replay does: straight from the bytes when the log's schema
-// is this binary's, through the schema decoder otherwise.
-struct InChannel {
-  const recorder::ChannelInfo* info = nullptr;
-  std::unique_ptr<recorder::MessageDecoder> decoder;
-  bool same_schema = false;
-};
-
-InChannel open_channel(const recorder::McapReader& r, const std::string& path, const std::string& topic,
-                       const recorder::MessageSpec& spec) {
-  InChannel c;
-  c.info = r.find_channel(topic);
-  if (c.info == nullptr) throw InputError(path + ": no " + topic + " channel: not a biped walk log");
-  const recorder::SchemaInfo* schema = r.schema_of(c.info->id);
-  if (schema == nullptr || schema->encoding != "ros1msg" || c.info->message_encoding != "ros1") {
-    throw InputError(path + ": channel " + topic + " is not ros1 with a ros1msg schema");
-  }
-  try {
-    c.decoder = std::make_unique<recorder::MessageDecoder>(schema->data);
-  } catch (const InputError& e) {
-    throw InputError(path + ": channel " + topic + ": " + e.what());
-  }
-  c.same_schema = spec.schema_text() == schema->data;
-  return c;
-}
-
-template <class T, class V>
-void decode_into(const InChannel& c, const recorder::MessageView& m, V visit, const std::string& path, T& value) {
-  if (c.same_schema && app::decode_own_layout(m.data, m.size, value, visit)) return;
-  value = T{};
-  try {
-    app::decode(c.decoder->decode(m.data, m.size), value, visit, c.info->topic);
-  } catch (const InputError& e) {
-    throw InputError(path + ": message at log time " + std::to_string(m.log_time_ns) + " ns: " + e.what());
-  }
-}
+using app::decode_message_into;
+using app::InChannel;
+using app::open_channel;
 
 // What one tick needs of /sensors and /controller.
 struct SensorTick {
@@ -114,10 +79,7 @@ LogSamples read_swing_samples(const std::string& path, const LogCalibrationOptio
 
   // ---- the model and the parameters, from the log alone (as replay does) -------------------
   const std::vector<recorder::MetadataRecord> metadata = reader.metadata();
-  const recorder::MetadataRecord* md_params = nullptr;
-  for (const recorder::MetadataRecord& r : metadata) {
-    if (r.name == app::MetadataNames::kParams) md_params = &r;
-  }
+  const recorder::MetadataRecord* md_params = app::find_metadata(metadata, app::MetadataNames::kParams);
   if (md_params == nullptr || md_params->values.empty()) {
     throw InputError(path + ": no '" + std::string(app::MetadataNames::kParams) +
                      "' metadata record: not a biped walk log (the controller parameters are unknown)");
@@ -130,35 +92,25 @@ LogSamples read_swing_samples(const std::string& path, const LogCalibrationOptio
   out.swing_stiffness_n_m = params.reactive.swing_stiffness_n_m;
   out.gravity_m_s2 = params.pattern.gravity_m_s2;
 
-  std::optional<RobotModel> model;
-  for (const recorder::AttachmentRecord& a : reader.attachments()) {
-    if (a.name == app::MetadataNames::kUrdfAttachment) {
-      model = parse_urdf(std::string(a.data.begin(), a.data.end()),
-                         path + " (attachment " + app::MetadataNames::kUrdfAttachment + ")");
-      break;
-    }
-  }
-  if (!model) {
-    throw InputError(path + ": no '" + std::string(app::MetadataNames::kUrdfAttachment) +
-                     "' attachment: the robot model cannot be rebuilt from this log");
-  }
-  const controller::Kinematics kin(*model);
+  const RobotModel model = app::robot_model_from_log(reader, path);
+  const controller::Kinematics kin(model);
   controller::KinematicsState state = kin.make_state();
   // The F/T-to-sole transform and the foot mass exactly as WalkingController's constructor.
   std::array<Eigen::Matrix3d, 2> R_sole_ft;
   std::array<int, 2> foot_link{};
   for (int f = 0; f < 2; ++f) {
-    const Frame& sole = model->frame(f == kRight ? FrameNames::kRightSole : FrameNames::kLeftSole);
-    const Frame& ft = model->frame(f == kRight ? FrameNames::kRightAnkleFt : FrameNames::kLeftAnkleFt);
+    const Frame& sole = model.frame(f == kRight ? FrameNames::kRightSole : FrameNames::kLeftSole);
+    const Frame& ft = model.frame(f == kRight ? FrameNames::kRightAnkleFt : FrameNames::kLeftAnkleFt);
     R_sole_ft[static_cast<std::size_t>(f)] = (sole.X_LF.inverse() * ft.X_LF).linear();
     foot_link[static_cast<std::size_t>(f)] = sole.link;
   }
-  out.model_foot_mass_kg = model->links[static_cast<std::size_t>(model->frame(FrameNames::kRightSole).link)].mass_kg;
-  const Eigen::Matrix3d R_BI = model->frame(FrameNames::kImu).X_LF.linear();
+  out.model_foot_mass_kg = model.links[static_cast<std::size_t>(model.frame(FrameNames::kRightSole).link)].mass_kg;
+  const Eigen::Matrix3d R_BI = model.frame(FrameNames::kImu).X_LF.linear();
 
   // ---- /sensors and /controller, joined by log time -----------------------------------------
-  const InChannel in_sensors = open_channel(reader, path, app::Topics::kSensors, app::sensors_spec());
-  const InChannel in_tel = open_channel(reader, path, app::Topics::kController, app::telemetry_spec());
+  const recorder::MessageSpec spec_sensors = app::sensors_spec(), spec_tel = app::telemetry_spec();
+  const InChannel in_sensors = open_channel(reader, path, app::Topics::kSensors, &spec_sensors, true);
+  const InChannel in_tel = open_channel(reader, path, app::Topics::kController, &spec_tel, true);
   std::vector<SensorTick> sensors;
   std::vector<ControllerTick> tel;
   SensorFrame frame{};
@@ -167,7 +119,7 @@ LogSamples read_swing_samples(const std::string& path, const LogCalibrationOptio
   while (reader.next_batch_views(&batch)) {
     for (const recorder::MessageView& m : batch) {
       if (m.channel_id == in_sensors.info->id) {
-        decode_into(in_sensors, m, app::visit_sensors, path, frame);
+        decode_message_into(in_sensors, m, app::visit_sensors, path, frame);
         SensorTick s;
         s.t_ns = m.log_time_ns;
         s.q = frame.q_rad;
@@ -175,7 +127,7 @@ LogSamples read_swing_samples(const std::string& path, const LogCalibrationOptio
         for (int f = 0; f < 2; ++f) s.force_n[static_cast<std::size_t>(f)] = frame.ankle_ft[static_cast<std::size_t>(f)].force_n;
         sensors.push_back(s);
       } else if (m.channel_id == in_tel.info->id) {
-        decode_into(in_tel, m, app::visit_telemetry, path, tm);
+        decode_message_into(in_tel, m, app::visit_telemetry, path, tm);
         tel.push_back({m.log_time_ns, tm.phase, tm.swing_foot, tm.contact_state, tm.sole_command_m});
       }
     }
@@ -225,7 +177,7 @@ LogSamples read_swing_samples(const std::string& path, const LogCalibrationOptio
       X_WB.linear() = q_wi.normalized().toRotationMatrix() * R_BI.transpose();
       kin.forward(X_WB, s.q, state);
       const int link = foot_link[fi];
-      const Eigen::Vector3d com_W = kin.link_pose(state, link) * model->links[static_cast<std::size_t>(link)].com_m;
+      const Eigen::Vector3d com_W = kin.link_pose(state, link) * model.links[static_cast<std::size_t>(link)].com_m;
       p_rel[k - b] = com_W - kin.frame_pose(state, kin.sole_frame(1 - f)).translation();
       R_WS[k - b] = kin.frame_pose(state, kin.sole_frame(f)).linear();
     }

@@ -254,8 +254,7 @@ void WalkingController::land(int foot, const Eigen::Vector3d& position) {
                           std::abs(static_cast<double>(tick_) * kControlPeriod_s - t_plan) > params_.reactive.landing_time_tolerance_s;
   // Only the foot that landed last may reach down for the ground (the other one, now trailing,
   // unloads as it should before its lift-off).
-  settle_allowed_[static_cast<std::size_t>(foot)] = true;
-  settle_allowed_[static_cast<std::size_t>(1 - foot)] = false;
+  last_landed_foot_ = foot;
   if (params_.reactive.phase_gains && unexpected) {
     landing_ticks_left_[static_cast<std::size_t>(foot)] = to_ticks(params_.reactive.landing_compliance_s);
   }
@@ -565,7 +564,7 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
     }
     // A supporting foot that should carry weight but does not touch the ground (it bounced off
     // at touch-down, or the ground under it is lower than where it stopped) reaches down.
-    const bool unsupported = rp.phase_gains && settle_allowed_[fi] && !swinging && tm.force_ref_n[fi] > rp.landing_settle_force_n &&
+    const bool unsupported = rp.phase_gains && last_landed_foot_ == f && !swinging && tm.force_ref_n[fi] > rp.landing_settle_force_n &&
                              fz < rp.vertical_release_n;
     unsupported_ticks_[fi] = unsupported ? unsupported_ticks_[fi] + 1 : 0;
     if (unsupported_ticks_[fi] > to_ticks(rp.landing_settle_delay_s)) foot_planned_[fi].z() -= dt * rp.landing_settle_speed_m_s;

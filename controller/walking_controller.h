@@ -134,7 +134,7 @@ class WalkingController {
   std::array<std::array<double, 2>, 2> damping_{};  ///< per foot (roll, pitch)
   std::array<std::array<double, 2>, 2> damping_hold_{};  ///< per foot: the angle found at landing
   std::array<int, 2> landing_ticks_left_{};
-  std::array<bool, 2> settle_allowed_{};
+  int last_landed_foot_ = -1;  ///< the foot that landed last (-1: none yet)
   bool pending_state_reset_ = false;  ///< put the pattern's reference COG on the measured one
   std::array<int, 2> unsupported_ticks_{};  ///< ticks a supporting foot has not touched the ground  ///< the foot that landed last, until the other lands  ///< landing compliance ticks remaining, per foot
   double force_difference_ = 0.0;

@@ -669,20 +669,27 @@ bool McapReader::next_batch_views(std::vector<MessageView>* batch) {
   return true;
 }
 
+namespace {
+
+// An owning copy of a message view.
+MessageRecord to_record(const MessageView& m) {
+  MessageRecord r;
+  r.channel_id = m.channel_id;
+  r.sequence = m.sequence;
+  r.log_time_ns = m.log_time_ns;
+  r.publish_time_ns = m.publish_time_ns;
+  r.data.assign(m.data, m.data + m.size);
+  return r;
+}
+
+}  // namespace
+
 bool McapReader::next_batch(std::vector<MessageRecord>* batch) {
   if (!file_) throw std::logic_error("McapReader::next_batch: no open file");
   batch->clear();
   if (!next_batch_views(&views_)) return false;
   batch->reserve(views_.size());
-  for (const MessageView& m : views_) {
-    MessageRecord r;
-    r.channel_id = m.channel_id;
-    r.sequence = m.sequence;
-    r.log_time_ns = m.log_time_ns;
-    r.publish_time_ns = m.publish_time_ns;
-    r.data.assign(m.data, m.data + m.size);
-    batch->push_back(std::move(r));
-  }
+  for (const MessageView& m : views_) batch->push_back(to_record(m));
   return true;
 }
 
@@ -697,15 +704,7 @@ void McapReader::read_messages(const std::function<void(const MessageView&)>& fn
 
 std::vector<MessageRecord> McapReader::read_all_messages() {
   std::vector<MessageRecord> out;
-  read_messages([&](const MessageView& m) {
-    MessageRecord r;
-    r.channel_id = m.channel_id;
-    r.sequence = m.sequence;
-    r.log_time_ns = m.log_time_ns;
-    r.publish_time_ns = m.publish_time_ns;
-    r.data.assign(m.data, m.data + m.size);
-    out.push_back(std::move(r));
-  });
+  read_messages([&](const MessageView& m) { out.push_back(to_record(m)); });
   return out;
 }
 

@@ -8,9 +8,9 @@
 #include <limits>
 #include <map>
 #include <memory>
-#include <optional>
 #include <sstream>
 
+#include "app/log_input.h"
 #include "app/log_schema.h"
 #include "app/params.h"
 #include "app/scenario.h"
@@ -19,7 +19,6 @@
 #include "recorder/mcap_writer.h"
 #include "recorder/message.h"
 #include "robot/input_error.h"
-#include "robot/urdf_loader.h"
 
 #ifndef BIPED_VERSION
 #define BIPED_VERSION "0.0.0"
@@ -30,6 +29,11 @@
 
 namespace biped::replay {
 namespace {
+
+using app::decode_message_into;
+using app::find_metadata;
+using app::InChannel;
+using app::open_channel;
 
 using recorder::format_double;
 
@@ -185,52 +189,6 @@ class Comparator {
   std::vector<std::uint64_t> a_, b_;
 };
 
-// A channel of the log being read.
-struct InChannel {
-  std::uint16_t id = 0;
-  const recorder::ChannelInfo* info = nullptr;
-  const recorder::SchemaInfo* schema = nullptr;
-  std::unique_ptr<recorder::MessageDecoder> decoder;
-  bool same_schema = false;  // the log's schema text equals this binary's
-};
-
-InChannel open_channel(const recorder::McapReader& r, const std::string& path, const std::string& topic,
-                       const recorder::MessageSpec* spec, bool required) {
-  InChannel c;
-  c.info = r.find_channel(topic);
-  if (c.info == nullptr) {
-    if (required) throw InputError(path + ": no " + topic + " channel: not a walk log that can be replayed");
-    return c;
-  }
-  c.id = c.info->id;
-  c.schema = r.schema_of(c.id);
-  if (c.schema == nullptr || c.schema->encoding != "ros1msg" || c.info->message_encoding != "ros1") {
-    throw InputError(path + ": channel " + topic + " is not ros1 with a ros1msg schema");
-  }
-  try {
-    c.decoder = std::make_unique<recorder::MessageDecoder>(c.schema->data);
-  } catch (const InputError& e) {
-    throw InputError(path + ": channel " + topic + ": " + e.what());
-  }
-  c.same_schema = spec != nullptr && spec->schema_text() == c.schema->data;
-  return c;
-}
-
-// Decodes a message into `value`: straight from the bytes when the log's schema is this
-// binary's (the common case: no generic DecodedMessage), through the schema decoder otherwise
-// (and for the error message when the bytes do not fit the layout).
-template <class T, class V>
-void decode_message_into(const InChannel& c, const recorder::MessageView& m, V visit, const std::string& path, T& value) {
-  if (c.same_schema && app::decode_own_layout(m.data, m.size, value, visit)) return;
-  value = T{};
-  try {
-    const recorder::DecodedMessage d = c.decoder->decode(m.data, m.size);
-    app::decode(d, value, visit, c.info->topic);
-  } catch (const InputError& e) {
-    throw InputError(path + ": message at log time " + std::to_string(m.log_time_ns) + " ns: " + e.what());
-  }
-}
-
 template <class T, class V>
 T decode_message(const InChannel& c, const recorder::MessageView& m, V visit, const std::string& path) {
   T value{};
@@ -242,12 +200,6 @@ bool same_bytes(const recorder::MessageView& m, const std::vector<std::uint8_t>&
   return m.size == b.size() && (m.size == 0 || std::memcmp(m.data, b.data(), m.size) == 0);
 }
 
-const recorder::MetadataRecord* find_metadata(const std::vector<recorder::MetadataRecord>& md, const std::string& name) {
-  for (const recorder::MetadataRecord& r : md) {
-    if (r.name == name) return &r;
-  }
-  return nullptr;
-}
 
 std::string value_or(const std::map<std::string, std::string>& m, const std::string& key, const std::string& dflt) {
   const auto it = m.find(key);
@@ -297,19 +249,7 @@ ReplayResult replay_log(const ReplayOptions& options) {
     throw InputError(path + ": no '" + std::string(app::MetadataNames::kScenario) +
                      "' metadata record with 'effective_yaml': the walk plan cannot be rebuilt from this log");
   }
-  std::optional<RobotModel> model;
-  std::vector<recorder::AttachmentRecord> attachments = reader.attachments();
-  for (const recorder::AttachmentRecord& a : attachments) {
-    if (a.name == app::MetadataNames::kUrdfAttachment) {
-      model = parse_urdf(std::string(a.data.begin(), a.data.end()),
-                         path + " (attachment " + app::MetadataNames::kUrdfAttachment + ")");
-      break;
-    }
-  }
-  if (!model) {
-    throw InputError(path + ": no '" + std::string(app::MetadataNames::kUrdfAttachment) +
-                     "' attachment: the robot model cannot be rebuilt from this log");
-  }
+  const RobotModel model = app::robot_model_from_log(reader, path);
 
   // Split the sets: scenario keys change the scenario (the walk plan), the others are parameters.
   std::vector<app::SetArg> scenario_sets, param_sets;
@@ -343,7 +283,7 @@ ReplayResult replay_log(const ReplayOptions& options) {
       }
     }
   }
-  controller::WalkingController ctrl(*model, ctrl_params, plan);
+  controller::WalkingController ctrl(model, ctrl_params, plan);
 
   // ---- build identity ----------------------------------------------------------------------
   if (const recorder::MetadataRecord* b = find_metadata(metadata, app::MetadataNames::kBuild)) {
@@ -419,13 +359,11 @@ ReplayResult replay_log(const ReplayOptions& options) {
                                     {"mode", res.what_if ? "what-if, open loop: the source log's sensors re-fed" : "replay"},
                                     {"sets", sets_text},
                                     {"build", build_identity()}});
-    for (const recorder::AttachmentRecord& a : attachments) {
+    for (const recorder::AttachmentRecord& a : reader.attachments()) {
       writer->add_attachment(a.name, a.media_type, a.data, a.log_time_ns, a.create_time_ns);
     }
     res.out_path = options.out_path;
   }
-  attachments.clear();
-  attachments.shrink_to_fit();
 
   // ---- replay loop -------------------------------------------------------------------------
   recorder::MessageBuilder b_command(spec_command), b_tel(spec_tel), b_event(spec_event);

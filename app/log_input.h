@@ -1,0 +1,59 @@
+// Reading a walk log back: the channels with their decoders, the metadata records and the robot
+// model stored in the log. Shared by everything that rebuilds something from a log alone
+// (replay, calib), so that every reader accepts and rejects the same logs with the same words.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/log_schema.h"
+#include "recorder/mcap_reader.h"
+#include "recorder/message.h"
+#include "robot/input_error.h"
+#include "robot/robot_model.h"
+
+namespace biped::app {
+
+/// One channel of a log with its schema decoder.
+struct InChannel {
+  std::uint16_t id = 0;
+  const recorder::ChannelInfo* info = nullptr;  ///< nullptr: the channel is absent (not required)
+  const recorder::SchemaInfo* schema = nullptr;
+  std::unique_ptr<recorder::MessageDecoder> decoder;
+  bool same_schema = false;  ///< the log's schema text equals this binary's
+};
+
+/// The channel `topic` of the log at `path` (for messages). Throws InputError naming the path
+/// when it is missing and `required`, or is not ros1 with a ros1msg schema. `spec` (may be
+/// nullptr) is this binary's layout of the topic, to decode straight from the bytes.
+InChannel open_channel(const recorder::McapReader& reader, const std::string& path, const std::string& topic,
+                       const recorder::MessageSpec* spec, bool required);
+
+/// Decodes a message into `value`: straight from the bytes when the log's schema is this
+/// binary's (the common case: no generic DecodedMessage), through the schema decoder otherwise
+/// (and for the error message when the bytes do not fit the layout). InputError names the path
+/// and the log time.
+template <class T, class V>
+void decode_message_into(const InChannel& c, const recorder::MessageView& m, V visit, const std::string& path,
+                         T& value) {
+  if (c.same_schema && decode_own_layout(m.data, m.size, value, visit)) return;
+  value = T{};
+  try {
+    const recorder::DecodedMessage d = c.decoder->decode(m.data, m.size);
+    decode(d, value, visit, c.info->topic);
+  } catch (const InputError& e) {
+    throw InputError(path + ": message at log time " + std::to_string(m.log_time_ns) + " ns: " + e.what());
+  }
+}
+
+/// The metadata record called `name`, or nullptr.
+const recorder::MetadataRecord* find_metadata(const std::vector<recorder::MetadataRecord>& metadata,
+                                              const std::string& name);
+
+/// The robot model from the log's URDF attachment. Throws InputError naming the path when the
+/// attachment is missing or does not parse.
+RobotModel robot_model_from_log(recorder::McapReader& reader, const std::string& path);
+
+}  // namespace biped::app
