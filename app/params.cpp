@@ -93,6 +93,8 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   r.replan_on_contact = p.get_bool(q + "replan_on_contact");
   r.release_delay_max_s = p.get_double(q + "release_delay_max_s", 0.0, 1.0);
   r.retreat_m = p.get_double(q + "retreat_m", 0.0, 0.2);
+  r.obstacle_clearance_m = p.get_double(q + "obstacle_clearance_m", 0.0, 0.2);
+  r.replan_min_step_m = p.get_double(q + "replan_min_step_m", -0.5, 0.5);
   r.horizontal_release_ticks = p.get_int(q + "horizontal_release_ticks", 1, 200);
   r.vertical_detect_n = p.get_double(q + "vertical_detect_n", 1.0, 2000.0);
   r.vertical_release_n = p.get_double(q + "vertical_release_n", 0.0, 2000.0);

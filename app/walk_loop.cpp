@@ -176,6 +176,15 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
     const sim::GroundTruth& t = sim.truth();
     const double tilt = std::acos(std::clamp(t.X_W_waist.linear()(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
     s.max_tilt_deg = std::max(s.max_tilt_deg, tilt);
+    if (out.telemetry.swing_foot >= 0 && out.telemetry.contact_state[3 * out.telemetry.swing_foot + 2] == 0.0) {
+      // A collision of the swinging foot (it pushes more sideways than down), not its landing.
+      const Eigen::Vector3d& f = t.contact_force_n[static_cast<std::size_t>(out.telemetry.swing_foot)];
+      const double fh = std::hypot(f.x(), f.y());
+      if (fh > std::abs(f.z())) {
+        s.max_swing_horizontal_force_n = std::max(s.max_swing_horizontal_force_n, fh);
+        s.swing_horizontal_impulse_ns += fh * kControlPeriod_s;
+      }
+    }
     s.min_waist_height_m = std::min(s.min_waist_height_m, t.X_W_waist.translation().z());
     s.ik_failures = out.telemetry.ik_failures;
     if (options.progress && t.time_s >= next_progress) {
@@ -220,6 +229,8 @@ std::string summary_json(const WalkSummary& s) {
   j["steps_completed"] = s.steps_completed;
   j["steps_planned"] = s.steps_planned;
   j["max_tilt_deg"] = s.max_tilt_deg;
+  j["max_swing_horizontal_force_n"] = s.max_swing_horizontal_force_n;
+  j["swing_horizontal_impulse_ns"] = s.swing_horizontal_impulse_ns;
   j["min_waist_height_m"] = s.min_waist_height_m;
   j["max_zmp_outside_support_m"] = s.max_zmp_outside_m;
   j["ik_failures"] = s.ik_failures;

@@ -38,6 +38,13 @@ struct WalkSummary {
   int steps_planned = 0;
   double max_tilt_deg = 0.0;
   double min_waist_height_m = 0.0;
+  /// Largest horizontal contact force (ground truth) on a swinging foot before its landing is
+  /// detected, counted only while it pushes more sideways than down (a collision, not a
+  /// touch-down): how hard the swing foot pushed against what it hit, N.
+  double max_swing_horizontal_force_n = 0.0;
+  /// The same force integrated over the walk (sampled each control tick): how long and how hard
+  /// swinging feet pushed against obstacles, N s.
+  double swing_horizontal_impulse_ns = 0.0;
   double max_zmp_outside_m = 0.0;   ///< largest distance of the measured ZMP outside the stance soles' hull, 50 ms or more from a phase change
   std::uint64_t ticks = 0;
   std::uint64_t ik_failures = 0;

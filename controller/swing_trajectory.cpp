@@ -213,7 +213,7 @@ void SwingFootGenerator::start(const SwingStep& step) {
   constant_start_s_ = step.landing_s - t_const;
   apex_s_ = step.lift_off_s + params_.lift_fraction * (constant_start_s_ - step.lift_off_s);
   descent_speed_m_s_ = params_.descent_speed_m_s;
-  apex_height_m_ = std::max(step.start_m.z(), step.target_m.z()) + params_.swing_height_m;
+  apex_height_m_ = std::max(std::max(step.start_m.z(), step.target_m.z()) + params_.swing_height_m, step.min_apex_m);
   constant_start_height_m_ = step.target_m.z() + descent_speed_m_s_ * t_const;
   floor_height_m_ = step.target_m.z() - params_.late_descent_limit_m;
   state_ = SoleState();
@@ -234,6 +234,8 @@ const SoleState& SwingFootGenerator::advance(double t_s) {
     AxisSample next = hold(x);
     switch (horizontal_mode_[axis]) {
       case HorizontalMode::kTracking:
+        // Over a known obstacle the foot first rises clear of it.
+        if (state_.position_m.z() < step_.horizontal_start_height_m && vertical_phase_ == VerticalPhase::kLift && v == 0.0) break;
         next = min_velocity_step(x, v, step_.target_m[axis], horizontal_end_s_ - time_s_, dt);
         break;
       case HorizontalMode::kStopping: {

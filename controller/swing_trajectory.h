@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <optional>
 
 namespace biped::controller {
@@ -133,6 +134,11 @@ struct SwingStep {
   Eigen::Vector3d target_m = Eigen::Vector3d::Zero();  ///< planned landing sole position
   double lift_off_s = 0.0;                             ///< lift-off time
   double landing_s = 0.7;                              ///< planned landing time
+  /// Clearance over a known obstacle (one the foot was stopped by in its previous swing): the
+  /// apex is at least min_apex_m high, and the foot moves horizontally only once it is at least
+  /// horizontal_start_height_m high (or from the apex on). -infinity: no such constraint.
+  double min_apex_m = -std::numeric_limits<double>::infinity();
+  double horizontal_start_height_m = -std::numeric_limits<double>::infinity();
 };
 
 /// Desired sole state in the world frame.

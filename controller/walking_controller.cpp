@@ -215,10 +215,20 @@ void WalkingController::enter_phase(std::size_t index) {
     st.target_m = footprints_[static_cast<std::size_t>(ph.footprint)].sole_m;
     st.lift_off_s = t;
     st.landing_s = t + ph.ticks * kControlPeriod_s;
+    Obstacle& ob = obstacle_[static_cast<std::size_t>(ph.swing_foot)];
+    if (ob.valid && (ob.at_m - st.start_m.head<2>()).norm() < 0.05) {
+      st.min_apex_m = ob.top_m + params_.reactive.obstacle_clearance_m;
+      st.horizontal_start_height_m = ob.top_m;
+    }
+    ob.valid = false;
     swing_.start(st);
     swing_command_ = st.start_m;
     swing_start_z_ = st.start_m.z();
     swing_planned_target_ = st.target_m;
+    collided_ = {false, false};
+    swing_max_z_ = st.start_m.z();
+    held_release_z_ = std::numeric_limits<double>::quiet_NaN();
+    release_acted_ = false;
     planned_ss_ticks_ = ph.ticks;
     swing_contact_ = false;
     airborne_ = false;
@@ -266,6 +276,13 @@ void WalkingController::land(int foot, const Eigen::Vector3d& position) {
   // lengths from there (measured from the footprint as planned at lift-off, before any contact
   // moved it). Their heights stay as planned: the controller knows nothing of the terrain, and
   // each landing finds its own height.
+  if (ph.type == WalkPhase::kSingleSupport && params_.reactive.swing_replan) {
+    // Stopped by something and not carried over it: remember it for this foot's next swing.
+    Obstacle& ob = obstacle_[static_cast<std::size_t>(foot)];
+    ob.valid = (collided_[0] || collided_[1]) && !release_acted_;
+    ob.at_m = position.head<2>();
+    ob.top_m = std::isnan(held_release_z_) ? swing_max_z_ : held_release_z_;
+  }
   const Eigen::Vector3d delta = position - (ph.type == WalkPhase::kSingleSupport ? swing_planned_target_ : planned);
   footprints_[fi].sole_m = position;
   if (params_.reactive.swing_replan) {
@@ -322,12 +339,17 @@ void WalkingController::react(double t) {
           // going.
           contact_position_[static_cast<std::size_t>(axis)] = measured_sole_[static_cast<std::size_t>(f)][axis];
           contact_time_s_[static_cast<std::size_t>(axis)] = t;
+          collided_[static_cast<std::size_t>(axis)] = true;
           contact_direction_[static_cast<std::size_t>(axis)] =
               swing_.target_m()[axis] >= swing_command_[axis] ? 1.0 : -1.0;
           if (rp.swing_replan && swing_.on_horizontal_contact(axis) && rp.replan_on_contact) {
             // Key component 2: the landing position goes to the pattern generator as soon as
             // the contact is detected: the foot lands where it stopped unless it is released.
-            footprints_[static_cast<std::size_t>(ph.footprint)].sole_m[axis] = contact_position_[static_cast<std::size_t>(axis)];
+            const double dir = contact_direction_[static_cast<std::size_t>(axis)];
+            const double floor = foot_planned_[static_cast<std::size_t>(1 - f)][axis] + dir * rp.replan_min_step_m;
+            const double stop = contact_position_[static_cast<std::size_t>(axis)];
+            footprints_[static_cast<std::size_t>(ph.footprint)].sole_m[axis] =
+                axis == 0 ? (dir > 0.0 ? std::max(stop, floor) : std::min(stop, floor)) : stop;
             pending_replan_ = true;
           }
           add_event(EventKind::kHorizontalContact, f, axis, e.value, swing_command_, swing_.target_m());
@@ -340,6 +362,7 @@ void WalkingController::react(double t) {
             // (the obstacle is now below it): bring it back to where it touched, a little
             // behind, so that it lands in front of the obstacle, not on its edge.
             swing_.on_horizontal_release(axis, t);
+            held_release_z_ = swing_command_.z();
             Eigen::Vector3d target = swing_.target_m();
             target[axis] = contact_position_[static_cast<std::size_t>(axis)] -
                            contact_direction_[static_cast<std::size_t>(axis)] * rp.retreat_m;
@@ -358,6 +381,7 @@ void WalkingController::react(double t) {
               planned_ss_ticks_ += delay;
               swing_.delay_landing(delay * kControlPeriod_s);
             }
+            release_acted_ = true;
             const Eigen::Vector3d target = swing_.on_horizontal_release(axis, t);
             footprints_[static_cast<std::size_t>(ph.footprint)].sole_m.head<2>() = target.head<2>();
             pending_replan_ = true;
@@ -557,7 +581,11 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
     if (touching && landing) {
       const Eigen::Vector2d c = cop_sole_[fi];
       const double ex = rp.landing_flat_fraction * sole_half_length_m_, ey = rp.landing_flat_fraction * sole_half_width_m_;
-      const Eigen::Vector2d err(std::clamp(c.x(), -ex, ex) - c.x(), std::clamp(c.y(), -ey, ey) - c.y());
+      // A centre of pressure on the rim where the stabilizer wants it (its reference is on the
+      // rim too: the ZMP is saturated there) is no sign of a tilted sole.
+      const Eigen::Vector2d r = cop_ref[fi] - foot_planned_[fi].head<2>();
+      const Eigen::Vector2d err(std::clamp(c.x(), std::min(-ex, r.x()), std::max(ex, r.x())) - c.x(),
+                                std::clamp(c.y(), std::min(-ey, r.y()), std::max(ey, r.y())) - c.y());
       const double lim = rp.landing_edge_rate_limit_rad_s;
       d[1] += dt * std::clamp(err.x() * fz / rp.landing_edge_damping_nms_rad, -lim, lim);   // pitch
       d[0] += dt * std::clamp(-err.y() * fz / rp.landing_edge_damping_nms_rad, -lim, lim);  // roll
@@ -673,6 +701,7 @@ const ControllerOutput& WalkingController::step(const SensorFrame& s) {
     if (ph.type == WalkPhase::kSingleSupport && ph.swing_foot == f && !swing_contact_) {
       p = swing_.advance(t).position_m + x_c_[static_cast<std::size_t>(f)];
       swing_command_ = p;
+      swing_max_z_ = std::max(swing_max_z_, p.z());
     }
     foot_command_[static_cast<std::size_t>(f)] = p;
     p.z() += (f == kRight ? 0.5 : -0.5) * force_difference_;

@@ -66,6 +66,8 @@ void ReactiveParams::validate() const {
   range(p + "horizontal_release_m", horizontal_release_m, 0.0, horizontal_detect_m);
   range(p + "release_min_time_to_landing_s", release_min_time_to_landing_s, 0.0, 5.0);
   range(p + "retreat_m", retreat_m, 0.0, 0.2);
+  range(p + "obstacle_clearance_m", obstacle_clearance_m, 0.0, 0.2);
+  range(p + "replan_min_step_m", replan_min_step_m, -0.5, 0.5);
   range(p + "release_delay_max_s", release_delay_max_s, 0.0, 1.0);
   check(horizontal_release_ticks >= 1 && horizontal_release_ticks <= 200, p + "horizontal_release_ticks",
         horizontal_release_ticks, "an integer in [1, 200]");

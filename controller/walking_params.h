@@ -86,12 +86,20 @@ struct ReactiveParams {
   /// stopped and lands where it is (there is no time left to carry it over the obstacle).
   double release_min_time_to_landing_s = 0.3;
   double retreat_m = 0.02;  ///< a foot not released lands this far behind where it touched
-  /// The paper's variant of key component 2: the stop position of a detected horizontal contact
-  /// goes to the pattern generator at once (not only the release target). Off by default:
-  /// measured, it walks paper_3cm (the COG stops behind the stopped foot) but makes paper_2cm
-  /// fall (after the release the pattern has to re-accelerate the stopped COG); see README,
-  /// results.
-  bool replan_on_contact = false;
+  /// A foot that landed in front of what stopped it (not released) remembers it: its next swing
+  /// from there rises to the height at which the obstacle let go of it (or its apex) before it
+  /// moves forward, and its apex is this much higher. Part of swing_replan.
+  double obstacle_clearance_m = 0.02;
+  /// Key component 2 at detection: the stop position of a detected horizontal contact goes to
+  /// the pattern generator at once, so the COG slows for the short step before the foot is
+  /// released or lands where it stopped (the paper's 3 cm case); a release then sends the new
+  /// target (eq. (14)). Off: only the release target and the landing reach the pattern.
+  bool replan_on_contact = true;
+  /// ... but the landing position given to the pattern generator at detection is at least this
+  /// far along the direction of the swing from the stance foot (m; negative: behind it). A
+  /// rear foot stopped just after lift-off (well behind the stance foot) would otherwise send
+  /// the COG back, and a release right after would have to throw it forward again.
+  double replan_min_step_m = -0.05;
   /// On a release the single support (and the swing's descent) is extended by the time the foot
   /// was held, at most this, and the pattern generator told at once (key component 2: landing
   /// position and timing): the foot passes what it hit before it comes down, instead of

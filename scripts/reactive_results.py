@@ -15,7 +15,7 @@ VARIANTS = [
     ("no swing_replan", ["controller.reactive.swing_replan=false"]),
     ("no phase_gains", ["controller.reactive.phase_gains=false"]),
     ("no update_timing", ["controller.reactive.update_timing=false"]),
-    ("replan at detection", ["controller.reactive.replan_on_contact=true"]),
+    ("no replan at detection", ["controller.reactive.replan_on_contact=false"]),
 ]
 SCENARIOS = ["paper_2cm", "paper_3cm", "early_contact", "late_contact", "slope_landing", "rough"]
 

@@ -55,8 +55,10 @@ controller:
     horizontal_release_ticks: 6
     release_min_time_to_landing_s: 0.3  # a later release is not acted on: the foot lands where it stopped
     release_delay_max_s: 0.1         # on release the landing comes later by the time held, at most this
-    replan_on_contact: false         # true: the stop position goes to the pattern generator at detection
+    replan_on_contact: true          # the stop position goes to the pattern generator at detection ...
+    replan_min_step_m: -0.05         # ... but never more than this behind the stance foot
     retreat_m: 0.02                  # ... this far behind where it touched
+    obstacle_clearance_m: 0.02       # its next swing first rises to where the obstacle let go, apex this higher
     vertical_detect_n: 60.0          # F_z contact of eq. (23)
     vertical_release_n: 25.0
     min_hold_ticks: 4

@@ -584,6 +584,36 @@ TEST(SwingFootGenerator, DelayedLandingKeepsTheFootUpAndLandsLater) {
   EXPECT_NEAR(delayed.planned_landing_s(), step.landing_s + delay, 1e-12);
 }
 
+// Over a remembered obstacle: the foot rises in place to horizontal_start_height_m, only then
+// moves forward, still reaches its target, and its apex is at least min_apex_m.
+TEST(SwingFootGenerator, ClearanceOverAKnownObstacleRisesFirstThenMoves) {
+  const SwingParams params;
+  SwingFootGenerator gen(params);
+  SwingStep step = make_step();
+  step.horizontal_start_height_m = step.start_m.z() + 0.03;
+  step.min_apex_m = step.start_m.z() + 0.05;
+  gen.start(step);
+  const int n = static_cast<int>(std::lround((step.landing_s - step.lift_off_s) / kDt));
+  double max_z = 0.0;
+  bool moved = false;
+  for (int k = 1; k <= n; ++k) {
+    const SoleState& s = gen.advance(step.lift_off_s + k * kDt);
+    if (s.position_m.x() != step.start_m.x()) {
+      if (!moved) EXPECT_GE(s.position_m.z(), step.horizontal_start_height_m - 0.002) << "moved at tick " << k;
+      moved = true;
+    }
+    max_z = std::max(max_z, s.position_m.z());
+  }
+  EXPECT_TRUE(moved);
+  EXPECT_GE(max_z, step.min_apex_m - 1e-9);
+  EXPECT_NEAR(gen.state().position_m.x(), step.target_m.x(), 1e-9);
+  EXPECT_NEAR(gen.state().position_m.y(), step.target_m.y(), 1e-9);
+  // Without the constraint the same step moves forward from the first tick.
+  SwingFootGenerator plain(params);
+  plain.start(make_step());
+  EXPECT_NE(plain.advance(step.lift_off_s + kDt).position_m.x(), step.start_m.x());
+}
+
 TEST(SwingFootGenerator, InvalidParamsThrowInputError) {
   SwingParams p;
   p.swing_height_m = -0.01;
