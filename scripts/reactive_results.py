@@ -97,14 +97,16 @@ def main():
     ap.add_argument("--out", default="runs/results")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    print("| scenario | variant | first horizontal contact (s) | released | landing error (m) | note | fell |")
-    print("|---|---|---|---|---|---|---|")
+    print("| scenario | variant | first horizontal contact (s) | released | landing error (m) | note | "
+          "swing-foot horizontal impulse (N s) | max tilt (deg) | fell |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for sc in SCENARIOS:
         for name, sets in VARIANTS:
             s = walk(a.biped, "data/scenarios/%s.yaml" % sc, sets, os.path.join(a.out, sc, name.replace(" ", "_")))
             t, rel, err, note = collision_row(s)
             fell = "yes (%.2f s)" % s["fall_time_s"] if s["fell"] else "no"
-            print("| %s | %s | %s | %s | %s | %s | %s |" % (sc, name, t, rel, err, note, fell))
+            print("| %s | %s | %s | %s | %s | %s | %.1f | %.1f | %s |" % (sc, name, t, rel, err, note,
+                                                                s["swing_horizontal_impulse_ns"], s["max_tilt_deg"], fell))
     if a.fields > 0:
         counts = {name: 0 for name, _ in VARIANTS}
         for seed in range(1, a.fields + 1):
