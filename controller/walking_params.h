@@ -123,7 +123,8 @@ struct ReactiveParams {
   /// Edge damping in the landing phase: while the centre of pressure lies outside
   /// landing_flat_fraction of the sole's half length or width, the sole rests on an edge (not
   /// flat on the ground) and turns toward that edge at (excess x F_z) / landing_edge_damping,
-  /// at most landing_edge_rate_limit, until it is flat.
+  /// at most landing_edge_rate_limit, until it is flat. A centre of pressure on the rim where
+  /// the stabilizer's reference also is (the ZMP saturated there) is not taken for an edge.
   double landing_flat_fraction = 0.7;
   double landing_edge_damping_nms_rad = 10.0;
   double landing_edge_rate_limit_rad_s = 1.5;
