@@ -50,6 +50,22 @@ def collision_row(summary):
     return "%.3f" % hit["t_s"], "yes" if released else "no", err, "%s foot" % foot
 
 
+def height_map(seed, path):
+    """A continuous reading of Fig. 8: random heights 0-3 cm at the vertices of a 0.3 m grid,
+    shared by the tiles around them (no steps between tiles; only the field's edges are steps)."""
+    rng = random.Random(seed)
+    v = [[round(rng.uniform(0.0, 0.03), 4) for _ in range(3)] for _ in range(11)]
+    lines = ["name: height_map_%d" % seed, "duration_s: 16.0", "seed: %d" % seed, "terrain:", "  tiles:"]
+    for i in range(10):
+        for j, cy in enumerate((-0.15, 0.15)):
+            c = [v[i][j], v[i + 1][j], v[i + 1][j + 1], v[i][j + 1]]
+            lines.append("    - center_xy_m: [%.2f, %.2f]\n      size_m: 0.30\n      corner_heights_m: [%s]"
+                         % (0.55 + 0.3 * i, cy, ", ".join(str(x) for x in c)))
+    lines += ["walk:", "  steps: 12", "  step_lengths_m: [0.25, 0.25, 0.30]"]
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
 def corners(kind, rng):
     """Corner heights of one 0.3 m tile of a field of the given kind."""
     if kind == "random":  # the issue's fields: every corner 0-3 cm
@@ -108,21 +124,27 @@ def main():
             print("| %s | %s | %s | %s | %s | %s | %.1f | %.1f | %s |" % (sc, name, t, rel, err, note,
                                                                 s["swing_horizontal_impulse_ns"], s["max_tilt_deg"], fell))
     if a.fields > 0:
-        counts = {name: 0 for name, _ in VARIANTS}
-        for seed in range(1, a.fields + 1):
-            path = os.path.join(a.out, "random_%d.yaml" % seed)
-            random_field(seed, path)
-            for name, sets in VARIANTS:
-                s = walk(a.biped, path, sets, os.path.join(a.out, "random_%d" % seed, name.replace(" ", "_")))
-                counts[name] += 0 if s["fell"] else 1
+        def no_falls(make, prefix):
+            ok = {name: 0 for name, _ in VARIANTS}
+            for seed in range(1, a.fields + 1):
+                path = os.path.join(a.out, "%s_%d.yaml" % (prefix, seed))
+                make(seed, path)
+                for name, sets in VARIANTS:
+                    s = walk(a.biped, path, sets, os.path.join(a.out, "%s_%d" % (prefix, seed), name.replace(" ", "_")))
+                    ok[name] += 0 if s["fell"] else 1
+            return ok
+        counts = no_falls(random_field, "random")
+        smooth = no_falls(height_map, "height_map")
         print()
         print("Robustness: %d seeded random tile fields (corner heights 0-3 cm along the whole path), "
-              "walks completed without a fall:" % a.fields)
+              "walks completed without a fall. Independent tiles: every tile draws its own four corners "
+              "(steps up to 3 cm between tiles); height map: the tiles share their corners (a continuous "
+              "surface, slopes up to 5.7 deg):" % a.fields)
         print()
-        print("| variant | no fall |")
-        print("|---|---|")
+        print("| variant | independent tiles | height map |")
+        print("|---|---|---|")
         for name, _ in VARIANTS:
-            print("| %s | %d / %d |" % (name, counts[name], a.fields))
+            print("| %s | %d / %d | %d / %d |" % (name, counts[name], a.fields, smooth[name], a.fields))
     if a.classes > 0:
         print()
         print("By kind of terrain, walks completed without a fall (method / no phase_gains):")

@@ -177,6 +177,23 @@ TEST(Reactive, EarlyContactShortensTheSingleSupport) {
   EXPECT_NEAR(early.front().position_m[2], 0.023, 0.004);
 }
 
+// A lowered landing spot: no contact comes at the planned time, the single support is extended
+// tick by tick while the foot keeps descending, and it ends when the foot touches the floor of
+// the hole, about 0.1 s late (0.7 -> about 0.8 s), 2.5 cm below the plan. (The issue also asks
+// for no fall here; the robot falls about 1.2 s later: README, results.)
+TEST(Reactive, LateContactExtendsTheSingleSupport) {
+  const WalkRun r = walk("data/scenarios/late_contact.yaml", {});
+  const auto late = events_of(r.summary, kRight, EventKind::kLateLanding);
+  ASSERT_FALSE(late.empty());
+  double lift = -1;
+  for (const auto& e : events_of(r.summary, kRight, EventKind::kLiftOff)) {
+    if (e.t_s < late.front().t_s) lift = e.t_s;
+  }
+  ASSERT_GE(lift, 0.0);
+  EXPECT_NEAR(late.front().t_s - lift, 0.8, 0.03);
+  EXPECT_NEAR(late.front().position_m[2], -0.025, 0.004);
+}
+
 // An unseen 2.2 deg slope under one landing: in the landing phase the sole turns flat on the
 // ramp (edge damping) and keeps that angle, so the body stays upright. Without phase-dependent
 // gains there is no landing phase: the stiff sole tips the robot by the slope and it falls.
