@@ -272,10 +272,6 @@ void WalkingController::land(int foot, const Eigen::Vector3d& position) {
   x_c_[static_cast<std::size_t>(foot)].setZero();
   admittance_[static_cast<std::size_t>(foot)].reset();
   detector_[static_cast<std::size_t>(foot)].reset(true);
-  // The following steps are replanned from where the foot really landed: the same step
-  // lengths from there (measured from the footprint as planned at lift-off, before any contact
-  // moved it). Their heights stay as planned: the controller knows nothing of the terrain, and
-  // each landing finds its own height.
   if (ph.type == WalkPhase::kSingleSupport && params_.reactive.swing_replan) {
     // Stopped by something and not carried over it: remember it for this foot's next swing.
     Obstacle& ob = obstacle_[static_cast<std::size_t>(foot)];
@@ -283,6 +279,10 @@ void WalkingController::land(int foot, const Eigen::Vector3d& position) {
     ob.at_m = position.head<2>();
     ob.top_m = std::isnan(held_release_z_) ? swing_max_z_ : held_release_z_;
   }
+  // The following steps are replanned from where the foot really landed: the same step
+  // lengths from there (measured from the footprint as planned at lift-off, before any contact
+  // moved it). Their heights stay as planned: the controller knows nothing of the terrain, and
+  // each landing finds its own height.
   const Eigen::Vector3d delta = position - (ph.type == WalkPhase::kSingleSupport ? swing_planned_target_ : planned);
   footprints_[fi].sole_m = position;
   if (params_.reactive.swing_replan) {

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "controller/contact_detector.h"
@@ -82,7 +83,6 @@ class WalkingController {
   void estimate(const SensorFrame& s);
   void stabilize(const PatternGeneratorOutput& pg);
   void react(double t);
-
   void land(int foot, const Eigen::Vector3d& position);
   void add_event(EventKind kind, int foot, int axis, double value, const Eigen::Vector3d& position,
                  const Eigen::Vector3d& target);
@@ -151,7 +151,7 @@ class WalkingController {
   bool airborne_ = false;
   double swing_start_z_ = 0.0;
   Eigen::Vector3d swing_planned_target_ = Eigen::Vector3d::Zero();  ///< the swing's footprint as planned at lift-off
-  std::array<bool, 2> collided_{};
+  std::array<bool, 2> collided_{};     ///< a horizontal contact was detected on this axis during the current swing
   bool release_acted_ = false;         ///< the current swing was released and retargeted (eq. (14))
   double swing_max_z_ = 0.0;           ///< highest swing command of the current swing, m
   double held_release_z_ = std::numeric_limits<double>::quiet_NaN();  ///< swing height at a release not acted on, m
@@ -161,7 +161,7 @@ class WalkingController {
     Eigen::Vector2d at_m = Eigen::Vector2d::Zero();
     double top_m = 0.0;
   };
-  std::array<Obstacle, 2> obstacle_{};  ///< a horizontal contact was detected on this axis during the current swing
+  std::array<Obstacle, 2> obstacle_{};  ///< per foot, until its next lift-off
   std::array<double, 2> contact_position_{};   ///< sole x, y when a horizontal collision was detected
   std::array<double, 2> contact_direction_{};
   std::array<double, 2> contact_time_s_{};  ///< when the horizontal collision on that axis was detected  ///< +1 / -1: the way the sole moved on that axis             ///< the swing foot has unloaded since lift-off
