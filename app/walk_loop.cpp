@@ -130,6 +130,8 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
   int last_phase = -1;
   std::uint64_t last_change = 0;
   std::deque<PendingZmp> pending_zmp;
+  std::array<double, 2> touch_s = {-1.0, -1.0};  // first touch of each foot's current swing (truth)
+  std::array<bool, 2> descending = {false, false};
   for (; k < ticks; ++k) {
     const SensorFrame frame = sim.sensors();
     const controller::ControllerOutput& out = ctrl.step(frame);
@@ -145,7 +147,14 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
         log->write(ch_event, t_ns, t_ns, encode(*b_event, out.events[static_cast<std::size_t>(e)], visit_event));
       }
     }
-    for (int e = 0; e < out.event_count; ++e) s.events.push_back(out.events[static_cast<std::size_t>(e)]);
+    for (int e = 0; e < out.event_count; ++e) {
+      const controller::Event& ev = out.events[static_cast<std::size_t>(e)];
+      s.events.push_back(ev);
+      if (ev.kind == static_cast<int>(controller::EventKind::kLiftOff)) touch_s[static_cast<std::size_t>(ev.foot)] = -1.0;
+      if (ev.kind == static_cast<int>(controller::EventKind::kLanding)) {
+        s.landings.push_back({ev.foot, touch_s[static_cast<std::size_t>(ev.foot)], ev.t_s});
+      }
+    }
     // The measured ZMP (ankle sensors) against the controller's support polygon, away from phase
     // transitions (within kTransitionTicks of a phase change the load is still moving across).
     {
@@ -176,6 +185,18 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
     const sim::GroundTruth& t = sim.truth();
     const double tilt = std::acos(std::clamp(t.X_W_waist.linear()(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
     s.max_tilt_deg = std::max(s.max_tilt_deg, tilt);
+    // The swing's touch-down, seen by the simulator: the first tick after the foot has risen
+    // (its contact force gone) at which it carries kTouchForce_n again.
+    for (int f = 0; f < 2; ++f) {
+      const std::size_t fi = static_cast<std::size_t>(f);
+      const bool swinging = out.telemetry.swing_foot == f;
+      if (!swinging) {
+        descending[fi] = false;
+        continue;
+      }
+      if (t.contact_force_n[fi].z() < 1.0) descending[fi] = true;
+      if (descending[fi] && touch_s[fi] < 0.0 && t.contact_force_n[fi].z() > kTouchForce_n) touch_s[fi] = t.time_s;
+    }
     if (out.telemetry.swing_foot >= 0 && out.telemetry.contact_state[3 * out.telemetry.swing_foot + 2] == 0.0) {
       // A collision of the swinging foot (it pushes more sideways than down), not its landing.
       const Eigen::Vector3d& f = t.contact_force_n[static_cast<std::size_t>(out.telemetry.swing_foot)];
@@ -247,6 +268,18 @@ std::string summary_json(const WalkSummary& s) {
     ev.push_back(o);
   }
   j["events"] = ev;
+  nlohmann::ordered_json la = nlohmann::ordered_json::array();
+  for (const WalkSummary::Landing& l : s.landings) {
+    nlohmann::ordered_json o;
+    o["foot"] = foot_name(l.foot);
+    o["touch_t_s"] = l.touch_t_s;
+    o["detected_t_s"] = l.detected_t_s;
+    // In control ticks: 0 = detected at the first tick whose sensor frame could show the touch.
+    o["detection_delay_ticks"] =
+        l.touch_t_s >= 0.0 ? static_cast<int>(std::lround((l.detected_t_s - l.touch_t_s) / kControlPeriod_s)) : -1;
+    la.push_back(o);
+  }
+  j["landings"] = la;
   j["ticks"] = s.ticks;
   j["command_hash"] = s.command_hash;
   j["wall_time_s"] = s.wall_time_s;

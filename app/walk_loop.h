@@ -49,6 +49,17 @@ struct WalkSummary {
   std::uint64_t ticks = 0;
   std::uint64_t ik_failures = 0;
   std::vector<controller::Event> events;
+  /// Per landing of a swing: when the foot really touched the ground (ground truth: the end of
+  /// the first control period, after the foot had left the ground, in which its contact force
+  /// exceeded kTouchForce_n) and when the controller detected the landing. summary.json gives
+  /// the difference in control ticks: 0 = detected at the first tick whose sensor frame could
+  /// show the touch.
+  struct Landing {
+    int foot = 0;
+    double touch_t_s = -1.0;     ///< -1: no touch seen before the detection
+    double detected_t_s = 0.0;
+  };
+  std::vector<Landing> landings;
   double wall_time_s = 0.0;
   double realtime_factor = 0.0;
   std::uint64_t command_hash = 0;   ///< FNV-1a of every command's bytes (determinism checks)
@@ -56,6 +67,8 @@ struct WalkSummary {
 
 /// Fall criteria: torso tilt over 30 deg or waist below 0.40 m.
 constexpr double kFallTilt_deg = 30.0;
+/// Vertical contact force (ground truth) above which a swinging foot counts as touching, N.
+constexpr double kTouchForce_n = 20.0;
 constexpr double kFallWaistHeight_m = 0.40;
 
 /// Runs the scenario closed loop. Throws InputError on bad input (before the run starts).

@@ -103,7 +103,7 @@ TEST(Summary, JsonHasTheDocumentedKeys) {
   for (const char* key : {"\"scenario\"", "\"fell\"", "\"sim_time_s\"", "\"distance_m\"", "\"steps_completed\"",
                           "\"max_tilt_deg\"", "\"min_waist_height_m\"", "\"events\"", "\"wall_time_s\"",
                           "\"realtime_factor\"", "\"t_s\"", "\"foot\"", "\"kind\"", "\"max_swing_horizontal_force_n\"",
-                          "\"swing_horizontal_impulse_ns\""}) {
+                          "\"swing_horizontal_impulse_ns\"", "\"landings\"", "\"detection_delay_ticks\""}) {
     EXPECT_NE(j.find(key), std::string::npos) << key;
   }
   EXPECT_NE(j.find("\"landing\""), std::string::npos);
@@ -159,6 +159,24 @@ TEST(Reactive, PaperTwoCentimetreBlockIsHitReleasedAndTheFootLandsNearThePlan) {
   EXPECT_LT(err, 0.05) << "landed " << err << " m from the plan";
 }
 
+// The landing of `foot` detected at t_s, as the summary pairs it with the simulator's touch-down.
+const WalkSummary::Landing* landing_at(const WalkSummary& s, int foot, double t_s) {
+  for (const WalkSummary::Landing& l : s.landings) {
+    if (l.foot == foot && std::abs(l.detected_t_s - t_s) < 1e-9) return &l;
+  }
+  return nullptr;
+}
+
+// Detected within one control tick of the simulator's touch-down (the sensor frame of the tick
+// after the physics step in which the foot touched).
+void expect_detected_within_a_tick(const WalkSummary& s, int foot, double t_s) {
+  const WalkSummary::Landing* l = landing_at(s, foot, t_s);
+  ASSERT_NE(l, nullptr);
+  ASSERT_GE(l->touch_t_s, 0.0);
+  EXPECT_GE(l->detected_t_s - l->touch_t_s, -1e-9);
+  EXPECT_LE(l->detected_t_s - l->touch_t_s, kControlPeriod_s + 1e-9);
+}
+
 // A raised landing spot: the landing is felt about 0.1 s early and the single support ends
 // there (0.7 -> about 0.6 s).
 TEST(Reactive, EarlyContactShortensTheSingleSupport) {
@@ -173,6 +191,7 @@ TEST(Reactive, EarlyContactShortensTheSingleSupport) {
   }
   ASSERT_GE(lift, 0.0);
   EXPECT_NEAR(early.front().t_s - lift, 0.6, 0.03);
+  expect_detected_within_a_tick(r.summary, kRight, early.front().t_s);
   // The foot stopped on the tile, 2.3 cm up, which the controller was never told about.
   EXPECT_NEAR(early.front().position_m[2], 0.023, 0.004);
 }
@@ -191,6 +210,7 @@ TEST(Reactive, LateContactExtendsTheSingleSupport) {
   }
   ASSERT_GE(lift, 0.0);
   EXPECT_NEAR(late.front().t_s - lift, 0.8, 0.03);
+  expect_detected_within_a_tick(r.summary, kRight, late.front().t_s);
   EXPECT_NEAR(late.front().position_m[2], -0.025, 0.004);
 }
 
