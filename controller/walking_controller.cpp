@@ -12,6 +12,10 @@ namespace {
 // commanded this far above its lift-off height and carries no weight any more.
 constexpr double kAirborneClearance_m = 0.005;
 
+// A remembered obstacle applies to the next swing of the foot if it starts within this of where
+// the foot landed in front of it.
+constexpr double kObstacleRecall_m = 0.05;
+
 int to_ticks(double seconds) { return static_cast<int>(std::lround(seconds / kControlPeriod_s)); }
 
 double smoothstep(double s) {
@@ -216,7 +220,7 @@ void WalkingController::enter_phase(std::size_t index) {
     st.lift_off_s = t;
     st.landing_s = t + ph.ticks * kControlPeriod_s;
     Obstacle& ob = obstacle_[static_cast<std::size_t>(ph.swing_foot)];
-    if (ob.valid && (ob.at_m - st.start_m.head<2>()).norm() < 0.05) {
+    if (ob.valid && (ob.at_m - st.start_m.head<2>()).norm() < kObstacleRecall_m) {
       st.min_apex_m = ob.top_m + params_.reactive.obstacle_clearance_m;
       st.horizontal_start_height_m = ob.top_m;
     }
@@ -225,10 +229,8 @@ void WalkingController::enter_phase(std::size_t index) {
     swing_command_ = st.start_m;
     swing_start_z_ = st.start_m.z();
     swing_planned_target_ = st.target_m;
-    collided_ = {false, false};
-    swing_max_z_ = st.start_m.z();
-    held_release_z_ = std::numeric_limits<double>::quiet_NaN();
-    release_acted_ = false;
+    swing_record_ = SwingRecord{};
+    swing_record_.max_z_m = st.start_m.z();
     planned_ss_ticks_ = ph.ticks;
     swing_contact_ = false;
     airborne_ = false;
@@ -275,9 +277,10 @@ void WalkingController::land(int foot, const Eigen::Vector3d& position) {
   if (ph.type == WalkPhase::kSingleSupport && params_.reactive.swing_replan) {
     // Stopped by something and not carried over it: remember it for this foot's next swing.
     Obstacle& ob = obstacle_[static_cast<std::size_t>(foot)];
-    ob.valid = (collided_[0] || collided_[1]) && !release_acted_;
+    const SwingRecord& sr = swing_record_;
+    ob.valid = sr.collided && !sr.release_acted;
     ob.at_m = position.head<2>();
-    ob.top_m = std::isnan(held_release_z_) ? swing_max_z_ : held_release_z_;
+    ob.top_m = std::isnan(sr.held_release_z_m) ? sr.max_z_m : sr.held_release_z_m;
   }
   // The following steps are replanned from where the foot really landed: the same step
   // lengths from there (measured from the footprint as planned at lift-off, before any contact
@@ -339,7 +342,7 @@ void WalkingController::react(double t) {
           // going.
           contact_position_[static_cast<std::size_t>(axis)] = measured_sole_[static_cast<std::size_t>(f)][axis];
           contact_time_s_[static_cast<std::size_t>(axis)] = t;
-          collided_[static_cast<std::size_t>(axis)] = true;
+          swing_record_.collided = true;
           contact_direction_[static_cast<std::size_t>(axis)] =
               swing_.target_m()[axis] >= swing_command_[axis] ? 1.0 : -1.0;
           if (rp.swing_replan && swing_.on_horizontal_contact(axis) && rp.replan_on_contact) {
@@ -362,7 +365,7 @@ void WalkingController::react(double t) {
             // (the obstacle is now below it): bring it back to where it touched, a little
             // behind, so that it lands in front of the obstacle, not on its edge.
             swing_.on_horizontal_release(axis, t);
-            held_release_z_ = swing_command_.z();
+            swing_record_.held_release_z_m = swing_command_.z();
             Eigen::Vector3d target = swing_.target_m();
             target[axis] = contact_position_[static_cast<std::size_t>(axis)] -
                            contact_direction_[static_cast<std::size_t>(axis)] * rp.retreat_m;
@@ -381,7 +384,7 @@ void WalkingController::react(double t) {
               planned_ss_ticks_ += delay;
               swing_.delay_landing(delay * kControlPeriod_s);
             }
-            release_acted_ = true;
+            swing_record_.release_acted = true;
             const Eigen::Vector3d target = swing_.on_horizontal_release(axis, t);
             footprints_[static_cast<std::size_t>(ph.footprint)].sole_m.head<2>() = target.head<2>();
             pending_replan_ = true;
@@ -701,7 +704,7 @@ const ControllerOutput& WalkingController::step(const SensorFrame& s) {
     if (ph.type == WalkPhase::kSingleSupport && ph.swing_foot == f && !swing_contact_) {
       p = swing_.advance(t).position_m + x_c_[static_cast<std::size_t>(f)];
       swing_command_ = p;
-      swing_max_z_ = std::max(swing_max_z_, p.z());
+      swing_record_.max_z_m = std::max(swing_record_.max_z_m, p.z());
     }
     foot_command_[static_cast<std::size_t>(f)] = p;
     p.z() += (f == kRight ? 0.5 : -0.5) * force_difference_;

@@ -151,10 +151,14 @@ class WalkingController {
   bool airborne_ = false;
   double swing_start_z_ = 0.0;
   Eigen::Vector3d swing_planned_target_ = Eigen::Vector3d::Zero();  ///< the swing's footprint as planned at lift-off
-  std::array<bool, 2> collided_{};     ///< a horizontal contact was detected on this axis during the current swing
-  bool release_acted_ = false;         ///< the current swing was released and retargeted (eq. (14))
-  double swing_max_z_ = 0.0;           ///< highest swing command of the current swing, m
-  double held_release_z_ = std::numeric_limits<double>::quiet_NaN();  ///< swing height at a release not acted on, m
+  /// What the current swing met, for the obstacle memory (reset at each lift-off).
+  struct SwingRecord {
+    bool collided = false;       ///< a horizontal contact was detected
+    bool release_acted = false;  ///< it was released and retargeted (eq. (14))
+    double max_z_m = 0.0;        ///< highest swing command, m
+    double held_release_z_m = std::numeric_limits<double>::quiet_NaN();  ///< swing height at a release not acted on, m
+  };
+  SwingRecord swing_record_;
   /// Obstacle a foot was stopped by and landed in front of (sole xy where it landed, top height).
   struct Obstacle {
     bool valid = false;

@@ -266,7 +266,9 @@ TEST(Reactive, PaperThreeCentimetresIsNotReleasedAndTheFootLandsWhereItStopped) 
   }
   ASSERT_GT(t_land, t_hit);
   for (const auto& e : events_of(r.summary, kRight, EventKind::kHorizontalRelease)) {
-    if (e.axis == hits.front().axis) EXPECT_FALSE(e.t_s > t_hit && e.t_s < t_land) << "released at " << e.t_s;
+    if (e.axis == hits.front().axis) {
+      EXPECT_FALSE(e.t_s > t_hit && e.t_s < t_land) << "released at " << e.t_s;
+    }
   }
   EXPECT_NEAR(landed_x, hits.front().position_m[0], 0.05);  // near where it was stopped
   EXPECT_LT(landed_x, planned_x - 0.3);                     // well short of the plan
@@ -282,7 +284,9 @@ TEST(Reactive, PaperThreeCentimetresIsNotReleasedAndTheFootLandsWhereItStopped) 
   EXPECT_NEAR(next->position_m[0], landed_x, 0.005);
   EXPECT_NEAR(next->target_m[0], landed_x + 0.6, 0.01);
   // ... and it clears the block it was stopped by.
-  for (const auto& e : hits) EXPECT_FALSE(e.t_s > next->t_s && e.t_s < next->t_s + 0.7) << "hit again at " << e.t_s;
+  for (const auto& e : hits) {
+    EXPECT_FALSE(e.t_s > next->t_s && e.t_s < next->t_s + 0.7) << "hit again at " << e.t_s;
+  }
 }
 
 // Ablations on paper_3cm, measured: without swing replanning the stopped foot pushes on along
@@ -294,12 +298,18 @@ TEST(Reactive, PaperThreeCentimetresIsNotReleasedAndTheFootLandsWhereItStopped) 
 TEST(Reactive, AblationsOnPaperThreeCentimetres) {
   const WalkRun method = walk("data/scenarios/paper_3cm.yaml", {});
   EXPECT_FALSE(method.summary.fell);
-  for (const char* set : {"controller.reactive.swing_replan=false", "controller.reactive.phase_gains=false",
-                          "controller.reactive.replan_on_contact=false", "controller.reactive.obstacle_clearance_m=0"}) {
-    const WalkRun r = walk("data/scenarios/paper_3cm.yaml", {set});
-    EXPECT_TRUE(r.summary.fell) << set;
-    if (std::string(set).find("clearance") == std::string::npos && std::string(set).find("on_contact") == std::string::npos) {
-      EXPECT_GT(r.summary.swing_horizontal_impulse_ns, 2.0 * method.summary.swing_horizontal_impulse_ns) << set;
+  struct Ablation {
+    const char* set;
+    bool keeps_pushing;  // the foot pushes on against the block: more than twice the impulse
+  };
+  for (const Ablation& a : {Ablation{"controller.reactive.swing_replan=false", true},
+                            Ablation{"controller.reactive.phase_gains=false", true},
+                            Ablation{"controller.reactive.replan_on_contact=false", false},
+                            Ablation{"controller.reactive.obstacle_clearance_m=0", false}}) {
+    const WalkRun r = walk("data/scenarios/paper_3cm.yaml", {a.set});
+    EXPECT_TRUE(r.summary.fell) << a.set;
+    if (a.keeps_pushing) {
+      EXPECT_GT(r.summary.swing_horizontal_impulse_ns, 2.0 * method.summary.swing_horizontal_impulse_ns) << a.set;
     }
   }
 }
