@@ -100,6 +100,7 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   r.vertical_release_n = p.get_double(q + "vertical_release_n", 0.0, 2000.0);
   r.min_hold_ticks = p.get_int(q + "min_hold_ticks", 0, 200);
   r.min_next_double_support_s = p.get_double(q + "min_next_double_support_s", 0.0, 2.0);
+  r.min_late_double_support_s = p.get_double(q + "min_late_double_support_s", 0.0, 2.0);
   r.max_extension_s = p.get_double(q + "max_extension_s", 0.0, 2.0);
   r.landing_hold_angle = p.get_bool(q + "landing_hold_angle");
   r.landing_compliance_s = p.get_double(q + "landing_compliance_s", 0.0, 2.0);

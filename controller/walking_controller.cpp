@@ -412,6 +412,14 @@ void WalkingController::react(double t) {
           // (T_ds + 2 (T_land - T_contact)). The formula as printed, 2 (T_land - T_contact),
           // would leave almost no double support for a contact just before the plan.
           next.ticks = std::max(to_ticks(rp.min_next_double_support_s), next.ticks + to_ticks(2.0 * early_s));
+        } else if (regular_ds && early_s < -1.5 * kControlPeriod_s) {
+          // The late case, which eq. (16) leaves unchanged: while the foot looked for the ground
+          // the COG kept going over the old stance foot, so the weight goes to the new foot
+          // sooner, by what the single support gained, twice (T_ds - 2 (T_contact - T_land)).
+          // With the full T_ds, the LIPM puts the divergent component 0.19 m ahead of the new
+          // foot when its single support begins in late_contact (0.1 s late), past its toe,
+          // instead of 0.01 m for an on-time landing; the robot fell there.
+          next.ticks = std::max(to_ticks(rp.min_late_double_support_s), next.ticks + to_ticks(2.0 * early_s));
         }
       }
       // The foot is where the encoders say it is (kinematics from the stance foot): commanding

@@ -75,6 +75,7 @@ void ReactiveParams::validate() const {
   range(p + "vertical_release_n", vertical_release_n, 0.0, vertical_detect_n);
   check(min_hold_ticks >= 0 && min_hold_ticks <= 200, p + "min_hold_ticks", min_hold_ticks, "an integer in [0, 200]");
   range(p + "min_next_double_support_s", min_next_double_support_s, 0.0, 2.0);
+  range(p + "min_late_double_support_s", min_late_double_support_s, 0.0, 2.0);
   range(p + "max_extension_s", max_extension_s, 0.0, 2.0);
   range(p + "landing_compliance_s", landing_compliance_s, 0.0, 2.0);
   range(p + "landing_flat_fraction", landing_flat_fraction, 0.0, 1.0);

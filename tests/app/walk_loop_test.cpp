@@ -198,10 +198,15 @@ TEST(Reactive, EarlyContactShortensTheSingleSupport) {
 
 // A lowered landing spot: no contact comes at the planned time, the single support is extended
 // tick by tick while the foot keeps descending, and it ends when the foot touches the floor of
-// the hole, about 0.1 s late (0.7 -> about 0.8 s), 2.5 cm below the plan. (The issue also asks
-// for no fall here; the robot falls about 1.2 s later: README, results.)
-TEST(Reactive, LateContactExtendsTheSingleSupport) {
+// the hole, about 0.1 s late (0.7 -> about 0.8 s), 2.5 cm below the plan. The weight then goes
+// to the late foot at once (the double support shrinks by twice the delay, to its floor), and
+// the walk goes on. With the double support left at its planned 0.2 s (eq. (16) as printed
+// keeps it for a late contact) the robot falls.
+TEST(Reactive, LateContactExtendsTheSingleSupportAndTheWalkGoesOn) {
   const WalkRun r = walk("data/scenarios/late_contact.yaml", {});
+  EXPECT_FALSE(r.summary.fell) << "fell at " << r.summary.fall_time_s << " s";
+  EXPECT_TRUE(r.summary.walk_completed);
+  EXPECT_EQ(r.summary.steps_completed, r.summary.steps_planned);
   const auto late = events_of(r.summary, kRight, EventKind::kLateLanding);
   ASSERT_FALSE(late.empty());
   double lift = -1;
@@ -212,6 +217,16 @@ TEST(Reactive, LateContactExtendsTheSingleSupport) {
   EXPECT_NEAR(late.front().t_s - lift, 0.8, 0.03);
   expect_detected_within_a_tick(r.summary, kRight, late.front().t_s);
   EXPECT_NEAR(late.front().position_m[2], -0.025, 0.004);
+  // The next double support: from the late landing to the other foot's lift-off.
+  double next_lift = -1;
+  for (const auto& e : events_of(r.summary, kLeft, EventKind::kLiftOff)) {
+    if (e.t_s > late.front().t_s && next_lift < 0) next_lift = e.t_s;
+  }
+  ASSERT_GT(next_lift, 0.0);
+  EXPECT_LT(next_lift - late.front().t_s, 0.05);
+
+  const WalkRun full_ds = walk("data/scenarios/late_contact.yaml", {"controller.reactive.min_late_double_support_s=0.2"});
+  EXPECT_TRUE(full_ds.summary.fell);
 }
 
 // An unseen 2.2 deg slope under one landing: in the landing phase the sole turns flat on the
