@@ -59,6 +59,8 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   c.swing.stop_time_s = p.get_double("controller.swing.stop_time_s", 0.0, 1.0);
   c.swing.release_speed_limit_m_s = p.get_double("controller.swing.release_speed_limit_m_s", 0.0, 5.0);
   c.swing.late_descent_limit_m = p.get_double("controller.swing.late_descent_limit_m", 0.0, 0.3);
+  c.rolling.toe_off_pitch_rad = p.get_double("controller.rolling.toe_off_pitch_rad", 0.0, 0.8);
+  c.rolling.heel_strike_pitch_rad = p.get_double("controller.rolling.heel_strike_pitch_rad", -0.8, 0.0);
   controller::StabilizerParams& st = c.stabilizer;
   const std::string s = "controller.stabilizer.";
   st.enabled = p.get_bool(s + "enabled");

@@ -132,6 +132,11 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
   std::deque<PendingZmp> pending_zmp;
   std::array<double, 2> touch_s = {-1.0, -1.0};  // first touch of each foot's current swing (truth)
   std::array<bool, 2> descending = {false, false};
+  // Sole pitch (truth, deg, + = toe down) when the foot left the ground and when it touched.
+  std::array<double, 2> leave_pitch = {0.0, 0.0}, touch_pitch = {0.0, 0.0};
+  auto sole_pitch_deg = [](const Eigen::Isometry3d& X) {
+    return std::asin(std::clamp(-X.linear()(2, 0), -1.0, 1.0)) * 180.0 / M_PI;
+  };
   for (; k < ticks; ++k) {
     const SensorFrame frame = sim.sensors();
     const controller::ControllerOutput& out = ctrl.step(frame);
@@ -152,7 +157,8 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
       s.events.push_back(ev);
       if (ev.kind == static_cast<int>(controller::EventKind::kLiftOff)) touch_s[static_cast<std::size_t>(ev.foot)] = -1.0;
       if (ev.kind == static_cast<int>(controller::EventKind::kLanding)) {
-        s.landings.push_back({ev.foot, touch_s[static_cast<std::size_t>(ev.foot)], ev.t_s});
+        const std::size_t fi = static_cast<std::size_t>(ev.foot);
+        s.landings.push_back({ev.foot, touch_s[fi], ev.t_s, leave_pitch[fi], touch_s[fi] >= 0.0 ? touch_pitch[fi] : 0.0});
       }
     }
     // The measured ZMP (ankle sensors) against the controller's support polygon, away from phase
@@ -194,8 +200,14 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
         descending[fi] = false;
         continue;
       }
-      if (t.contact_force_n[fi].z() < 1.0) descending[fi] = true;
-      if (descending[fi] && touch_s[fi] < 0.0 && t.contact_force_n[fi].z() > kTouchForce_n) touch_s[fi] = t.time_s;
+      if (t.contact_force_n[fi].z() < 1.0 && !descending[fi]) {
+        descending[fi] = true;
+        leave_pitch[fi] = sole_pitch_deg(t.X_W_sole[fi]);
+      }
+      if (descending[fi] && touch_s[fi] < 0.0 && t.contact_force_n[fi].z() > kTouchForce_n) {
+        touch_s[fi] = t.time_s;
+        touch_pitch[fi] = sole_pitch_deg(t.X_W_sole[fi]);
+      }
     }
     if (out.telemetry.swing_foot >= 0 && out.telemetry.contact_state[3 * out.telemetry.swing_foot + 2] == 0.0) {
       // A collision of the swinging foot (it pushes more sideways than down), not its landing.
@@ -274,6 +286,8 @@ std::string summary_json(const WalkSummary& s) {
     o["foot"] = foot_name(l.foot);
     o["touch_t_s"] = l.touch_t_s;
     o["detected_t_s"] = l.detected_t_s;
+    o["leave_sole_pitch_deg"] = l.leave_sole_pitch_deg;
+    o["touch_sole_pitch_deg"] = l.touch_sole_pitch_deg;
     // In control ticks: 0 = detected at the first tick whose sensor frame could show the touch.
     o["detection_delay_ticks"] =
         l.touch_t_s >= 0.0 ? static_cast<int>(std::lround((l.detected_t_s - l.touch_t_s) / kControlPeriod_s)) : -1;

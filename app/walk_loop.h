@@ -58,6 +58,11 @@ struct WalkSummary {
     int foot = 0;
     double touch_t_s = -1.0;     ///< -1: no touch seen before the detection
     double detected_t_s = 0.0;
+    /// Sole pitch (ground truth, deg, + = toe down) when the foot left the ground for this swing
+    /// (its contact force first below 1 N) and at touch_t_s: the foot rolling, toe-off and heel
+    /// strike, as the robot really did it (0 at touch when no touch was seen).
+    double leave_sole_pitch_deg = 0.0;
+    double touch_sole_pitch_deg = 0.0;
   };
   std::vector<Landing> landings;
   double wall_time_s = 0.0;

@@ -68,6 +68,7 @@ struct Telemetry {
   std::array<double, 6> contact_state{};  ///< per foot x, y, z contact flags (1 in contact, 0 free)
   double single_support_duration_s = 0.0;  ///< current single support duration (after updates)
   double next_double_support_s = 0.0;      ///< next double support duration (after updates)
+  std::array<double, 2> rolling_pitch_rad{};  ///< foot rolling pitch per foot (eqs. (6)-(7)), + = toe down, rad
 };
 
 /// Calls v(name, unit, field) for every field of t in declaration order.
@@ -117,6 +118,7 @@ void visit_fields(T& t, V&& v) {
   v("contact_state", "", t.contact_state);
   v("single_support_duration_s", "s", t.single_support_duration_s);
   v("next_double_support_s", "s", t.next_double_support_s);
+  v("rolling_pitch_rad", "rad", t.rolling_pitch_rad);
 }
 
 /// Kinds of controller events (telemetry and summary.json `events`).

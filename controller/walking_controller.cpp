@@ -15,6 +15,8 @@ constexpr double kAirborneClearance_m = 0.005;
 // A remembered obstacle applies to the next swing of the foot if it starts within this of where
 // the foot landed in front of it.
 constexpr double kObstacleRecall_m = 0.05;
+// Toe-off only for a foot this far behind the other one (not from side-by-side feet).
+constexpr double kRollingMinStepBehind_m = 0.05;
 
 int to_ticks(double seconds) { return static_cast<int>(std::lround(seconds / kControlPeriod_s)); }
 
@@ -232,6 +234,7 @@ void WalkingController::enter_phase(std::size_t index) {
     swing_record_ = SwingRecord{};
     swing_record_.max_z_m = st.start_m.z();
     planned_ss_ticks_ = ph.ticks;
+    lift_pitch_[static_cast<std::size_t>(ph.swing_foot)] = rolling_pitch_[static_cast<std::size_t>(ph.swing_foot)];
     swing_contact_ = false;
     airborne_ = false;
     admittance_[static_cast<std::size_t>(ph.swing_foot)].reset();
@@ -259,6 +262,8 @@ void WalkingController::land(int foot, const Eigen::Vector3d& position) {
   const std::size_t fi = static_cast<std::size_t>(ph.footprint);
   const Eigen::Vector3d planned = footprints_[fi].sole_m;
   foot_planned_[static_cast<std::size_t>(foot)] = position;
+  touch_pitch_[static_cast<std::size_t>(foot)] = rolling_pitch_[static_cast<std::size_t>(foot)];
+  touch_time_s_[static_cast<std::size_t>(foot)] = static_cast<double>(tick_) * kControlPeriod_s;
   // Landing phase (soft sole rotation) only on ground that was not where the plan expected it:
   // a landing off the planned time or height. On the expected ground the foot is stiff at once.
   const double t_plan = (phase_start_tick_ + planned_ss_ticks_) * kControlPeriod_s;
@@ -438,6 +443,53 @@ void WalkingController::react(double t) {
   }
 }
 
+void WalkingController::update_rolling(double t) {
+  // The paper's foot rolling (Section IV-D): the rear foot turns about its toe from the middle
+  // of the double support to its lift-off (toe_off_pitch_rad), in the air the pivot moves to
+  // the heel and the pitch to heel_strike_pitch_rad at the planned landing, and after the
+  // touch-down the foot turns flat about its heel by the middle of the next double support.
+  // Fifth-order rest-to-rest segments (rolling_pitch() of swing_trajectory.h, knot by knot:
+  // here the knots move with the detected lift-off, contact and double-support durations).
+  const RollingParams& rp = params_.rolling;
+  const bool rolling = rp.toe_off_pitch_rad != 0.0 || rp.heel_strike_pitch_rad != 0.0;
+  const WalkPhaseSpec& ph = phases_[phase_index_];
+  const double t0 = phase_start_tick_ * kControlPeriod_s;
+  const Eigen::Vector3d toe(sole_half_length_m_, 0.0, 0.0), heel(-sole_half_length_m_, 0.0, 0.0);
+  for (int f = 0; f < 2; ++f) {
+    const std::size_t fi = static_cast<std::size_t>(f);
+    double pitch = 0.0;
+    Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
+    if (ph.type == WalkPhase::kSingleSupport && ph.swing_foot == f) {
+      const double t_land = (phase_start_tick_ + planned_ss_ticks_) * kControlPeriod_s;
+      if (swing_contact_) {
+        pitch = rolling_pitch_[fi];
+        pivot = heel;
+      } else {
+        pitch = quintic_sample({lift_pitch_[fi], 0.0, 0.0}, {rp.heel_strike_pitch_rad, 0.0, 0.0}, t_land - t0, t - t0).position_m;
+        pivot = pivot_vector(t, t0, t_land, toe, heel);
+      }
+    } else if (ph.type != WalkPhase::kSingleSupport) {
+      const double mid = t0 + 0.5 * ph.ticks * kControlPeriod_s;
+      const bool next_swing = phase_index_ + 1 < phases_.size() && phases_[phase_index_ + 1].type == WalkPhase::kSingleSupport &&
+                              phases_[phase_index_ + 1].swing_foot == f;
+      if (last_landed_foot_ == f && t < mid && touch_pitch_[fi] != 0.0) {
+        // Just landed: flat about the heel by the middle of this double support.
+        pitch = quintic_sample({touch_pitch_[fi], 0.0, 0.0}, {0.0, 0.0, 0.0}, mid - touch_time_s_[fi], t - touch_time_s_[fi]).position_m;
+        pivot = heel;
+      } else if (next_swing && rp.toe_off_pitch_rad > 0.0 &&
+                 foot_planned_[fi].x() < foot_planned_[1 - fi].x() - kRollingMinStepBehind_m) {
+        // The rear foot before its lift-off: up on its toe.
+        const double lift = t0 + ph.ticks * kControlPeriod_s;
+        pitch = quintic_sample({0.0, 0.0, 0.0}, {rp.toe_off_pitch_rad, 0.0, 0.0}, lift - mid, t - mid).position_m;
+        pivot = toe;
+      }
+    }
+    rolling_pitch_[fi] = pitch;
+    // Without rolling the sole centre is the reference point, as it is for a flat foot.
+    pivot_[fi] = rolling ? pivot : Eigen::Vector3d::Zero();
+  }
+}
+
 void WalkingController::initialise(const SensorFrame& s) {
   // World frame: waist above the origin, yaw zero, the lower sole on z = 0.
   const Eigen::Quaterniond q_wi(s.imu.attitude_truth_wxyz[0], s.imu.attitude_truth_wxyz[1],
@@ -518,16 +570,21 @@ void WalkingController::estimate(const SensorFrame& s) {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   X_WB.linear() = R_WB;
   kin_.forward(X_WB, s.q_rad, est_state_);
+  // A rolling foot rests on its pivot (toe or heel), which stays where it is on the flat sole:
+  // the pivot point is what is compared (the sole centre when the foot does not roll).
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
   for (int f = 0; f < 2; ++f) {
     const double w = f == kRight ? wr : 1.0 - wr;
     if (w <= 0.0) continue;
-    const Eigen::Vector3d p = kin_.frame_pose(est_state_, kin_.sole_frame(f)).translation();
-    offset += w * (foot_planned_[static_cast<std::size_t>(f)] - p);
+    const Eigen::Vector3d& pv = pivot_[static_cast<std::size_t>(f)];
+    const Eigen::Vector3d p = kin_.frame_pose(est_state_, kin_.sole_frame(f)) * pv;
+    offset += w * (foot_planned_[static_cast<std::size_t>(f)] + pv - p);
   }
   measured_cog_ = est_state_.com_W + offset;
   for (int f = 0; f < 2; ++f) {
-    measured_sole_[static_cast<std::size_t>(f)] = kin_.frame_pose(est_state_, kin_.sole_frame(f)).translation() + offset;
+    // The flat-sole centre whose pivot is where the encoders put this foot's pivot.
+    const Eigen::Vector3d& pv = pivot_[static_cast<std::size_t>(f)];
+    measured_sole_[static_cast<std::size_t>(f)] = kin_.frame_pose(est_state_, kin_.sole_frame(f)) * pv + offset - pv;
   }
   const Eigen::Vector2d v_raw = (measured_cog_.head<2>() - measured_cog_prev_) / kControlPeriod_s;
   measured_cog_prev_ = measured_cog_.head<2>();
@@ -705,7 +762,10 @@ const ControllerOutput& WalkingController::step(const SensorFrame& s) {
   const PatternGeneratorOutput pg = pg_.step(support_);
   stabilize(pg);
 
-  // Sole targets.
+  update_rolling(t);
+
+  // Sole targets. Eqs. (6)-(7): the rolling turns the sole about its pivot, which stays where
+  // it is on the flat sole; the foot damping rotation is applied on top.
   std::array<Eigen::Isometry3d, 2> X_WS;
   for (int f = 0; f < 2; ++f) {
     Eigen::Vector3d p = foot_planned_[static_cast<std::size_t>(f)];
@@ -716,9 +776,12 @@ const ControllerOutput& WalkingController::step(const SensorFrame& s) {
     }
     foot_command_[static_cast<std::size_t>(f)] = p;
     p.z() += (f == kRight ? 0.5 : -0.5) * force_difference_;
+    const Eigen::Matrix3d R_damp = roll_pitch(damping_[static_cast<std::size_t>(f)][0], damping_[static_cast<std::size_t>(f)][1]);
+    const Eigen::Matrix3d R_roll = rolling_rotation(rolling_pitch_[static_cast<std::size_t>(f)]);
+    const Eigen::Vector3d& pv = pivot_[static_cast<std::size_t>(f)];
     X_WS[static_cast<std::size_t>(f)] = Eigen::Isometry3d::Identity();
-    X_WS[static_cast<std::size_t>(f)].translation() = p;
-    X_WS[static_cast<std::size_t>(f)].linear() = roll_pitch(damping_[static_cast<std::size_t>(f)][0], damping_[static_cast<std::size_t>(f)][1]);
+    X_WS[static_cast<std::size_t>(f)].translation() = p + R_damp * (pv - R_roll * pv);
+    X_WS[static_cast<std::size_t>(f)].linear() = R_damp * R_roll;
   }
 
   // COG target: the pattern's reference COG at the walking height above the stance soles.
@@ -808,6 +871,7 @@ const ControllerOutput& WalkingController::step(const SensorFrame& s) {
     tm.single_support_duration_s = ss;
     tm.next_double_support_s = ds;
   }
+  tm.rolling_pitch_rad = {rolling_pitch_[0], rolling_pitch_[1]};
 
   out_.command = q_command_;
   ++tick_;

@@ -84,6 +84,7 @@ class WalkingController {
   void stabilize(const PatternGeneratorOutput& pg);
   void react(double t);
   void land(int foot, const Eigen::Vector3d& position);
+  void update_rolling(double t);
   void add_event(EventKind kind, int foot, int axis, double value, const Eigen::Vector3d& position,
                  const Eigen::Vector3d& target);
 
@@ -136,6 +137,13 @@ class WalkingController {
   std::array<std::array<double, 2>, 2> damping_hold_{};  ///< per foot: the angle found at landing
   std::array<int, 2> landing_ticks_left_{};
   int last_landed_foot_ = -1;  ///< the foot that landed last (-1: none yet)
+  // Foot rolling (eqs. (6)-(7)): per foot the commanded pitch about the pivot (sole frame, m),
+  // the pitch at lift-off, and the pitch and time at touch-down.
+  std::array<double, 2> rolling_pitch_{0.0, 0.0};
+  std::array<Eigen::Vector3d, 2> pivot_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<double, 2> lift_pitch_{0.0, 0.0};
+  std::array<double, 2> touch_pitch_{0.0, 0.0};
+  std::array<double, 2> touch_time_s_{0.0, 0.0};
   bool pending_state_reset_ = false;  ///< put the pattern's reference COG on the measured one
   std::array<int, 2> unsupported_ticks_{};  ///< ticks a supporting foot has not touched the ground  ///< the foot that landed last, until the other lands  ///< landing compliance ticks remaining, per foot
   double force_difference_ = 0.0;

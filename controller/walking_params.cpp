@@ -138,6 +138,7 @@ void ControllerParams::validate() const {
   range(p + "support_margin_m", support_margin_m, 0.0, 0.05);
   pattern.validate();
   swing.validate();
+  rolling.validate();
   stabilizer.validate();
   reactive.validate();
 }

@@ -165,6 +165,7 @@ struct ControllerParams {
   SwingParams swing;
   StabilizerParams stabilizer;
   ReactiveParams reactive;
+  RollingParams rolling;  ///< foot rolling (eqs. (6)-(7)); both pitches 0 = flat feet
 
   void validate() const;
 };

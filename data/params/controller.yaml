@@ -24,6 +24,9 @@ controller:
     stop_time_s: 0.05
     release_speed_limit_m_s: 2.0
     late_descent_limit_m: 0.05
+  rolling:                           # foot rolling (eqs. (6)-(7)), + = toe down
+    toe_off_pitch_rad: 0.0           # the rear foot up on its toe at lift-off
+    heel_strike_pitch_rad: 0.0       # the foot lands on its heel, toe up
   stabilizer:
     enabled: true
     cog_position_gain: 1.41          # p_d = p_ref + gain (x - x_ref) + ...

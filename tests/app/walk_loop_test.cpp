@@ -69,6 +69,40 @@ TEST(ClosedLoop, FlatWalkWithSensorNoise) {
   expect_walked(r.summary, 2.9);
 }
 
+// Foot rolling (eqs. (6)-(7)), off by default: the rear foot goes up on its toe before it
+// lifts off and the foot lands on its heel, toe up, then turns flat. Checked on the robot's real
+// soles (simulator truth) at the moment each foot leaves the ground and touches it again.
+TEST(ClosedLoop, FootRollingToeOffAndHeelStrike) {
+  const double toe = 0.15, heel = -0.1;
+  const WalkRun r = walk("data/scenarios/flat.yaml", {"controller.rolling.toe_off_pitch_rad=" + std::to_string(toe),
+                                                      "controller.rolling.heel_strike_pitch_rad=" + std::to_string(heel)});
+  EXPECT_FALSE(r.summary.fell) << "fell at " << r.summary.fall_time_s << " s";
+  EXPECT_TRUE(r.summary.walk_completed);
+  EXPECT_EQ(r.summary.steps_completed, r.summary.steps_planned);
+  EXPECT_LE(r.summary.max_zmp_outside_m, 0.0);
+  EXPECT_EQ(r.summary.ik_failures, 0u);
+  EXPECT_LT(r.summary.max_tilt_deg, 5.0);
+  // Each heel strike is measured (encoders, through the heel) about 0.5 mm behind its target,
+  // and the next steps are planned from there: 6 mm over the walk (flat feet: 1 mm).
+  EXPECT_NEAR(r.summary.planned_distance_m, 2.9, 0.01);
+  EXPECT_NEAR(r.summary.distance_m, r.summary.planned_distance_m, 0.1);
+  ASSERT_EQ(r.summary.landings.size(), 11u);
+  const double deg = 180.0 / M_PI;
+  for (std::size_t i = 0; i < r.summary.landings.size(); ++i) {
+    const WalkSummary::Landing& l = r.summary.landings[i];
+    // The first swing starts from side-by-side feet: no toe-off there.
+    EXPECT_NEAR(l.leave_sole_pitch_deg, i == 0 ? 0.0 : toe * deg, 1.0) << "landing " << i;
+    EXPECT_NEAR(l.touch_sole_pitch_deg, heel * deg, 1.0) << "landing " << i;
+    EXPECT_EQ(std::lround((l.detected_t_s - l.touch_t_s) / 0.005), 0) << "landing " << i;
+  }
+  // Without rolling the soles stay flat.
+  const WalkRun flat = walk("data/scenarios/flat.yaml", {"walk.steps=4", "duration_s=7"});
+  for (const WalkSummary::Landing& l : flat.summary.landings) {
+    EXPECT_NEAR(l.leave_sole_pitch_deg, 0.0, 0.5);
+    EXPECT_NEAR(l.touch_sole_pitch_deg, 0.0, 0.5);
+  }
+}
+
 TEST(ClosedLoop, LeftFootFirst) {
   const WalkRun r = walk("data/scenarios/flat.yaml", {"walk.first_swing_foot=left", "walk.steps=4", "duration_s=8"});
   expect_walked(r.summary, 0.25 + 0.25 + 0.3 + 0.3);
