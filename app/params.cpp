@@ -105,6 +105,7 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   r.min_late_double_support_s = p.get_double(q + "min_late_double_support_s", 0.0, 2.0);
   r.max_extension_s = p.get_double(q + "max_extension_s", 0.0, 2.0);
   r.landing_hold_angle = p.get_bool(q + "landing_hold_angle");
+  r.landing_edge_pivot = p.get_bool(q + "landing_edge_pivot");
   r.landing_compliance_s = p.get_double(q + "landing_compliance_s", 0.0, 2.0);
   r.landing_flat_fraction = p.get_double(q + "landing_flat_fraction", 0.0, 1.0);
   r.landing_edge_damping_nms_rad = p.get_double(q + "landing_edge_damping_nms_rad", 0.1, 1e5);

@@ -274,6 +274,7 @@ void WalkingController::land(int foot, const Eigen::Vector3d& position) {
   last_landed_foot_ = foot;
   if (params_.reactive.phase_gains && unexpected) {
     landing_ticks_left_[static_cast<std::size_t>(foot)] = to_ticks(params_.reactive.landing_compliance_s);
+    edge_pivot_valid_[static_cast<std::size_t>(foot)] = false;
   }
   // Whatever the admittance had displaced is now part of the foot's placement.
   x_c_[static_cast<std::size_t>(foot)].setZero();
@@ -646,6 +647,7 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
     const bool landing = landing_ticks_left_[fi] > 0;
     const bool swinging = ph.type == WalkPhase::kSingleSupport && ph.swing_foot == f;
     const bool touching = sp.enabled && (landing || !swinging) && fz > (landing ? rp.vertical_release_n : sp.damping_min_force_n);
+    const std::array<double, 2> d_before = d;
     if (touching && landing) {
       const Eigen::Vector2d c = cop_sole_[fi];
       const double ex = rp.landing_flat_fraction * sole_half_length_m_, ey = rp.landing_flat_fraction * sole_half_width_m_;
@@ -678,6 +680,25 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
     }
     d[0] = std::clamp(d[0], -sp.damping_limit_rad, sp.damping_limit_rad);
     d[1] = std::clamp(d[1], -sp.damping_limit_rad, sp.damping_limit_rad);
+    if (touching && landing && rp.landing_edge_pivot) {
+      // The edge damping turns the sole about the rim point it rests on (the centre of pressure
+      // where it first rested in this landing), not about its centre: that point stays on the
+      // ground and the sole centre, which is what the placement holds, moves with the turn.
+      // Turned about its centre, a sole resting on its toe on an unseen 4 deg ramp lifts the toe
+      // off the ground as it lowers the heel, stays on its toe for 0.4 s and brakes the body.
+      // The turn since that first rest, not the sum of each tick's: a sole that rocks between
+      // two rims does not sink.
+      if (!edge_pivot_valid_[fi]) {
+        edge_pivot_valid_[fi] = true;
+        edge_pivot_m_[fi] = Eigen::Vector3d(cop_sole_[fi].x(), cop_sole_[fi].y(), 0.0);
+        edge_pivot_start_rad_[fi] = d_before;
+        edge_pivot_shift_m_[fi].setZero();
+      }
+      const Eigen::Vector3d shift =
+          (roll_pitch(edge_pivot_start_rad_[fi][0], edge_pivot_start_rad_[fi][1]) - roll_pitch(d[0], d[1])) * edge_pivot_m_[fi];
+      foot_planned_[fi] += shift - edge_pivot_shift_m_[fi];
+      edge_pivot_shift_m_[fi] = shift;
+    }
     tm.damping_rad[2 * f] = d[0];
     tm.damping_rad[2 * f + 1] = d[1];
   }

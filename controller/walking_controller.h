@@ -136,6 +136,11 @@ class WalkingController {
   std::array<std::array<double, 2>, 2> damping_{};  ///< per foot (roll, pitch)
   std::array<std::array<double, 2>, 2> damping_hold_{};  ///< per foot: the angle found at landing
   std::array<int, 2> landing_ticks_left_{};
+  // Landing edge damping about the rim point the sole rests on (ReactiveParams::landing_edge_pivot).
+  std::array<bool, 2> edge_pivot_valid_{};
+  std::array<Eigen::Vector3d, 2> edge_pivot_m_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< sole frame
+  std::array<std::array<double, 2>, 2> edge_pivot_start_rad_{};  ///< damping angles at the first rest
+  std::array<Eigen::Vector3d, 2> edge_pivot_shift_m_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< applied so far
   int last_landed_foot_ = -1;  ///< the foot that landed last (-1: none yet)
   // Foot rolling (eqs. (6)-(7)): per foot the commanded pitch about the pivot (sole frame, m),
   // the pitch at lift-off, and the pitch and time at touch-down.

@@ -136,6 +136,9 @@ struct ReactiveParams {
   double landing_height_tolerance_m = 0.005;
   double landing_time_tolerance_s = 0.03;
   bool landing_hold_angle = true;
+  /// The landing edge damping turns the sole about the rim point it rests on, which stays on the
+  /// ground (the sole centre, the foot's placement, moves with the turn); false: about its centre.
+  bool landing_edge_pivot = true;
   double landing_settle_speed_m_s = 0.03;
   double landing_settle_force_n = 100.0;
   double landing_settle_delay_s = 0.03;  ///< ... after this long without touching

@@ -17,7 +17,7 @@ VARIANTS = [
     ("no update_timing", ["controller.reactive.update_timing=false"]),
     ("no replan at detection", ["controller.reactive.replan_on_contact=false"]),
 ]
-SCENARIOS = ["paper_2cm", "paper_3cm", "early_contact", "late_contact", "slope_landing", "rough"]
+SCENARIOS = ["paper_2cm", "paper_3cm", "early_contact", "late_contact", "slope_landing", "ramp_landing", "rough"]
 
 
 def walk(biped, scenario, sets, out):

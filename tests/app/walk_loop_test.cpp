@@ -279,6 +279,25 @@ TEST(Reactive, LandingOnAnUnseenSlopeTurnsTheSoleNotTheBody) {
   EXPECT_TRUE(no_gains.summary.fell);
 }
 
+// An unseen 4.4 deg ramp rising forward under one landing: the sole comes down on its toe and,
+// in the landing phase, turns flat on the ramp about its toe (the toe stays on the ground while
+// the heel comes down). Turned about its centre instead, the sole lifts its toe as it lowers the
+// heel, rests on the toe for 0.4 s while it takes the weight, the robot is braked and falls.
+TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
+  const WalkRun method = walk("data/scenarios/ramp_landing.yaml", {});
+  EXPECT_FALSE(method.summary.fell) << "fell at " << method.summary.fall_time_s << " s";
+  EXPECT_TRUE(method.summary.walk_completed);
+  EXPECT_EQ(method.summary.steps_completed, method.summary.steps_planned);
+  EXPECT_LT(method.summary.max_tilt_deg, 3.0);
+  const auto early = events_of(method.summary, kLeft, EventKind::kEarlyLanding);
+  ASSERT_FALSE(early.empty());
+  EXPECT_GT(early.front().position_m[2], 0.01);  // the toe came down on the ramp
+  const WalkRun noisy = walk("data/scenarios/ramp_landing.yaml", {"sim.sensor_noise=true"});
+  EXPECT_FALSE(noisy.summary.fell) << "fell at " << noisy.summary.fall_time_s << " s";
+  const WalkRun centre = walk("data/scenarios/ramp_landing.yaml", {"controller.reactive.landing_edge_pivot=false"});
+  EXPECT_TRUE(centre.summary.fell);
+}
+
 // rough.yaml: 12 steps over a Fig. 8-like field of tiles (corner heights 0-2.5 cm) whose first
 // tile the right foot hits early in single support, walked without a fall.
 TEST(Reactive, RoughFieldIsWalked) {
