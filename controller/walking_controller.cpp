@@ -636,7 +636,8 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
   // landing phase (a landing off the planned ground) a centre of pressure on the rim of the sole
   // means the sole is not flat on the ground (it rests on an edge or a corner of terrain the
   // controller cannot see): the foot then turns toward that edge quickly until it is flat (edge
-  // damping), and keeps the angle it settled at as its reference while it supports. Otherwise
+  // damping), about the point it rests on, and keeps the angle it settled at as its reference
+  // while it supports. Otherwise
   // the stiff damping toward the distributor's reference applies.
   const ReactiveParams& rp = params_.reactive;
   for (int f = 0; f < 2; ++f) {
@@ -681,9 +682,10 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
     d[0] = std::clamp(d[0], -sp.damping_limit_rad, sp.damping_limit_rad);
     d[1] = std::clamp(d[1], -sp.damping_limit_rad, sp.damping_limit_rad);
     if (touching && landing && rp.landing_edge_pivot) {
-      // The edge damping turns the sole about the rim point it rests on (the centre of pressure
-      // where it first rested in this landing), not about its centre: that point stays on the
-      // ground and the sole centre, which is what the placement holds, moves with the turn.
+      // The edge damping turns the sole about the point it rests on (the centre of pressure at
+      // the first loaded tick of this landing: on the rim when the sole rests on an edge), not
+      // about its centre: that point stays on the ground and the sole centre, which is what the
+      // placement holds, moves with the turn.
       // Turned about its centre, a sole resting on its toe on an unseen 4 deg ramp lifts the toe
       // off the ground as it lowers the heel, stays on its toe for 0.4 s and brakes the body.
       // The turn since that first rest, not the sum of each tick's: a sole that rocks between
