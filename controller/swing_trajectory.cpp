@@ -356,8 +356,14 @@ void SupportTimingParams::validate() const {
   const char* o = "SupportTimingParams";
   check_range(o, "dt_s", dt_s, 0.0, true, 0.1, false);
   check_range(o, "min_next_double_support_s", min_next_double_support_s, 0.0, false, 2.0, false);
+  check_range(o, "min_late_double_support_s", min_late_double_support_s, 0.0, false, 2.0, false);
+  check_range(o, "early_tolerance_s", early_tolerance_s, 0.0, false, 1.0, false);
+  check_range(o, "late_tolerance_s", late_tolerance_s, 0.0, false, 1.0, false);
   if (rule != NextDoubleSupportRule::kPaperEq16 && rule != NextDoubleSupportRule::kKeepRollingEnd) {
     throw InputError("SupportTimingParams.rule has an unknown value (expected kPaperEq16 or kKeepRollingEnd)");
+  }
+  if (late_rule != LateDoubleSupportRule::kPaperEq16 && late_rule != LateDoubleSupportRule::kShortenByTwiceTheDelay) {
+    throw InputError("SupportTimingParams.late_rule has an unknown value (expected kPaperEq16 or kShortenByTwiceTheDelay)");
   }
 }
 
@@ -366,19 +372,26 @@ SupportTimingUpdate update_support_timing(const SupportTiming& timing, double no
   SupportTimingUpdate out;
   out.timing = timing;
   if (contact_s) {
-    const double early_s = timing.landing_s - *contact_s;  // > 0: contact before the planned landing
+    const double early_s = timing.landing_s - *contact_s;  // > 0: contact before the (extended) landing
     out.timing.single_support_s = timing.single_support_s - early_s;
     out.timing.landing_s = *contact_s;
     if (std::abs(early_s) <= kTimeTolerance_s) {
       out.change = TimingChange::kOnTimeContact;
     } else if (early_s > 0.0) {
       out.change = TimingChange::kEarlyContact;
-      const double ds = params.rule == NextDoubleSupportRule::kPaperEq16
-                            ? 2.0 * early_s
-                            : timing.next_double_support_s + 2.0 * early_s;
-      out.timing.next_double_support_s = std::max(ds, params.min_next_double_support_s);
     } else {
       out.change = TimingChange::kLateContact;
+    }
+    // Eq. (16) against the landing as planned, before any extension.
+    const double plan_early_s = timing.planned_landing_s - *contact_s;
+    if (plan_early_s > params.early_tolerance_s) {
+      const double ds = params.rule == NextDoubleSupportRule::kPaperEq16
+                            ? 2.0 * plan_early_s
+                            : timing.next_double_support_s + 2.0 * plan_early_s;
+      out.timing.next_double_support_s = std::max(ds, params.min_next_double_support_s);
+    } else if (plan_early_s < -params.late_tolerance_s && params.late_rule == LateDoubleSupportRule::kShortenByTwiceTheDelay) {
+      out.timing.next_double_support_s =
+          std::max(timing.next_double_support_s + 2.0 * plan_early_s, params.min_late_double_support_s);
     }
     return out;
   }

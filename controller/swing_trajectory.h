@@ -268,21 +268,40 @@ enum class NextDoubleSupportRule {
   kKeepRollingEnd,
 };
 
+/// How the next double support is set after a late contact (after the planned landing).
+enum class LateDoubleSupportRule {
+  /// Eq. (16) as printed: T_ds unchanged.
+  kPaperEq16,
+  /// T_ds - 2 (T_contact - T_land): the weight goes to the late foot sooner by what the single
+  /// support gained, twice (the mirror of kKeepRollingEnd). While the foot looked for the
+  /// ground the COG kept going over the old stance foot; with the full T_ds its divergent
+  /// component is far ahead of the new foot when the next single support begins.
+  kShortenByTwiceTheDelay,
+};
+
 /// Parameters of the timing update.
 struct SupportTimingParams {
   double dt_s = 0.005;  ///< extension per tick (the paper's dT)
   NextDoubleSupportRule rule = NextDoubleSupportRule::kPaperEq16;
   /// Lower bound on the next double support after an early contact (0 = none).
   double min_next_double_support_s = 0.0;
+  LateDoubleSupportRule late_rule = LateDoubleSupportRule::kPaperEq16;
+  /// Lower bound on the next double support after a late contact (0 = none).
+  double min_late_double_support_s = 0.0;
+  /// A contact changes the next double support only when it comes more than this before
+  /// (early) or after (late) the planned landing, s (>= 0).
+  double early_tolerance_s = 1e-9;
+  double late_tolerance_s = 1e-9;
   /// Throws biped::InputError naming the field, its value and the allowed range.
   void validate() const;
 };
 
-/// The timing of the current step (seconds; landing_s is absolute).
+/// The timing of the current step (seconds; landing_s and planned_landing_s are absolute).
 struct SupportTiming {
   double single_support_s = 0.7;       ///< T_ss of the current single support
-  double landing_s = 0.7;              ///< T_land, the planned landing time
+  double landing_s = 0.7;              ///< T_land, the landing time (extended tick by tick)
   double next_double_support_s = 0.2;  ///< T_ds of the following double support
+  double planned_landing_s = 0.7;      ///< T_land before any extension (eq. (16) compares with it)
 };
 
 /// What the timing update did.
@@ -302,8 +321,10 @@ struct SupportTimingUpdate {
 
 /// Eq. (15)/(16), called once per tick during single support. With contact_s set (the time a
 /// vertical contact was detected): T_ss - (T_land - T_contact) and T_land = T_contact, the
-/// next T_ds by params.rule when early. Without contact, at or after T_land (now_s >= T_land):
-/// T_ss + dT and T_land + dT. Otherwise unchanged.
+/// next T_ds by params.rule when the contact comes more than early_tolerance_s before
+/// planned_landing_s, by params.late_rule when more than late_tolerance_s after it. Without
+/// contact, at or after T_land (now_s >= T_land): T_ss + dT and T_land + dT. Otherwise
+/// unchanged.
 SupportTimingUpdate update_support_timing(const SupportTiming& timing, double now_s,
                                           std::optional<double> contact_s,
                                           const SupportTimingParams& params);

@@ -44,6 +44,7 @@ WalkingController::WalkingController(const RobotModel& model, const ControllerPa
       est_state_(kin_.make_state()),
       pg_((params.validate(), walk.validate(), params.pattern), Eigen::Vector2d::Zero()),
       swing_(params.swing),
+      timing_params_(params.reactive.timing(kControlPeriod_s)),
       admittance_{FootAdmittance(FootAdmittanceParams{kControlPeriod_s, {params.reactive.max_displacement_m,
                                                                          params.reactive.max_displacement_m,
                                                                          params.reactive.max_displacement_m}},
@@ -407,25 +408,27 @@ void WalkingController::react(double t) {
       const double t_land = (phase_start_tick_ + planned_ss_ticks_) * kControlPeriod_s;
       const double early_s = t_land - t;
       WalkPhaseSpec& cur = phases_[phase_index_];
+      const SupportTiming timing{cur.ticks * kControlPeriod_s, (phase_start_tick_ + cur.ticks) * kControlPeriod_s,
+                                 0.0, t_land};
       cur.ticks = phase_tick_ + 1;
       if (phase_index_ + 1 < phases_.size()) {
         WalkPhaseSpec& next = phases_[phase_index_ + 1];
         const bool regular_ds = next.type == WalkPhase::kDoubleSupport && phase_index_ + 2 < phases_.size() &&
                                 phases_[phase_index_ + 2].type == WalkPhase::kSingleSupport;
-        if (regular_ds && early_s > 0.5 * kControlPeriod_s) {
-          // Eq. (16) as the text means it: the foot-rolling (and weight transfer) time is kept,
-          // so the next double support grows by what the single support lost, twice
-          // (T_ds + 2 (T_land - T_contact)). The formula as printed, 2 (T_land - T_contact),
-          // would leave almost no double support for a contact just before the plan.
-          next.ticks = std::max(to_ticks(rp.min_next_double_support_s), next.ticks + to_ticks(2.0 * early_s));
-        } else if (regular_ds && early_s < -1.5 * kControlPeriod_s) {
-          // The late case, which eq. (16) leaves unchanged: while the foot looked for the ground
-          // the COG kept going over the old stance foot, so the weight goes to the new foot
-          // sooner, by what the single support gained, twice (T_ds - 2 (T_contact - T_land)).
-          // With the full T_ds, the LIPM puts the divergent component 0.19 m ahead of the new
-          // foot when its single support begins in late_contact (0.1 s late), past its toe,
-          // instead of 0.01 m for an on-time landing; the robot fell there.
-          next.ticks = std::max(to_ticks(rp.min_late_double_support_s), next.ticks + to_ticks(2.0 * early_s));
+        if (regular_ds) {
+          // Eq. (16) as the text means it: after an early contact the foot-rolling (and weight
+          // transfer) time is kept, so the next double support grows by what the single support
+          // lost, twice (T_ds + 2 (T_land - T_contact)); the formula as printed,
+          // 2 (T_land - T_contact), would leave almost no double support for a contact just
+          // before the plan. After a late contact, which eq. (16) leaves unchanged, it shrinks by
+          // twice the delay (T_ds - 2 (T_contact - T_land), floored): while the foot looked for
+          // the ground the COG kept going over the old stance foot. With the full T_ds, the LIPM
+          // puts the divergent component 0.19 m ahead of the new foot when its single support
+          // begins in late_contact (0.1 s late), past its toe, instead of 0.01 m for an on-time
+          // landing; the robot fell there.
+          SupportTiming with_ds = timing;
+          with_ds.next_double_support_s = next.ticks * kControlPeriod_s;
+          next.ticks = to_ticks(update_support_timing(with_ds, t, t, timing_params_).timing.next_double_support_s);
         }
       }
       // The foot is where the encoders say it is (kinematics from the stance foot): commanding

@@ -96,6 +96,7 @@ class WalkingController {
   KinematicsState est_state_;
   PatternGenerator pg_;
   SwingFootGenerator swing_;
+  SupportTimingParams timing_params_;
   ZmpPhasePlan plan_scratch_;
   WaistForComOptions waist_options_;
 

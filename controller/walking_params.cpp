@@ -122,6 +122,21 @@ ContactDetectorParams ReactiveParams::detector() const {
   return d;
 }
 
+SupportTimingParams ReactiveParams::timing(double control_period_s) const {
+  SupportTimingParams t;
+  t.dt_s = control_period_s;
+  // Eq. (16) as the text means it (the rolling time kept), and its mirror for a late contact.
+  t.rule = NextDoubleSupportRule::kKeepRollingEnd;
+  t.min_next_double_support_s = min_next_double_support_s;
+  t.late_rule = LateDoubleSupportRule::kShortenByTwiceTheDelay;
+  t.min_late_double_support_s = min_late_double_support_s;
+  // A contact one tick early is early; a landing is detected a tick after it happens, so a
+  // contact a tick late is on time.
+  t.early_tolerance_s = 0.5 * control_period_s;
+  t.late_tolerance_s = 1.5 * control_period_s;
+  return t;
+}
+
 void ControllerParams::validate() const {
   const std::string p = "controller.";
   range(p + "com_height_m", com_height_m, 0.5, 0.9);

@@ -148,6 +148,8 @@ struct ReactiveParams {
   FootAdmittanceGains descent_gains() const;
   FootAdmittanceGains stance_gains() const;
   ContactDetectorParams detector() const;
+  /// The timing update of eqs. (15)-(16) (update_support_timing) with these settings.
+  SupportTimingParams timing(double control_period_s) const;
 };
 
 /// Everything the walking controller needs besides the model.

@@ -352,6 +352,30 @@ TEST(SupportTiming, LateContactExtendsTickByTickTo0p8) {
   EXPECT_EQ(timing.next_double_support_s, 0.2);  // eq. (16): unchanged when not early
 }
 
+// The late rule: the single support is extended tick by tick to the contact at 0.8 s (0.1 s
+// after the plan), and the next double support shrinks by twice that, to its floor.
+TEST(SupportTiming, LateContactShortensTheNextDoubleSupportByTwiceTheDelay) {
+  SupportTimingParams params;
+  params.late_rule = LateDoubleSupportRule::kShortenByTwiceTheDelay;
+  params.min_late_double_support_s = 0.02;
+  params.late_tolerance_s = 1.5 * kDt;
+  SupportTiming timing{0.7, 0.7, 0.3, 0.7};
+  for (int k = 0; k <= 160; ++k) {
+    const double now = k * kDt;
+    const auto up = update_support_timing(timing, now, k == 160 ? std::optional<double>(now) : std::nullopt, params);
+    timing = up.timing;
+  }
+  EXPECT_NEAR(timing.single_support_s, 0.8, 1e-9);
+  EXPECT_NEAR(timing.planned_landing_s, 0.7, 1e-12);
+  EXPECT_NEAR(timing.next_double_support_s, 0.3 - 2 * 0.1, 1e-9);
+  // Later still: the floor. Within the tolerance: unchanged.
+  EXPECT_NEAR(update_support_timing({0.7, 0.85, 0.2, 0.7}, 0.85, 0.85, params).timing.next_double_support_s, 0.02, 1e-12);
+  EXPECT_EQ(update_support_timing({0.7, 0.705, 0.2, 0.7}, 0.705, 0.705, params).timing.next_double_support_s, 0.2);
+  // Eq. (16) as printed (the default) keeps it.
+  params.late_rule = LateDoubleSupportRule::kPaperEq16;
+  EXPECT_EQ(update_support_timing({0.7, 0.8, 0.2, 0.7}, 0.8, 0.8, params).timing.next_double_support_s, 0.2);
+}
+
 TEST(SupportTiming, OnTimeAndMissedExtension) {
   const SupportTimingParams params;
   const SupportTiming nominal{0.7, 0.7, 0.2};
@@ -635,6 +659,14 @@ TEST(SwingFootGenerator, InvalidParamsThrowInputError) {
   }
   EXPECT_NO_THROW(SwingParams().validate());
   EXPECT_NO_THROW(SupportTimingParams().validate());
+  SupportTimingParams tp;
+  tp.late_tolerance_s = -0.01;
+  try {
+    tp.validate();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("late_tolerance_s"), std::string::npos);
+  }
   EXPECT_NO_THROW(RollingParams().validate());
   RollingParams r;
   r.heel_strike_pitch_rad = 0.2;
@@ -702,7 +734,7 @@ TEST(NoHeap, PerTickCallsDoNotAllocate) {
   const RollingTiming rt{0.9, 1.0, 1.7, 1.8};
   const RollingParams rp{0.1, -0.1};
   const SupportTimingParams tp;
-  SupportTiming timing{0.7, 1.7, 0.2};
+  SupportTiming timing{0.7, 1.7, 0.2, 1.7};
   double sink = 0.0;
   const long before = g_allocations.load();
   gen.start(step);
