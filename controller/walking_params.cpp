@@ -130,10 +130,12 @@ SupportTimingParams ReactiveParams::timing(double control_period_s) const {
   t.min_next_double_support_s = min_next_double_support_s;
   t.late_rule = LateDoubleSupportRule::kShortenByTwiceTheDelay;
   t.min_late_double_support_s = min_late_double_support_s;
-  // A contact one tick early is early; a landing is detected a tick after it happens, so a
-  // contact a tick late is on time.
+  // A contact one tick early is early. A late one counts from landing_time_tolerance_s on, as
+  // for the landing phase: a landing a few ticks late (a held foot, a small retreat) keeps the
+  // planned double support (measured: shortening it by 10 ms after a landing 2 ticks late made
+  // paper_3cm fall with replan_min_step_m = -0.04).
   t.early_tolerance_s = 0.5 * control_period_s;
-  t.late_tolerance_s = 1.5 * control_period_s;
+  t.late_tolerance_s = landing_time_tolerance_s;
   return t;
 }
 

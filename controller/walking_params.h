@@ -110,7 +110,9 @@ struct ReactiveParams {
   double vertical_release_n = 25.0;
   int min_hold_ticks = 4;               ///< no state change of an axis faster than this
   double min_next_double_support_s = 0.1;  ///< floor on eq. (16)'s shortened double support
-  double min_late_double_support_s = 0.02;  ///< floor on the double support after a late landing
+  /// After a landing more than landing_time_tolerance_s late the next double support shrinks by
+  /// twice the delay, to this floor.
+  double min_late_double_support_s = 0.02;
   double max_extension_s = 0.25;        ///< a late landing is forced after this extension
   /// Landing: for landing_compliance_s after a foot touches down it turns flat on the rim of
   /// its sole from vertical_release_n of load on (the stabilizer's edge damping), and with
