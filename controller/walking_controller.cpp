@@ -408,8 +408,7 @@ void WalkingController::react(double t) {
       const double t_land = (phase_start_tick_ + planned_ss_ticks_) * kControlPeriod_s;
       const double early_s = t_land - t;
       WalkPhaseSpec& cur = phases_[phase_index_];
-      const SupportTiming timing{cur.ticks * kControlPeriod_s, (phase_start_tick_ + cur.ticks) * kControlPeriod_s,
-                                 0.0, t_land};
+      const int ss_ticks = cur.ticks;  // as extended so far
       cur.ticks = phase_tick_ + 1;
       if (phase_index_ + 1 < phases_.size()) {
         WalkPhaseSpec& next = phases_[phase_index_ + 1];
@@ -426,9 +425,9 @@ void WalkingController::react(double t) {
           // puts the divergent component 0.19 m ahead of the new foot when its single support
           // begins in late_contact (0.1 s late), past its toe, instead of 0.01 m for an on-time
           // landing; the robot fell there.
-          SupportTiming with_ds = timing;
-          with_ds.next_double_support_s = next.ticks * kControlPeriod_s;
-          next.ticks = to_ticks(update_support_timing(with_ds, t, t, timing_params_).timing.next_double_support_s);
+          const SupportTiming timing{ss_ticks * kControlPeriod_s, (phase_start_tick_ + ss_ticks) * kControlPeriod_s,
+                                     next.ticks * kControlPeriod_s, t_land};
+          next.ticks = to_ticks(update_support_timing(timing, t, t, timing_params_).timing.next_double_support_s);
         }
       }
       // The foot is where the encoders say it is (kinematics from the stance foot): commanding

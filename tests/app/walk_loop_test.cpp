@@ -27,10 +27,15 @@ WalkRun walk(const std::string& scenario_file, const std::vector<std::string>& s
   return r;
 }
 
-void expect_walked(const WalkSummary& s, double planned_m) {
+// No fall, and every planned step taken.
+void expect_every_step(const WalkSummary& s) {
   EXPECT_FALSE(s.fell) << "fell at " << s.fall_time_s << " s";
   EXPECT_TRUE(s.walk_completed);
   EXPECT_EQ(s.steps_completed, s.steps_planned);
+}
+
+void expect_walked(const WalkSummary& s, double planned_m) {
+  expect_every_step(s);
   // The plan starts from the initial stance the controller measures and is replanned from each
   // measured landing (the encoders see the foot a fraction of a millimetre off its target), so
   // the planned distance equals the scenario's to 5 mm.
@@ -76,9 +81,7 @@ TEST(ClosedLoop, FootRollingToeOffAndHeelStrike) {
   const double toe = 0.15, heel = -0.1;
   const WalkRun r = walk("data/scenarios/flat.yaml", {"controller.rolling.toe_off_pitch_rad=" + std::to_string(toe),
                                                       "controller.rolling.heel_strike_pitch_rad=" + std::to_string(heel)});
-  EXPECT_FALSE(r.summary.fell) << "fell at " << r.summary.fall_time_s << " s";
-  EXPECT_TRUE(r.summary.walk_completed);
-  EXPECT_EQ(r.summary.steps_completed, r.summary.steps_planned);
+  expect_every_step(r.summary);
   EXPECT_LE(r.summary.max_zmp_outside_m, 0.0);
   EXPECT_EQ(r.summary.ik_failures, 0u);
   EXPECT_LT(r.summary.max_tilt_deg, 5.0);
@@ -157,6 +160,17 @@ std::vector<controller::Event> events_of(const WalkSummary& s, int foot, EventKi
     if (e.foot == foot && e.kind == static_cast<int>(kind)) out.push_back(e);
   }
   return out;
+}
+
+// Walked over an unseen slope under the left foot's second landing: every step, the body kept
+// within max_tilt_deg, and the left foot's landing came early, at least min_height_m up (on the
+// slope, which the controller was never told about).
+void expect_walked_onto_a_slope(const WalkSummary& s, double max_tilt_deg, double min_height_m) {
+  expect_every_step(s);
+  EXPECT_LT(s.max_tilt_deg, max_tilt_deg);
+  const auto early = events_of(s, kLeft, EventKind::kEarlyLanding);
+  ASSERT_FALSE(early.empty());
+  EXPECT_GT(early.front().position_m[2], min_height_m);
 }
 
 // The paper's Section V, first terrain 2 cm: the right foot's second swing hits the block's
@@ -238,9 +252,7 @@ TEST(Reactive, EarlyContactShortensTheSingleSupport) {
 // keeps it for a late contact) the robot falls.
 TEST(Reactive, LateContactExtendsTheSingleSupportAndTheWalkGoesOn) {
   const WalkRun r = walk("data/scenarios/late_contact.yaml", {});
-  EXPECT_FALSE(r.summary.fell) << "fell at " << r.summary.fall_time_s << " s";
-  EXPECT_TRUE(r.summary.walk_completed);
-  EXPECT_EQ(r.summary.steps_completed, r.summary.steps_planned);
+  expect_every_step(r.summary);
   const auto late = events_of(r.summary, kRight, EventKind::kLateLanding);
   ASSERT_FALSE(late.empty());
   double lift = -1;
@@ -268,13 +280,7 @@ TEST(Reactive, LateContactExtendsTheSingleSupportAndTheWalkGoesOn) {
 // gains there is no landing phase: the stiff sole tips the robot by the slope and it falls.
 TEST(Reactive, LandingOnAnUnseenSlopeTurnsTheSoleNotTheBody) {
   const WalkRun method = walk("data/scenarios/slope_landing.yaml", {});
-  EXPECT_FALSE(method.summary.fell) << "fell at " << method.summary.fall_time_s << " s";
-  EXPECT_TRUE(method.summary.walk_completed);
-  EXPECT_EQ(method.summary.steps_completed, method.summary.steps_planned);
-  EXPECT_LT(method.summary.max_tilt_deg, 2.0);
-  const auto early = events_of(method.summary, kLeft, EventKind::kEarlyLanding);
-  ASSERT_FALSE(early.empty());
-  EXPECT_GT(early.front().position_m[2], 0.002);  // the left foot came down on the ramp
+  expect_walked_onto_a_slope(method.summary, 2.0, 0.002);
   const WalkRun no_gains = walk("data/scenarios/slope_landing.yaml", {"controller.reactive.phase_gains=false"});
   EXPECT_TRUE(no_gains.summary.fell);
 }
@@ -285,13 +291,7 @@ TEST(Reactive, LandingOnAnUnseenSlopeTurnsTheSoleNotTheBody) {
 // heel, rests on the toe for 0.4 s while it takes the weight, the robot is braked and falls.
 TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
   const WalkRun method = walk("data/scenarios/ramp_landing.yaml", {});
-  EXPECT_FALSE(method.summary.fell) << "fell at " << method.summary.fall_time_s << " s";
-  EXPECT_TRUE(method.summary.walk_completed);
-  EXPECT_EQ(method.summary.steps_completed, method.summary.steps_planned);
-  EXPECT_LT(method.summary.max_tilt_deg, 3.0);
-  const auto early = events_of(method.summary, kLeft, EventKind::kEarlyLanding);
-  ASSERT_FALSE(early.empty());
-  EXPECT_GT(early.front().position_m[2], 0.01);  // the toe came down on the ramp
+  expect_walked_onto_a_slope(method.summary, 3.0, 0.01);  // the toe came down 1 cm up the ramp
   const WalkRun noisy = walk("data/scenarios/ramp_landing.yaml", {"sim.sensor_noise=true"});
   EXPECT_FALSE(noisy.summary.fell) << "fell at " << noisy.summary.fall_time_s << " s";
   const WalkRun centre = walk("data/scenarios/ramp_landing.yaml", {"controller.reactive.landing_edge_pivot=false"});
@@ -302,9 +302,7 @@ TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
 // tile the right foot hits early in single support, walked without a fall.
 TEST(Reactive, RoughFieldIsWalked) {
   const WalkRun r = walk("data/scenarios/rough.yaml", {});
-  EXPECT_FALSE(r.summary.fell) << "fell at " << r.summary.fall_time_s << " s";
-  EXPECT_TRUE(r.summary.walk_completed);
-  EXPECT_EQ(r.summary.steps_completed, r.summary.steps_planned);
+  expect_every_step(r.summary);
   EXPECT_FALSE(events_of(r.summary, kRight, EventKind::kHorizontalContact).empty());
 }
 
