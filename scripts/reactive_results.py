@@ -50,20 +50,27 @@ def collision_row(summary):
     return "%.3f" % hit["t_s"], "yes" if released else "no", err, "%s foot" % foot
 
 
+def write_field(path, name, seed, tile_corners):
+    """A 10 x 2 field of 0.3 m tiles from x = 0.4 m (the first row where the right foot's second
+    swing hits it, as in paper_2cm) under a 12-step walk; tile_corners(i, j) gives the corner
+    heights of the tile in row i (along x) and column j (0: right, 1: left)."""
+    lines = ["name: %s" % name, "duration_s: 16.0", "seed: %d" % seed, "terrain:", "  tiles:"]
+    for i in range(10):
+        for j, cy in enumerate((-0.15, 0.15)):
+            lines.append("    - center_xy_m: [%.2f, %.2f]\n      size_m: 0.30\n      corner_heights_m: [%s]"
+                         % (0.55 + 0.3 * i, cy, ", ".join(str(x) for x in tile_corners(i, j))))
+    lines += ["walk:", "  steps: 12", "  step_lengths_m: [0.25, 0.25, 0.30]"]
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
 def height_map(seed, path):
     """A continuous reading of Fig. 8: random heights 0-3 cm at the vertices of a 0.3 m grid,
     shared by the tiles around them (no steps between tiles; only the field's edges are steps)."""
     rng = random.Random(seed)
     v = [[round(rng.uniform(0.0, 0.03), 4) for _ in range(3)] for _ in range(11)]
-    lines = ["name: height_map_%d" % seed, "duration_s: 16.0", "seed: %d" % seed, "terrain:", "  tiles:"]
-    for i in range(10):
-        for j, cy in enumerate((-0.15, 0.15)):
-            c = [v[i][j], v[i + 1][j], v[i + 1][j + 1], v[i][j + 1]]
-            lines.append("    - center_xy_m: [%.2f, %.2f]\n      size_m: 0.30\n      corner_heights_m: [%s]"
-                         % (0.55 + 0.3 * i, cy, ", ".join(str(x) for x in c)))
-    lines += ["walk:", "  steps: 12", "  step_lengths_m: [0.25, 0.25, 0.30]"]
-    with open(path, "w") as f:
-        f.write("\n".join(lines) + "\n")
+    write_field(path, "height_map_%d" % seed, seed,
+                lambda i, j: [v[i][j], v[i + 1][j], v[i + 1][j + 1], v[i][j + 1]])
 
 
 def corners(kind, rng):
@@ -79,16 +86,9 @@ def corners(kind, rng):
 
 
 def random_field(seed, path, kind="random"):
+    """A field whose every tile draws its own corners (corners())."""
     rng = random.Random(seed)
-    lines = ["name: %s_%d" % (kind, seed), "duration_s: 16.0", "seed: %d" % seed, "terrain:", "  tiles:"]
-    for i in range(10):
-        for cy in (-0.15, 0.15):
-            c = corners(kind, rng)
-            lines.append("    - center_xy_m: [%.2f, %.2f]\n      size_m: 0.30\n      corner_heights_m: [%s]"
-                         % (0.55 + 0.3 * i, cy, ", ".join(str(v) for v in c)))
-    lines += ["walk:", "  steps: 12", "  step_lengths_m: [0.25, 0.25, 0.30]"]
-    with open(path, "w") as f:
-        f.write("\n".join(lines) + "\n")
+    write_field(path, "%s_%d" % (kind, seed), seed, lambda i, j: corners(kind, rng))
 
 
 RAMPS = {"rising forward": [0, 1, 1, 0], "falling forward": [1, 0, 0, 1], "rising left": [0, 0, 1, 1],
