@@ -105,6 +105,23 @@ def ramp(rise_m, shape, path):
         f.write("\n".join(lines) + "\n")
 
 
+FOLDS = {"valley": [0, 1, 0, 1], "ridge": [1, 0, 1, 0]}
+
+
+def fold(rise_m, shape, foot, path):
+    """One 0.26 m tile folded along its (-x,-y)-(+x,+y) diagonal (a valley: that diagonal low and
+    the other two corners rise_m high; a ridge: the reverse) under the left foot's second landing
+    or the right foot's second, the floor flat elsewhere. A flat sole rests on two opposite
+    corners of such a tile: the smallest terrain that no planar sole angle fits."""
+    cx, cy = (0.525, 0.105) if foot == "left" else (0.775, -0.105)
+    lines = ["name: fold", "duration_s: 9.0", "seed: 1", "terrain:", "  tiles:",
+             "    - center_xy_m: [%g, %g]\n      size_m: 0.26\n      corner_heights_m: [%s]"
+             % (cx, cy, ", ".join(str(rise_m * v) for v in FOLDS[shape])),
+             "walk:", "  steps: 5", "  step_lengths_m: [0.25, 0.25, 0.30]"]
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--biped", default="build/app/biped")
@@ -161,6 +178,17 @@ def main():
                     s = walk(a.biped, path, sets, os.path.join(a.out, "ramp", n.replace(" ", "_")))
                     ok[n] += 0 if s["fell"] else 1
             print("| one ramp of %g cm under a landing (4 directions) | %d / 4 | %d / 4 |"
+                  % (rise * 100, ok["method"], ok["no phase_gains"]))
+        for rise in (0.01, 0.02, 0.03):
+            ok = {n: 0 for n, _ in base}
+            for shape in FOLDS:
+                for foot in ("left", "right"):
+                    path = os.path.join(a.out, "fold_%g_%s_%s.yaml" % (rise, shape, foot))
+                    fold(rise, shape, foot, path)
+                    for n, sets in base:
+                        s = walk(a.biped, path, sets, os.path.join(a.out, "fold", n.replace(" ", "_")))
+                        ok[n] += 0 if s["fell"] else 1
+            print("| one folded tile of %g cm under a landing (valley, ridge; either foot) | %d / 4 | %d / 4 |"
                   % (rise * 100, ok["method"], ok["no phase_gains"]))
         for kind in ("steps_1cm", "steps_3cm", "warped_1.5cm", "random"):
             ok = {n: 0 for n, _ in base}
