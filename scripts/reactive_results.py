@@ -5,7 +5,7 @@ method and each ablation, the robustness counts over seeded random tile fields (
 ramps, flat steps, warped fields) that show which capability fails.
 
 Usage: python3 scripts/reactive_results.py [--biped build/app/biped] [--fields 20] [--classes 8]
-                                           [--out runs/results]
+                                           [--noise-seeds 11-20] [--out runs/results]
 Prints Markdown tables. Each run is a real closed-loop `biped walk` (no plots, no log).
 """
 import argparse, json, math, os, random, subprocess, sys
@@ -127,6 +127,8 @@ def main():
     ap.add_argument("--biped", default="build/app/biped")
     ap.add_argument("--fields", type=int, default=20)
     ap.add_argument("--classes", type=int, default=0, help="fields per terrain kind (0: skip)")
+    ap.add_argument("--noise-seeds", default="", metavar="A-B",
+                    help="also walk every scenario with sensor noise at seeds A..B (default: skip)")
     ap.add_argument("--out", default="runs/results")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
@@ -162,6 +164,28 @@ def main():
         print("|---|---|---|")
         for name, _ in VARIANTS:
             print("| %s | %d / %d | %d / %d |" % (name, counts[name], a.fields, smooth[name], a.fields))
+    if a.noise_seeds:
+        try:
+            lo, hi = (int(v) for v in a.noise_seeds.split("-"))
+            if lo > hi or lo < 0:
+                raise ValueError
+        except ValueError:
+            sys.exit("reactive_results.py: --noise-seeds '%s' is not a range A-B of seeds (e.g. 11-20)" % a.noise_seeds)
+        seeds = range(lo, hi + 1)
+        print()
+        print("With sensor noise (`--set sim.sensor_noise=true --set seed=N`, N = %d-%d), walks completed "
+              "without a fall by the method:" % (lo, hi))
+        print()
+        print("| scenario | walked | falls at seeds |")
+        print("|---|---|---|")
+        for sc in SCENARIOS:
+            fell = []
+            for seed in seeds:
+                s = walk(a.biped, "data/scenarios/%s.yaml" % sc, ["sim.sensor_noise=true", "seed=%d" % seed],
+                         os.path.join(a.out, "noise", "%s_%d" % (sc, seed)))
+                if s["fell"]:
+                    fell.append("%d (%.2f s)" % (seed, s["fall_time_s"]))
+            print("| %s | %d / %d | %s |" % (sc, len(seeds) - len(fell), len(seeds), ", ".join(fell) or "-"))
     if a.classes > 0:
         print()
         print("By kind of terrain, walks completed without a fall (method / no phase_gains):")
