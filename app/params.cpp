@@ -61,6 +61,9 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   c.swing.late_descent_limit_m = p.get_double("controller.swing.late_descent_limit_m", 0.0, 0.3);
   c.rolling.toe_off_pitch_rad = p.get_double("controller.rolling.toe_off_pitch_rad", 0.0, 0.8);
   c.rolling.heel_strike_pitch_rad = p.get_double("controller.rolling.heel_strike_pitch_rad", -0.8, 0.0);
+  c.attitude.ideal = p.get_bool("controller.attitude.ideal");
+  c.attitude.accel_correction_gain_1_s = p.get_double("controller.attitude.accel_correction_gain_1_s", 0.0, 100.0);
+  c.attitude.accel_gate_m_s2 = p.get_double("controller.attitude.accel_gate_m_s2", 1e-6, 100.0);
   controller::StabilizerParams& st = c.stabilizer;
   const std::string s = "controller.stabilizer.";
   st.enabled = p.get_bool(s + "enabled");

@@ -1,6 +1,7 @@
 #include "app/walk_loop.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -187,6 +188,14 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
         pending_zmp.pop_front();
       }
     }
+    {
+      // The controller's waist roll and pitch against the simulator's, at the frame's time.
+      const Eigen::Matrix3d& R = sim.truth().X_W_waist.linear();
+      const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+      const double err = std::max(std::abs(out.telemetry.imu_roll_pitch_rad[0] - roll),
+                                  std::abs(out.telemetry.imu_roll_pitch_rad[1] - pitch));
+      s.max_attitude_error_deg = std::max(s.max_attitude_error_deg, err * 180.0 / M_PI);
+    }
     sim.step(out.command);
     const sim::GroundTruth& t = sim.truth();
     const double tilt = std::acos(std::clamp(t.X_W_waist.linear()(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
@@ -262,6 +271,7 @@ std::string summary_json(const WalkSummary& s) {
   j["steps_completed"] = s.steps_completed;
   j["steps_planned"] = s.steps_planned;
   j["max_tilt_deg"] = s.max_tilt_deg;
+  j["max_attitude_error_deg"] = s.max_attitude_error_deg;
   j["max_swing_horizontal_force_n"] = s.max_swing_horizontal_force_n;
   j["swing_horizontal_impulse_ns"] = s.swing_horizontal_impulse_ns;
   j["min_waist_height_m"] = s.min_waist_height_m;

@@ -2,7 +2,7 @@
 # urdfdom, no ODE). Sources other than kinematics.cpp are added by their own issues; they are
 # listed only when present so that the tree configures at every moment.
 set(CONTROLLER_SOURCES kinematics.cpp)
-foreach(src pattern_generator.cpp support_polygon.cpp swing_trajectory.cpp foot_admittance.cpp contact_detector.cpp
+foreach(src pattern_generator.cpp support_polygon.cpp swing_trajectory.cpp foot_admittance.cpp contact_detector.cpp attitude_estimator.cpp
             walking_params.cpp walking_controller.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
     list(APPEND CONTROLLER_SOURCES ${src})

@@ -53,7 +53,8 @@ WalkingController::WalkingController(const RobotModel& model, const ControllerPa
                                                                          params.reactive.max_displacement_m,
                                                                          params.reactive.max_displacement_m}},
                                  params.reactive.stance_gains())},
-      detector_{ContactDetector(params.reactive.detector()), ContactDetector(params.reactive.detector())} {
+      detector_{ContactDetector(params.reactive.detector()), ContactDetector(params.reactive.detector())},
+      attitude_(params.attitude, kControlPeriod_s, params.pattern.gravity_m_s2) {
   for (int f = 0; f < 2; ++f) {
     const Frame& sole = model_.frame(f == kRight ? FrameNames::kRightSole : FrameNames::kLeftSole);
     const Frame& ft = model_.frame(f == kRight ? FrameNames::kRightAnkleFt : FrameNames::kLeftAnkleFt);
@@ -493,10 +494,16 @@ void WalkingController::update_rolling(double t) {
   }
 }
 
+Eigen::Quaterniond WalkingController::imu_attitude(const SensorFrame& s) const {
+  if (!params_.attitude.ideal) return attitude_.attitude();
+  return Eigen::Quaterniond(s.imu.attitude_truth_wxyz[0], s.imu.attitude_truth_wxyz[1], s.imu.attitude_truth_wxyz[2],
+                            s.imu.attitude_truth_wxyz[3]);
+}
+
 void WalkingController::initialise(const SensorFrame& s) {
   // World frame: waist above the origin, yaw zero, the lower sole on z = 0.
-  const Eigen::Quaterniond q_wi(s.imu.attitude_truth_wxyz[0], s.imu.attitude_truth_wxyz[1],
-                                s.imu.attitude_truth_wxyz[2], s.imu.attitude_truth_wxyz[3]);
+  attitude_.reset(Eigen::Vector3d(s.imu.accel_m_s2[0], s.imu.accel_m_s2[1], s.imu.accel_m_s2[2]));
+  const Eigen::Quaterniond q_wi = imu_attitude(s);
   Eigen::Matrix3d R_WB = q_wi.toRotationMatrix() * X_BI_.linear().transpose();
   const double yaw = std::atan2(R_WB(1, 0), R_WB(0, 0));
   R_WB = Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_WB;
@@ -526,9 +533,13 @@ void WalkingController::initialise(const SensorFrame& s) {
 }
 
 void WalkingController::estimate(const SensorFrame& s) {
-  // Waist attitude from the IMU (yaw taken from the plan: the controller walks straight).
-  const Eigen::Quaterniond q_wi(s.imu.attitude_truth_wxyz[0], s.imu.attitude_truth_wxyz[1],
-                                s.imu.attitude_truth_wxyz[2], s.imu.attitude_truth_wxyz[3]);
+  // Waist attitude from the IMU (yaw taken from the plan: the controller walks straight). The
+  // filter integrates from the tick after it was levelled at initialisation.
+  if (tick_ > 0) {
+    attitude_.update(Eigen::Vector3d(s.imu.gyro_rad_s[0], s.imu.gyro_rad_s[1], s.imu.gyro_rad_s[2]),
+                     Eigen::Vector3d(s.imu.accel_m_s2[0], s.imu.accel_m_s2[1], s.imu.accel_m_s2[2]));
+  }
+  const Eigen::Quaterniond q_wi = imu_attitude(s);
   Eigen::Matrix3d R_WB = q_wi.toRotationMatrix() * X_BI_.linear().transpose();
   const double yaw = std::atan2(R_WB(1, 0), R_WB(0, 0));
   R_WB = Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_WB;

@@ -14,6 +14,7 @@
 #include <limits>
 #include <vector>
 
+#include "controller/attitude_estimator.h"
 #include "controller/contact_detector.h"
 #include "controller/foot_admittance.h"
 #include "controller/kinematics.h"
@@ -81,6 +82,8 @@ class WalkingController {
   Eigen::Vector2d zmp_point(int foot, const Eigen::Vector3d& sole_m) const;
   ConvexPolygon sole_polygon(const Eigen::Vector3d& sole_m, double margin_m) const;
   void estimate(const SensorFrame& s);
+  /// The IMU frame's attitude in the world: the filter's, or the sensor frame's ideal one.
+  Eigen::Quaterniond imu_attitude(const SensorFrame& s) const;
   void stabilize(const PatternGeneratorOutput& pg);
   void react(double t);
   void land(int foot, const Eigen::Vector3d& position);
@@ -158,6 +161,7 @@ class WalkingController {
   // Reactive swing control.
   std::array<FootAdmittance, 2> admittance_;
   std::array<ContactDetector, 2> detector_;
+  AttitudeEstimator attitude_;  ///< waist attitude from the gyro and the accelerometer
   std::array<Eigen::Vector3d, 2> x_c_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   double foot_mass_kg_ = 0.0;
   int planned_ss_ticks_ = 0;          ///< single support duration as planned at lift-off

@@ -156,6 +156,7 @@ void ControllerParams::validate() const {
   pattern.validate();
   swing.validate();
   rolling.validate();
+  attitude.validate();
   stabilizer.validate();
   reactive.validate();
 }

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "controller/attitude_estimator.h"
 #include "controller/contact_detector.h"
 #include "controller/foot_admittance.h"
 #include "controller/pattern_generator.h"
@@ -173,6 +174,7 @@ struct ControllerParams {
   StabilizerParams stabilizer;
   ReactiveParams reactive;
   RollingParams rolling;  ///< foot rolling (eqs. (6)-(7)); both pitches 0 = flat feet
+  AttitudeEstimatorParams attitude;  ///< waist attitude: the ideal one of the sensor frame, or the filter
 
   void validate() const;
 };

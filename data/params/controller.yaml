@@ -27,6 +27,10 @@ controller:
   rolling:                           # foot rolling (eqs. (6)-(7)), + = toe down
     toe_off_pitch_rad: 0.0           # the rear foot up on its toe at lift-off
     heel_strike_pitch_rad: 0.0       # the foot lands on its heel, toe up
+  attitude:                          # waist attitude for the estimate (controller/attitude_estimator.h)
+    ideal: true                      # the sensor frame's ideal attitude (the simulator's truth); false: the filter
+    accel_correction_gain_1_s: 0.01  # filter: the accelerometer pulls the gyro-integrated tilt back this fast ...
+    accel_gate_m_s2: 1.5             # ... while its magnitude is within this of g
   stabilizer:
     enabled: true
     cog_position_gain: 1.41          # p_d = p_ref + gain (x - x_ref) + ...

@@ -69,6 +69,21 @@ TEST(ClosedLoop, TwelveStepsOfFifteenCentimetres) {
   expect_walked(r.summary, 12 * 0.15);
 }
 
+// The controller's own attitude filter (gyro and accelerometer, controller.attitude.ideal
+// false) instead of the sensor frame's ideal attitude: the flat walk is walked, without and with
+// sensor noise, and the waist roll / pitch it estimates stays within 0.2 deg of the simulator's
+// (measured 0.07 / 0.11 deg); with the ideal attitude the two agree to rounding (the frames match).
+TEST(ClosedLoop, FlatWalkOnTheAttitudeFilter) {
+  const WalkRun ideal = walk("data/scenarios/flat.yaml", {});
+  EXPECT_LT(ideal.summary.max_attitude_error_deg, 1e-9);
+  for (const char* noise : {"sim.sensor_noise=false", "sim.sensor_noise=true"}) {
+    const WalkRun r = walk("data/scenarios/flat.yaml", {"controller.attitude.ideal=false", noise});
+    expect_walked(r.summary, 2.9);
+    EXPECT_LT(r.summary.max_attitude_error_deg, 0.2) << noise;
+    EXPECT_GT(r.summary.max_attitude_error_deg, 1e-6) << noise << ": the filter is not what the controller used";
+  }
+}
+
 TEST(ClosedLoop, FlatWalkWithSensorNoise) {
   const WalkRun r = walk("data/scenarios/flat.yaml", {"sim.sensor_noise=true"});
   expect_walked(r.summary, 2.9);
