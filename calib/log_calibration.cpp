@@ -9,6 +9,7 @@
 #include "app/log_input.h"
 #include "app/log_schema.h"
 #include "app/params.h"
+#include "controller/attitude_estimator.h"
 #include "controller/kinematics.h"
 #include "controller/telemetry.h"
 #include "controller/walking_params.h"
@@ -115,6 +116,12 @@ LogSamples read_swing_samples(const std::string& path, const LogCalibrationOptio
   std::vector<ControllerTick> tel;
   SensorFrame frame{};
   controller::Telemetry tm{};
+  // The waist attitude from the logged gyro and accelerometer (the controller's filter, whatever
+  // attitude the walk itself used): the calibration reads no simulator truth.
+  controller::AttitudeEstimatorParams attitude_params = params.attitude;
+  attitude_params.ideal = false;
+  controller::AttitudeEstimator attitude(attitude_params, kControlPeriod_s, params.pattern.gravity_m_s2);
+  bool attitude_started = false;
   std::vector<recorder::MessageView> batch;
   while (reader.next_batch_views(&batch)) {
     for (const recorder::MessageView& m : batch) {
@@ -123,7 +130,16 @@ LogSamples read_swing_samples(const std::string& path, const LogCalibrationOptio
         SensorTick s;
         s.t_ns = m.log_time_ns;
         s.q = frame.q_rad;
-        s.attitude_wxyz = frame.imu.attitude_truth_wxyz;
+        const Eigen::Vector3d gyro(frame.imu.gyro_rad_s[0], frame.imu.gyro_rad_s[1], frame.imu.gyro_rad_s[2]);
+        const Eigen::Vector3d accel(frame.imu.accel_m_s2[0], frame.imu.accel_m_s2[1], frame.imu.accel_m_s2[2]);
+        if (!attitude_started) {
+          attitude.reset(accel);
+          attitude_started = true;
+        } else {
+          attitude.update(gyro, accel);
+        }
+        const Eigen::Quaterniond& q = attitude.attitude();
+        s.attitude_wxyz = {q.w(), q.x(), q.y(), q.z()};
         for (int f = 0; f < 2; ++f) s.force_n[static_cast<std::size_t>(f)] = frame.ankle_ft[static_cast<std::size_t>(f)].force_n;
         sensors.push_back(s);
       } else if (m.channel_id == in_tel.info->id) {
