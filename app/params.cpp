@@ -161,4 +161,15 @@ void check_all_used(const ParamSet& p) {
   }
 }
 
+std::vector<std::string> add_missing_controller_defaults(ParamSet& from_log, const std::string& log_path) {
+  std::vector<std::string> added;
+  const ParamSet defaults = load_param_files(project_data_dir() + "/params");
+  for (const ParamEntry& e : defaults.entries()) {
+    if (e.key.rfind("controller.", 0) != 0 || from_log.has(e.key)) continue;
+    from_log.add(e.key, e.value_text, "current default from " + e.source + ", not in " + log_path);
+    added.push_back(e.key);
+  }
+  return added;
+}
+
 }  // namespace biped::app

@@ -3,6 +3,9 @@
 // dotted keys and the structs.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "app/config.h"
 #include "app/scenario.h"
 #include "controller/walking_params.h"
@@ -28,5 +31,11 @@ ParamSet load_params_for(const Scenario& s);
 
 /// Throws InputError when `p` has keys that no binder read (a parameter file typo).
 void check_all_used(const ParamSet& p);
+
+/// A log's parameters (rebuilt with from_entries()) lack the `controller.*` keys added after the
+/// build that wrote it: adds each such key with the current parameter files' value (source
+/// "current default from FILE:LINE, not in LOG_PATH") and returns the added keys, in key order,
+/// so that replay and calibration can still read an older log and say what they assumed.
+std::vector<std::string> add_missing_controller_defaults(ParamSet& from_log, const std::string& log_path);
 
 }  // namespace biped::app

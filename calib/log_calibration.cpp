@@ -87,7 +87,12 @@ LogSamples read_swing_samples(const std::string& path, const LogCalibrationOptio
   }
   std::vector<app::ParamEntry> entries;
   for (const auto& [k, v] : md_params->values) entries.push_back({k, v, path + " (params metadata)"});
-  const controller::ControllerParams params = app::bind_controller_params(app::from_entries(entries));
+  app::ParamSet param_set = app::from_entries(entries);
+  for (const std::string& k : app::add_missing_controller_defaults(param_set, path)) {
+    out.warnings.push_back(path + ": parameter " + k + " is not in the log (an older build wrote it): the current default " +
+                           param_set.value_text(k) + " is used");
+  }
+  const controller::ControllerParams params = app::bind_controller_params(param_set);
   out.current = {params.reactive.vertical_detect_n, params.reactive.vertical_release_n,
                  params.reactive.horizontal_detect_m, params.reactive.horizontal_release_m};
   out.swing_stiffness_n_m = params.reactive.swing_stiffness_n_m;
@@ -237,6 +242,7 @@ LogCalibration calibrate_from_logs(const std::vector<std::string>& paths, const 
       throw InputError(paths[i] + ": no free-swing samples (" + std::to_string(s.ticks) +
                        " ticks, no single support with the swing foot airborne and no contact): not a walk with steps");
     }
+    res.warnings.insert(res.warnings.end(), s.warnings.begin(), s.warnings.end());
     if (i == 0) {
       res.current = s.current;
       res.swing_stiffness_n_m = s.swing_stiffness_n_m;

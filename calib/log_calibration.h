@@ -61,6 +61,7 @@ struct LogSamples {
   double swing_stiffness_n_m = 0.0; ///< controller.reactive.swing_stiffness_n_m of the log
   double gravity_m_s2 = 0.0;        ///< controller.pattern.gravity_m_s2 of the log
   std::size_t ticks = 0;            ///< control ticks with both /sensors and /controller
+  std::vector<std::string> warnings;  ///< e.g. parameters the log lacks (the current defaults used)
 };
 
 /// Reads one log's free-swing samples. Throws biped::InputError naming the file for a missing

@@ -1,0 +1,47 @@
+// Tests of app/params: filling the controller keys an older log lacks from the current
+// parameter files (what replay and calib do before binding a log's parameters).
+#include "app/params.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "app/config.h"
+
+namespace biped::app {
+namespace {
+
+// The current parameter files without the given keys: a log written before they existed.
+ParamSet without(const std::vector<std::string>& keys) {
+  std::vector<ParamEntry> kept;
+  for (const ParamEntry& e : load_param_files(project_data_dir() + "/params").entries()) {
+    if (std::find(keys.begin(), keys.end(), e.key) == keys.end()) kept.push_back(e);
+  }
+  return from_entries(kept);
+}
+
+TEST(AddMissingControllerDefaults, AddsTheControllerKeysAnOlderLogLacks) {
+  const ParamSet current = load_param_files(project_data_dir() + "/params");
+  ParamSet old_log = without({"controller.attitude.ideal", "controller.reactive.landing_edge_pivot", "sim.sensor_noise"});
+  const std::vector<std::string> added = add_missing_controller_defaults(old_log, "old.mcap");
+  EXPECT_EQ(added, (std::vector<std::string>{"controller.attitude.ideal", "controller.reactive.landing_edge_pivot"}));
+  for (const std::string& k : added) {
+    EXPECT_EQ(old_log.value_text(k), current.value_text(k)) << k;
+    EXPECT_NE(old_log.source(k).find("not in old.mcap"), std::string::npos) << old_log.source(k);
+  }
+  // Only controller keys: the simulator's are not the controller's to assume.
+  EXPECT_FALSE(old_log.has("sim.sensor_noise"));
+  EXPECT_NO_THROW(bind_controller_params(old_log));
+}
+
+TEST(AddMissingControllerDefaults, ACompleteLogIsLeftAsItIs) {
+  ParamSet log = load_param_files(project_data_dir() + "/params");
+  const ParamSet before = log;
+  EXPECT_TRUE(add_missing_controller_defaults(log, "new.mcap").empty());
+  EXPECT_EQ(log, before);
+}
+
+}  // namespace
+}  // namespace biped::app
