@@ -1,7 +1,7 @@
 #include "app/walk_loop.h"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <deque>
