@@ -11,6 +11,7 @@
 
 #include "app/log_schema.h"
 #include "app/params.h"
+#include "controller/support_polygon.h"
 #include "controller/walking_controller.h"
 #include "recorder/mcap_writer.h"
 #include "sim/simulation.h"
@@ -200,6 +201,31 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
     const sim::GroundTruth& t = sim.truth();
     const double tilt = std::acos(std::clamp(t.X_W_waist.linear()(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
     s.max_tilt_deg = std::max(s.max_tilt_deg, tilt);
+    if (tilt > kLargeTilt_deg && s.first_large_tilt.t_s < 0.0) {
+      WalkSummary::LargeTilt& lt = s.first_large_tilt;
+      lt.t_s = t.time_s;
+      lt.tilt_deg = tilt;
+      lt.phase = out.telemetry.phase;
+      lt.swing_foot = out.telemetry.swing_foot;
+      for (int f = 0; f < 2; ++f) {
+        const std::size_t fi = static_cast<std::size_t>(f);
+        const int n = std::min(t.contact_count[fi], static_cast<int>(controller::ConvexPolygon::kMaxVertices));
+        std::array<Eigen::Vector2d, controller::ConvexPolygon::kMaxVertices> pts;
+        for (int i = 0; i < n; ++i) pts[static_cast<std::size_t>(i)] = t.contact_points_m[fi][static_cast<std::size_t>(i)].head<2>();
+        const controller::ConvexPolygon hull = controller::ConvexPolygon::hull(pts.data(), static_cast<std::size_t>(n));
+        double area = 0.0;
+        for (std::size_t i = 0; i < hull.size(); ++i) {
+          const Eigen::Vector2d& a = hull.vertex(i);
+          const Eigen::Vector2d& b = hull.vertex((i + 1) % hull.size());
+          area += 0.5 * (a.x() * b.y() - b.x() * a.y());
+        }
+        const Eigen::Matrix3d& R = t.X_W_sole[fi].linear();
+        lt.contact_points[fi] = t.contact_count[fi];
+        lt.contact_area_cm2[fi] = std::abs(area) * 1e4;
+        lt.sole_roll_deg[fi] = std::atan2(R(2, 1), R(2, 2)) * 180.0 / M_PI;
+        lt.sole_pitch_deg[fi] = std::asin(std::clamp(-R(2, 0), -1.0, 1.0)) * 180.0 / M_PI;
+      }
+    }
     // The swing's touch-down, seen by the simulator: the first tick after the foot has risen
     // (its contact force gone) at which it carries kTouchForce_n again.
     for (int f = 0; f < 2; ++f) {
@@ -271,6 +297,31 @@ std::string summary_json(const WalkSummary& s) {
   j["steps_completed"] = s.steps_completed;
   j["steps_planned"] = s.steps_planned;
   j["max_tilt_deg"] = s.max_tilt_deg;
+  if (s.first_large_tilt.t_s >= 0.0) {
+    const WalkSummary::LargeTilt& lt = s.first_large_tilt;
+    nlohmann::ordered_json o;
+    o["t_s"] = lt.t_s;
+    o["tilt_deg"] = lt.tilt_deg;
+    o["phase"] = lt.phase == static_cast<int>(controller::WalkPhase::kSingleSupport) ? "single support"
+                 : lt.phase == static_cast<int>(controller::WalkPhase::kDoubleSupport) ? "double support"
+                                                                                        : "standing";
+    o["swing_foot"] = lt.swing_foot < 0 ? "none" : (lt.swing_foot == kRight ? "right" : "left");
+    nlohmann::ordered_json feet = nlohmann::ordered_json::array();
+    for (int f = 0; f < 2; ++f) {
+      const std::size_t fi = static_cast<std::size_t>(f);
+      nlohmann::ordered_json ft;
+      ft["foot"] = f == kRight ? "right" : "left";
+      ft["contact_points"] = lt.contact_points[fi];
+      ft["contact_area_cm2"] = lt.contact_area_cm2[fi];
+      ft["sole_roll_deg"] = lt.sole_roll_deg[fi];
+      ft["sole_pitch_deg"] = lt.sole_pitch_deg[fi];
+      feet.push_back(ft);
+    }
+    o["soles"] = feet;
+    j["first_large_tilt"] = o;
+  } else {
+    j["first_large_tilt"] = nullptr;
+  }
   j["max_attitude_error_deg"] = s.max_attitude_error_deg;
   j["max_swing_horizontal_force_n"] = s.max_swing_horizontal_force_n;
   j["swing_horizontal_impulse_ns"] = s.swing_horizontal_impulse_ns;

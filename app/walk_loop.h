@@ -2,6 +2,7 @@
 // outputs to the recorder. Neither side knows the other; this is the only place they meet.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -68,6 +69,22 @@ struct WalkSummary {
     double touch_sole_pitch_deg = 0.0;
   };
   std::vector<Landing> landings;
+  /// Where a fall starts: the first tick at which the waist (ground truth) tilts more than
+  /// kLargeTilt_deg, and what each sole then rests on (the simulator's contact points): their
+  /// number, the area of their convex hull in the ground plane (a sole flat on the ground covers
+  /// about 300 cm^2, one on an edge or two corners almost none) and the sole's roll and pitch.
+  /// t_s < 0: the waist never tilted that far.
+  struct LargeTilt {
+    double t_s = -1.0;
+    double tilt_deg = 0.0;
+    int phase = 0;        ///< controller::WalkPhase at that tick
+    int swing_foot = -1;  ///< -1 in double support
+    std::array<int, 2> contact_points{};
+    std::array<double, 2> contact_area_cm2{};
+    std::array<double, 2> sole_roll_deg{};
+    std::array<double, 2> sole_pitch_deg{};  ///< + = toe down
+  };
+  LargeTilt first_large_tilt;
   double wall_time_s = 0.0;
   double realtime_factor = 0.0;
   std::uint64_t command_hash = 0;   ///< FNV-1a of every command's bytes (determinism checks)
@@ -75,6 +92,9 @@ struct WalkSummary {
 
 /// Fall criteria: torso tilt over 30 deg or waist below 0.40 m.
 constexpr double kFallTilt_deg = 30.0;
+/// Waist tilt beyond what the walked scenarios reach (at most 2.7 deg, ramp_landing): the start
+/// of a fall, reported in WalkSummary::first_large_tilt.
+constexpr double kLargeTilt_deg = 3.0;
 /// Vertical contact force (ground truth) above which a swinging foot counts as touching, N.
 constexpr double kTouchForce_n = 20.0;
 constexpr double kFallWaistHeight_m = 0.40;

@@ -296,8 +296,18 @@ TEST(Reactive, LateContactExtendsTheSingleSupportAndTheWalkGoesOn) {
 TEST(Reactive, LandingOnAnUnseenSlopeTurnsTheSoleNotTheBody) {
   const WalkRun method = walk("data/scenarios/slope_landing.yaml", {});
   expect_walked_onto_a_slope(method.summary, 2.0, 0.002);
+  EXPECT_LT(method.summary.first_large_tilt.t_s, 0.0) << "the waist tilted past 3 deg";
   const WalkRun no_gains = walk("data/scenarios/slope_landing.yaml", {"controller.reactive.phase_gains=false"});
   EXPECT_TRUE(no_gains.summary.fell);
+  // Where that fall starts: in the next single support on the left foot, whose sole rests on its
+  // edge (a strip, not the 300 cm^2 of a flat sole), rolled by more than the 2.2 deg slope.
+  const WalkSummary::LargeTilt& lt = no_gains.summary.first_large_tilt;
+  ASSERT_GT(lt.t_s, 0.0);
+  EXPECT_LT(lt.t_s, no_gains.summary.fall_time_s - 0.5);
+  EXPECT_EQ(lt.swing_foot, kRight);
+  EXPECT_GT(lt.contact_points[kLeft], 0);
+  EXPECT_LT(lt.contact_area_cm2[kLeft], 150.0);
+  EXPECT_GT(lt.sole_roll_deg[kLeft], 2.2);
 }
 
 // An unseen 4.4 deg ramp rising forward under one landing: the sole comes down on its toe and,
