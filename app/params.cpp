@@ -167,7 +167,8 @@ std::vector<std::string> add_missing_controller_defaults(ParamSet& from_log, con
   for (const ParamEntry& e : defaults.entries()) {
     if (e.key.rfind("controller.", 0) != 0 || from_log.has(e.key)) continue;
     from_log.add(e.key, e.value_text, "current default from " + e.source + ", not in " + log_path);
-    added.push_back(e.key);
+    added.push_back(log_path + ": parameter " + e.key + " is not in the log (an older build wrote it): the current default " +
+                    e.value_text + " is used");
   }
   return added;
 }

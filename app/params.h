@@ -34,8 +34,9 @@ void check_all_used(const ParamSet& p);
 
 /// A log's parameters (rebuilt with from_entries()) lack the `controller.*` keys added after the
 /// build that wrote it: adds each such key with the current parameter files' value (source
-/// "current default from FILE:LINE, not in LOG_PATH") and returns the added keys, in key order,
-/// so that replay and calibration can still read an older log and say what they assumed.
+/// "current default from FILE:LINE, not in LOG_PATH") and returns one warning per added key, in
+/// key order ("LOG_PATH: parameter KEY is not in the log (...): the current default VALUE is
+/// used"), so that replay and calibration can still read an older log and say what they assumed.
 std::vector<std::string> add_missing_controller_defaults(ParamSet& from_log, const std::string& log_path);
 
 }  // namespace biped::app

@@ -51,6 +51,40 @@ double polygon_outside(const std::array<Eigen::Vector2d, controller::kTelemetryP
   return inside ? 0.0 : best;
 }
 
+// Roll and pitch (rad; pitch + = nose / toe down) of a rotation, yaw left out.
+Eigen::Vector2d roll_pitch_of(const Eigen::Matrix3d& R) {
+  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0))};
+}
+
+// What the robot stands on at the first large tilt: per sole the simulator's contact points,
+// the area of their hull in the ground plane, and the sole's roll and pitch.
+WalkSummary::LargeTilt large_tilt(const sim::GroundTruth& t, double tilt_deg, const controller::Telemetry& tm) {
+  WalkSummary::LargeTilt lt;
+  lt.t_s = t.time_s;
+  lt.tilt_deg = tilt_deg;
+  lt.phase = tm.phase;
+  lt.swing_foot = tm.swing_foot;
+  for (int f = 0; f < 2; ++f) {
+    const std::size_t fi = static_cast<std::size_t>(f);
+    const int n = std::min(t.contact_count[fi], static_cast<int>(controller::ConvexPolygon::kMaxVertices));
+    std::array<Eigen::Vector2d, controller::ConvexPolygon::kMaxVertices> pts;
+    for (int i = 0; i < n; ++i) pts[static_cast<std::size_t>(i)] = t.contact_points_m[fi][static_cast<std::size_t>(i)].head<2>();
+    const controller::ConvexPolygon hull = controller::ConvexPolygon::hull(pts.data(), static_cast<std::size_t>(n));
+    double area_m2 = 0.0;  // shoelace formula over the counter-clockwise vertices
+    for (std::size_t i = 0; i < hull.size(); ++i) {
+      const Eigen::Vector2d& a = hull.vertex(i);
+      const Eigen::Vector2d& b = hull.vertex((i + 1) % hull.size());
+      area_m2 += 0.5 * (a.x() * b.y() - b.x() * a.y());
+    }
+    const Eigen::Vector2d rp = roll_pitch_of(t.X_W_sole[fi].linear()) * (180.0 / M_PI);
+    lt.contact_points[fi] = t.contact_count[fi];
+    lt.contact_area_cm2[fi] = std::abs(area_m2) * 1e4;
+    lt.sole_roll_deg[fi] = rp.x();
+    lt.sole_pitch_deg[fi] = rp.y();
+  }
+  return lt;
+}
+
 std::uint64_t fnv(std::uint64_t h, const void* p, std::size_t n) {
   const auto* b = static_cast<const unsigned char*>(p);
   for (std::size_t i = 0; i < n; ++i) {
@@ -136,9 +170,7 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
   std::array<bool, 2> descending = {false, false};
   // Sole pitch (truth, deg, + = toe down) when the foot left the ground and when it touched.
   std::array<double, 2> leave_pitch = {0.0, 0.0}, touch_pitch = {0.0, 0.0};
-  auto sole_pitch_deg = [](const Eigen::Isometry3d& X) {
-    return std::asin(std::clamp(-X.linear()(2, 0), -1.0, 1.0)) * 180.0 / M_PI;
-  };
+  auto sole_pitch_deg = [](const Eigen::Isometry3d& X) { return roll_pitch_of(X.linear()).y() * 180.0 / M_PI; };
   for (; k < ticks; ++k) {
     const SensorFrame frame = sim.sensors();
     const controller::ControllerOutput& out = ctrl.step(frame);
@@ -191,41 +223,16 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
     }
     {
       // The controller's waist roll and pitch against the simulator's, at the frame's time.
-      const Eigen::Matrix3d& R = sim.truth().X_W_waist.linear();
-      const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-      const double err = std::max(std::abs(out.telemetry.imu_roll_pitch_rad[0] - roll),
-                                  std::abs(out.telemetry.imu_roll_pitch_rad[1] - pitch));
+      const Eigen::Vector2d rp = roll_pitch_of(sim.truth().X_W_waist.linear());
+      const double err = std::max(std::abs(out.telemetry.imu_roll_pitch_rad[0] - rp.x()),
+                                  std::abs(out.telemetry.imu_roll_pitch_rad[1] - rp.y()));
       s.max_attitude_error_deg = std::max(s.max_attitude_error_deg, err * 180.0 / M_PI);
     }
     sim.step(out.command);
     const sim::GroundTruth& t = sim.truth();
     const double tilt = std::acos(std::clamp(t.X_W_waist.linear()(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
     s.max_tilt_deg = std::max(s.max_tilt_deg, tilt);
-    if (tilt > kLargeTilt_deg && s.first_large_tilt.t_s < 0.0) {
-      WalkSummary::LargeTilt& lt = s.first_large_tilt;
-      lt.t_s = t.time_s;
-      lt.tilt_deg = tilt;
-      lt.phase = out.telemetry.phase;
-      lt.swing_foot = out.telemetry.swing_foot;
-      for (int f = 0; f < 2; ++f) {
-        const std::size_t fi = static_cast<std::size_t>(f);
-        const int n = std::min(t.contact_count[fi], static_cast<int>(controller::ConvexPolygon::kMaxVertices));
-        std::array<Eigen::Vector2d, controller::ConvexPolygon::kMaxVertices> pts;
-        for (int i = 0; i < n; ++i) pts[static_cast<std::size_t>(i)] = t.contact_points_m[fi][static_cast<std::size_t>(i)].head<2>();
-        const controller::ConvexPolygon hull = controller::ConvexPolygon::hull(pts.data(), static_cast<std::size_t>(n));
-        double area = 0.0;
-        for (std::size_t i = 0; i < hull.size(); ++i) {
-          const Eigen::Vector2d& a = hull.vertex(i);
-          const Eigen::Vector2d& b = hull.vertex((i + 1) % hull.size());
-          area += 0.5 * (a.x() * b.y() - b.x() * a.y());
-        }
-        const Eigen::Matrix3d& R = t.X_W_sole[fi].linear();
-        lt.contact_points[fi] = t.contact_count[fi];
-        lt.contact_area_cm2[fi] = std::abs(area) * 1e4;
-        lt.sole_roll_deg[fi] = std::atan2(R(2, 1), R(2, 2)) * 180.0 / M_PI;
-        lt.sole_pitch_deg[fi] = std::asin(std::clamp(-R(2, 0), -1.0, 1.0)) * 180.0 / M_PI;
-      }
-    }
+    if (tilt > kLargeTilt_deg && s.first_large_tilt.t_s < 0.0) s.first_large_tilt = large_tilt(t, tilt, out.telemetry);
     // The swing's touch-down, seen by the simulator: the first tick after the foot has risen
     // (its contact force gone) at which it carries kTouchForce_n again.
     for (int f = 0; f < 2; ++f) {
@@ -302,10 +309,7 @@ std::string summary_json(const WalkSummary& s) {
     nlohmann::ordered_json o;
     o["t_s"] = lt.t_s;
     o["tilt_deg"] = lt.tilt_deg;
-    o["phase"] = lt.phase == static_cast<int>(controller::WalkPhase::kSingleSupport) ? "single support"
-                 : lt.phase == static_cast<int>(controller::WalkPhase::kDoubleSupport) ? "double support"
-                                                                                        : "standing";
-    o["swing_foot"] = lt.swing_foot < 0 ? "none" : (lt.swing_foot == kRight ? "right" : "left");
+    o["phase"] = phase_name(lt.phase, lt.swing_foot);
     nlohmann::ordered_json feet = nlohmann::ordered_json::array();
     for (int f = 0; f < 2; ++f) {
       const std::size_t fi = static_cast<std::size_t>(f);

@@ -88,10 +88,7 @@ LogSamples read_swing_samples(const std::string& path, const LogCalibrationOptio
   std::vector<app::ParamEntry> entries;
   for (const auto& [k, v] : md_params->values) entries.push_back({k, v, path + " (params metadata)"});
   app::ParamSet param_set = app::from_entries(entries);
-  for (const std::string& k : app::add_missing_controller_defaults(param_set, path)) {
-    out.warnings.push_back(path + ": parameter " + k + " is not in the log (an older build wrote it): the current default " +
-                           param_set.value_text(k) + " is used");
-  }
+  out.warnings = app::add_missing_controller_defaults(param_set, path);
   const controller::ControllerParams params = app::bind_controller_params(param_set);
   out.current = {params.reactive.vertical_detect_n, params.reactive.vertical_release_n,
                  params.reactive.horizontal_detect_m, params.reactive.horizontal_release_m};

@@ -494,19 +494,20 @@ void WalkingController::update_rolling(double t) {
   }
 }
 
-Eigen::Quaterniond WalkingController::imu_attitude(const SensorFrame& s) const {
-  if (!params_.attitude.ideal) return attitude_.attitude();
-  return Eigen::Quaterniond(s.imu.attitude_truth_wxyz[0], s.imu.attitude_truth_wxyz[1], s.imu.attitude_truth_wxyz[2],
-                            s.imu.attitude_truth_wxyz[3]);
+Eigen::Matrix3d WalkingController::waist_rotation(const SensorFrame& s) const {
+  const Eigen::Quaterniond q_wi =
+      params_.attitude.ideal ? Eigen::Quaterniond(s.imu.attitude_truth_wxyz[0], s.imu.attitude_truth_wxyz[1],
+                                                  s.imu.attitude_truth_wxyz[2], s.imu.attitude_truth_wxyz[3])
+                             : attitude_.attitude();
+  const Eigen::Matrix3d R_WB = q_wi.toRotationMatrix() * X_BI_.linear().transpose();
+  const double yaw = std::atan2(R_WB(1, 0), R_WB(0, 0));
+  return Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_WB;
 }
 
 void WalkingController::initialise(const SensorFrame& s) {
   // World frame: waist above the origin, yaw zero, the lower sole on z = 0.
   attitude_.reset(Eigen::Vector3d(s.imu.accel_m_s2[0], s.imu.accel_m_s2[1], s.imu.accel_m_s2[2]));
-  const Eigen::Quaterniond q_wi = imu_attitude(s);
-  Eigen::Matrix3d R_WB = q_wi.toRotationMatrix() * X_BI_.linear().transpose();
-  const double yaw = std::atan2(R_WB(1, 0), R_WB(0, 0));
-  R_WB = Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_WB;
+  const Eigen::Matrix3d R_WB = waist_rotation(s);
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   X_WB.linear() = R_WB;
   kin_.forward(X_WB, s.q_rad, est_state_);
@@ -535,14 +536,11 @@ void WalkingController::initialise(const SensorFrame& s) {
 void WalkingController::estimate(const SensorFrame& s) {
   // Waist attitude from the IMU (yaw taken from the plan: the controller walks straight). The
   // filter integrates from the tick after it was levelled at initialisation.
-  if (tick_ > 0) {
+  if (tick_ > 0 && !params_.attitude.ideal) {
     attitude_.update(Eigen::Vector3d(s.imu.gyro_rad_s[0], s.imu.gyro_rad_s[1], s.imu.gyro_rad_s[2]),
                      Eigen::Vector3d(s.imu.accel_m_s2[0], s.imu.accel_m_s2[1], s.imu.accel_m_s2[2]));
   }
-  const Eigen::Quaterniond q_wi = imu_attitude(s);
-  Eigen::Matrix3d R_WB = q_wi.toRotationMatrix() * X_BI_.linear().transpose();
-  const double yaw = std::atan2(R_WB(1, 0), R_WB(0, 0));
-  R_WB = Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_WB;
+  const Eigen::Matrix3d R_WB = waist_rotation(s);
   roll_pitch_[0] = std::atan2(R_WB(2, 1), R_WB(2, 2));
   roll_pitch_[1] = std::asin(std::clamp(-R_WB(2, 0), -1.0, 1.0));
 

@@ -82,8 +82,9 @@ class WalkingController {
   Eigen::Vector2d zmp_point(int foot, const Eigen::Vector3d& sole_m) const;
   ConvexPolygon sole_polygon(const Eigen::Vector3d& sole_m, double margin_m) const;
   void estimate(const SensorFrame& s);
-  /// The IMU frame's attitude in the world: the filter's, or the sensor frame's ideal one.
-  Eigen::Quaterniond imu_attitude(const SensorFrame& s) const;
+  /// The waist's rotation in the world, yaw removed (the controller walks straight, its yaw is
+  /// the plan's): from the filter's IMU attitude, or the sensor frame's ideal one.
+  Eigen::Matrix3d waist_rotation(const SensorFrame& s) const;
   void stabilize(const PatternGeneratorOutput& pg);
   void react(double t);
   void land(int foot, const Eigen::Vector3d& position);

@@ -272,10 +272,7 @@ ReplayResult replay_log(const ReplayOptions& options) {
   std::vector<app::ParamEntry> entries;
   for (const auto& [k, v] : md_params->values) entries.push_back({k, v, path + " (params metadata)"});
   app::ParamSet params = app::from_entries(entries);
-  for (const std::string& k : app::add_missing_controller_defaults(params, path)) {
-    res.warnings.push_back(path + ": parameter " + k + " is not in the log (an older build wrote it): the current default " +
-                           params.value_text(k) + " is used");
-  }
+  for (const std::string& w : app::add_missing_controller_defaults(params, path)) res.warnings.push_back(w);
   params.apply(param_sets);
   const controller::ControllerParams ctrl_params = app::bind_controller_params(params);
   const controller::WalkPlanParams plan = app::walk_plan(scenario);

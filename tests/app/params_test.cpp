@@ -25,12 +25,19 @@ ParamSet without(const std::vector<std::string>& keys) {
 TEST(AddMissingControllerDefaults, AddsTheControllerKeysAnOlderLogLacks) {
   const ParamSet current = load_param_files(project_data_dir() + "/params");
   ParamSet old_log = without({"controller.attitude.ideal", "controller.reactive.landing_edge_pivot", "sim.sensor_noise"});
-  const std::vector<std::string> added = add_missing_controller_defaults(old_log, "old.mcap");
-  EXPECT_EQ(added, (std::vector<std::string>{"controller.attitude.ideal", "controller.reactive.landing_edge_pivot"}));
-  for (const std::string& k : added) {
+  const std::vector<std::string> warnings = add_missing_controller_defaults(old_log, "old.mcap");
+  const std::vector<std::string> added = {"controller.attitude.ideal", "controller.reactive.landing_edge_pivot"};
+  ASSERT_EQ(warnings.size(), added.size());
+  for (std::size_t i = 0; i < added.size(); ++i) {
+    const std::string& k = added[i];
+    ASSERT_TRUE(old_log.has(k)) << k;
     EXPECT_EQ(old_log.value_text(k), current.value_text(k)) << k;
     EXPECT_NE(old_log.source(k).find("not in old.mcap"), std::string::npos) << old_log.source(k);
+    // One warning per key, in key order, naming the log, the key and the value assumed.
+    EXPECT_EQ(warnings[i], "old.mcap: parameter " + k + " is not in the log (an older build wrote it): the current default " +
+                               current.value_text(k) + " is used");
   }
+  EXPECT_EQ(old_log.size(), current.size() - 1);  // all but the simulator key
   // Only controller keys: the simulator's are not the controller's to assume.
   EXPECT_FALSE(old_log.has("sim.sensor_noise"));
   EXPECT_NO_THROW(bind_controller_params(old_log));
