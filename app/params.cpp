@@ -81,6 +81,9 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   st.posture_gain_1_s = p.get_double(s + "posture_gain_1_s", 0.0, 50.0);
   st.posture_time_constant_s = p.get_double(s + "posture_time_constant_s", 0.01, 100.0);
   st.posture_limit_rad = p.get_double(s + "posture_limit_rad", 0.0, 0.5);
+  st.ground_follow_gain_1_s = p.get_double(s + "ground_follow_gain_1_s", 0.0, 50.0);
+  st.ground_follow_min_load = p.get_double(s + "ground_follow_min_load", 0.0, 1.0);
+  st.ground_follow_cop_fraction = p.get_double(s + "ground_follow_cop_fraction", 0.0, 1.0);
   controller::ReactiveParams& r = c.reactive;
   const std::string q = "controller.reactive.";
   r.phase_gains = p.get_bool(q + "phase_gains");

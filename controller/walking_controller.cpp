@@ -684,6 +684,22 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
       const Eigen::Vector2d err = cop_ref[fi] - foot_planned_[fi].head<2>() - cop_sole_[fi];
       d[1] += dt * (err.x() * fz / sp.damping_nms_rad - (d[1] - hold[1]) / sp.damping_time_constant_s);   // pitch
       d[0] += dt * (-err.y() * fz / sp.damping_nms_rad - (d[0] - hold[0]) / sp.damping_time_constant_s);  // roll
+      // Ground following: a loaded sole whose centre of pressure is well inside it is flat on
+      // the ground; the encoders and the IMU then give the ground's roll and pitch. The sole's
+      // command (and the angle it is held at) moves toward them, so the ankle turns and the
+      // body stays upright instead of leaning with the sole.
+      const Eigen::Vector2d c = cop_sole_[fi];
+      if (sp.ground_follow_gain_1_s > 0.0 && fz > sp.ground_follow_min_load * weight &&
+          std::abs(c.x()) < sp.ground_follow_cop_fraction * sole_half_length_m_ &&
+          std::abs(c.y()) < sp.ground_follow_cop_fraction * sole_half_width_m_) {
+        const Eigen::Matrix3d R = kin_.frame_pose(est_state_, kin_.sole_frame(f)).linear();
+        const double ground[2] = {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0))};
+        for (int k = 0; k < 2; ++k) {
+          const double step = dt * sp.ground_follow_gain_1_s * (ground[k] - hold[static_cast<std::size_t>(k)]);
+          d[static_cast<std::size_t>(k)] += step;
+          hold[static_cast<std::size_t>(k)] += step;
+        }
+      }
     } else if (swinging) {
       // In the air: back to a flat sole for the next landing.
       hold = {0.0, 0.0};

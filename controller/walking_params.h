@@ -48,6 +48,16 @@ struct StabilizerParams {
   double posture_gain_1_s = 0.5;
   double posture_time_constant_s = 1.0;
   double posture_limit_rad = 0.1;
+  /// Ground following (opt-in, 0 = off): a stance sole that carries at least
+  /// ground_follow_min_load of the weight with its centre of pressure inside
+  /// ground_follow_cop_fraction of the sole is flat on the ground, so its orientation seen from
+  /// the IMU and the encoders is the ground's; its commanded roll and pitch move toward it at
+  /// this rate. The ankle then turns instead of the body: on a sustained sideways slope or a
+  /// hill the body stays upright instead of leaning with the sole. Measured trade-off (README):
+  /// slopes of 1-2 deg walked, more falls of the paper cases under sensor noise.
+  double ground_follow_gain_1_s = 0.0;
+  double ground_follow_min_load = 0.3;      ///< fraction of the robot's weight on the sole
+  double ground_follow_cop_fraction = 0.6;  ///< of the sole's half length and half width
 
   void validate() const;
 };

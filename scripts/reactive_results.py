@@ -2,10 +2,11 @@
 """The results table of the reactive swing-foot control (README): every paper scenario with the
 method and each ablation, the robustness counts over seeded random tile fields (the issue's
 20 fields, corner heights 0-3 cm), and, with --classes, counts per kind of terrain (single
-ramps, flat steps, warped fields) that show which capability fails.
+ramps, flat steps, warped fields) that show which capability fails, and, with --slopes, sustained
+sideways slopes and hills with and without ground following.
 
 Usage: python3 scripts/reactive_results.py [--biped build/app/biped] [--fields 20] [--classes 8]
-                                           [--noise-seeds 11-20] [--out runs/results]
+                                           [--noise-seeds 11-20] [--slopes] [--out runs/results]
 Prints Markdown tables. Each run is a real closed-loop `biped walk` (no plots, no log).
 """
 import argparse, json, math, os, random, subprocess, sys
@@ -122,6 +123,23 @@ def fold(rise_m, shape, foot, path):
         f.write("\n".join(lines) + "\n")
 
 
+def sustained(kind, rise_m, path):
+    """Terrain under the whole walk (12 rows of 0.3 m tiles from x = 0.4 m, the vertices shared):
+    "sideways": the ground falls rise_m per 0.3 m to the right, faded in from the floor over the
+    first two rows; "hill": it rises rise_m per 0.3 m for six rows, then falls back to the floor."""
+    def v(i, j):
+        return rise_m * j * min(i / 2.0, 1.0) if kind == "sideways" else rise_m * min(i, 12 - i)
+    lines = ["name: %s" % kind, "duration_s: 16.0", "seed: 1", "terrain:", "  tiles:"]
+    for i in range(12):
+        for j, cy in enumerate((-0.15, 0.15)):
+            c = [v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j + 1)]
+            lines.append("    - center_xy_m: [%.2f, %.2f]\n      size_m: 0.30\n      corner_heights_m: [%s]"
+                         % (0.55 + 0.3 * i, cy, ", ".join("%.4f" % x for x in c)))
+    lines += ["walk:", "  steps: 12", "  step_lengths_m: [0.25, 0.25, 0.30]"]
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--biped", default="build/app/biped")
@@ -129,6 +147,9 @@ def main():
     ap.add_argument("--classes", type=int, default=0, help="fields per terrain kind (0: skip)")
     ap.add_argument("--noise-seeds", default="", metavar="A-B",
                     help="also walk every scenario with sensor noise at seeds A..B (default: skip)")
+    ap.add_argument("--slopes", action="store_true",
+                    help="also walk sustained sideways slopes and hills, with and without ground following")
+    ap.add_argument("--follow-gain", type=float, default=2.0, help="ground following gain for --slopes, 1/s")
     ap.add_argument("--out", default="runs/results")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
@@ -186,6 +207,25 @@ def main():
                 if s["fell"]:
                     fell.append("%d (%.2f s)" % (seed, s["fall_time_s"]))
             print("| %s | %d / %d | %s |" % (sc, len(seeds) - len(fell), len(seeds), ", ".join(fell) or "-"))
+    if a.slopes:
+        print()
+        print("Sustained slopes under the whole walk (sideways: the ground falls to the right; hill: up six "
+              "rows of tiles, then down), walked or fell, without and with ground following "
+              "(`controller.stabilizer.ground_follow_gain_1_s=%g`):" % a.follow_gain)
+        print()
+        print("| terrain | method | method + ground following |")
+        print("|---|---|---|")
+        follow = [("method", []), ("ground following", ["controller.stabilizer.ground_follow_gain_1_s=%g" % a.follow_gain])]
+        for kind in ("sideways", "hill"):
+            for rise in (0.005, 0.01, 0.015):
+                path = os.path.join(a.out, "%s_%g.yaml" % (kind, rise))
+                sustained(kind, rise, path)
+                cells = []
+                for n, sets in follow:
+                    s = walk(a.biped, path, sets, os.path.join(a.out, "%s_%g" % (kind, rise), n.replace(" ", "_")))
+                    cells.append("fell (%.2f s)" % s["fall_time_s"] if s["fell"] else "walked (tilt %.1f deg)" % s["max_tilt_deg"])
+                print("| %s %.1f deg (%g cm per 0.3 m) | %s | %s |" % (kind, math.degrees(math.atan(rise / 0.3)), rise * 100,
+                                                                    cells[0], cells[1]))
     if a.classes > 0:
         print()
         print("By kind of terrain, walks completed without a fall (method / no phase_gains):")

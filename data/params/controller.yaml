@@ -47,6 +47,9 @@ controller:
     posture_gain_1_s: 0.5
     posture_time_constant_s: 1.0
     posture_limit_rad: 0.1
+    ground_follow_gain_1_s: 0.0      # opt-in (0 = off): a loaded stance sole flat on the ground turns toward the ground's angle (IMU + encoders) this fast ...
+    ground_follow_min_load: 0.3      # ... while it carries this fraction of the weight ...
+    ground_follow_cop_fraction: 0.6  # ... and its centre of pressure is inside this fraction of the sole
   reactive:                          # the paper's reactive swing-foot control (Sections III-IV)
     phase_gains: true                # ablation switch: phase-dependent foot admittance
     swing_replan: true               # ablation switch: stop on collision, retarget on release

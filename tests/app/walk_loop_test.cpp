@@ -310,6 +310,21 @@ TEST(Reactive, LandingOnAnUnseenSlopeTurnsTheSoleNotTheBody) {
   EXPECT_GT(lt.sole_roll_deg[kLeft], 2.2);
 }
 
+// A sustained 1.9 deg sideways slope under the whole walk (side_slope.yaml): each sole lands
+// within the landing tolerances, so no landing phase turns it, and it becomes flat on the slope by
+// tipping the whole robot: the body leans downhill in every single support on the right foot
+// until the robot falls. With ground following the loaded stance sole's angle, seen from the
+// IMU and the encoders, becomes its command, the ankle turns instead of the body and the walk
+// is completed upright.
+TEST(Reactive, GroundFollowingKeepsTheBodyUprightOnASustainedSidewaysSlope) {
+  const WalkRun follow = walk("data/scenarios/side_slope.yaml", {"controller.stabilizer.ground_follow_gain_1_s=2"});
+  expect_every_step(follow.summary);
+  EXPECT_LT(follow.summary.max_tilt_deg, 2.0);
+  const WalkRun plain = walk("data/scenarios/side_slope.yaml", {});
+  EXPECT_TRUE(plain.summary.fell || plain.summary.max_tilt_deg > 2.0 * follow.summary.max_tilt_deg)
+      << "without ground following: tilt " << plain.summary.max_tilt_deg << " deg, with " << follow.summary.max_tilt_deg;
+}
+
 // An unseen 4.4 deg ramp rising forward under one landing: the sole comes down on its toe and,
 // in the landing phase, turns flat on the ramp about its toe (the toe stays on the ground while
 // the heel comes down). Turned about its centre instead, the sole lifts its toe as it lowers the
