@@ -53,8 +53,9 @@ struct StabilizerParams {
   /// ground_follow_cop_fraction of the sole is flat on the ground, so its orientation seen from
   /// the IMU and the encoders is the ground's; its commanded roll and pitch move toward it at
   /// this rate. The ankle then turns instead of the body: on a sustained sideways slope or a
-  /// hill the body stays upright instead of leaning with the sole. Measured trade-off (README):
-  /// slopes of 1-2 deg walked, more falls of the paper cases under sensor noise.
+  /// hill the body stays upright instead of leaning with the sole. Measured (README): with 2 1/s
+  /// sideways slopes of 1 and 1.9 deg and a 1.9 deg hill are walked (the default falls), but
+  /// noise-free paper_3cm falls, so it is off by default.
   double ground_follow_gain_1_s = 0.0;
   double ground_follow_min_load = 0.3;      ///< fraction of the robot's weight on the sole
   double ground_follow_cop_fraction = 0.6;  ///< of the sole's half length and half width

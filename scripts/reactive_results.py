@@ -6,7 +6,8 @@ ramps, flat steps, warped fields) that show which capability fails, and, with --
 sideways slopes and hills with and without ground following.
 
 Usage: python3 scripts/reactive_results.py [--biped build/app/biped] [--fields 20] [--classes 8]
-                                           [--noise-seeds 11-20] [--slopes] [--out runs/results]
+                                           [--noise-seeds 11-20] [--slopes [--follow-gain 2]]
+                                           [--out runs/results]
 Prints Markdown tables. Each run is a real closed-loop `biped walk` (no plots, no log).
 """
 import argparse, json, math, os, random, subprocess, sys
