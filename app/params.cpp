@@ -100,6 +100,8 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   r.release_min_time_to_landing_s = p.get_double(q + "release_min_time_to_landing_s", 0.0, 5.0);
   r.replan_on_contact = p.get_bool(q + "replan_on_contact");
   r.release_delay_max_s = p.get_double(q + "release_delay_max_s", 0.0, 1.0);
+  r.release_capture_gain = p.get_double(q + "release_capture_gain", 0.0, 2.0);
+  r.release_capture_max_m = p.get_double(q + "release_capture_max_m", 0.0, 0.2);
   r.retreat_m = p.get_double(q + "retreat_m", 0.0, 0.2);
   r.obstacle_clearance_m = p.get_double(q + "obstacle_clearance_m", 0.0, 0.2);
   r.replan_min_step_m = p.get_double(q + "replan_min_step_m", -0.5, 0.5);

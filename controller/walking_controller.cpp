@@ -393,7 +393,21 @@ void WalkingController::react(double t) {
               swing_.delay_landing(delay * kControlPeriod_s);
             }
             swing_record_.release_acted = true;
-            const Eigen::Vector3d target = swing_.on_horizontal_release(axis, t);
+            Eigen::Vector3d target = swing_.on_horizontal_release(axis, t);
+            if (delay > 0 && rp.update_timing && rp.release_capture_gain > 0.0) {
+              // The later landing lets the lateral DCM run further from the stance foot
+              // (xi - p grows as e^(w t)): move the landing outward by that extra drift.
+              const double w = std::sqrt(params_.pattern.gravity_m_s2 / params_.com_height_m);
+              const double p_y = foot_planned_[static_cast<std::size_t>(1 - f)].y();
+              const double xi_y = measured_cog_.y() + measured_cog_vel_.y() / w;
+              const double t_new = (phase_start_tick_ + phases_[phase_index_].ticks) * kControlPeriod_s - t;
+              const double t_old = std::max(0.0, t_new - delay * kControlPeriod_s);
+              const double drift = (xi_y - p_y) * (std::exp(w * t_new) - std::exp(w * t_old));
+              if (drift * (target.y() - p_y) > 0.0) {  // outward only
+                target.y() += std::clamp(rp.release_capture_gain * drift, -rp.release_capture_max_m, rp.release_capture_max_m);
+                swing_.set_target(target);
+              }
+            }
             footprints_[static_cast<std::size_t>(ph.footprint)].sole_m.head<2>() = target.head<2>();
             pending_replan_ = true;
           }

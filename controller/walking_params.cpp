@@ -72,6 +72,8 @@ void ReactiveParams::validate() const {
   range(p + "obstacle_clearance_m", obstacle_clearance_m, 0.0, 0.2);
   range(p + "replan_min_step_m", replan_min_step_m, -0.5, 0.5);
   range(p + "release_delay_max_s", release_delay_max_s, 0.0, 1.0);
+  range(p + "release_capture_gain", release_capture_gain, 0.0, 2.0);
+  range(p + "release_capture_max_m", release_capture_max_m, 0.0, 0.2);
   check(horizontal_release_ticks >= 1 && horizontal_release_ticks <= 200, p + "horizontal_release_ticks",
         horizontal_release_ticks, "an integer in [1, 200]");
   range(p + "vertical_detect_n", vertical_detect_n, 1.0, 2000.0);

@@ -65,6 +65,8 @@ controller:
     horizontal_release_ticks: 6
     release_min_time_to_landing_s: 0.3  # a later release is not acted on: the foot lands where it stopped
     release_delay_max_s: 0.1         # on release the landing comes later by the time held, at most this
+    release_capture_gain: 0.5        # ... and the landing target moves outward by this fraction of the lateral DCM drift that delay adds ...
+    release_capture_max_m: 0.04      # ... at most this
     replan_on_contact: true          # the stop position goes to the pattern generator at detection ...
     replan_min_step_m: -0.05         # ... but never more than this behind the stance foot
     retreat_m: 0.02                  # ... this far behind where it touched
