@@ -293,8 +293,11 @@ void WalkingController::land(int foot, const Eigen::Vector3d& position) {
   // The following steps are replanned from where the foot really landed: the same step
   // lengths from there (measured from the footprint as planned at lift-off, before any contact
   // moved it). Their heights stay as planned: the controller knows nothing of the terrain, and
-  // each landing finds its own height.
-  const Eigen::Vector3d delta = position - (ph.type == WalkPhase::kSingleSupport ? swing_planned_target_ : planned);
+  // each landing finds its own height. A release capture's outward shift is this step's
+  // balance correction, not a new walking line: the following steps keep their width.
+  Eigen::Vector3d delta = position - (ph.type == WalkPhase::kSingleSupport ? swing_planned_target_ : planned);
+  delta.y() -= capture_shift_y_;
+  capture_shift_y_ = 0.0;
   footprints_[fi].sole_m = position;
   if (params_.reactive.swing_replan) {
     for (std::size_t k = fi + 1; k < footprints_.size(); ++k) footprints_[k].sole_m.head<2>() += delta.head<2>();
@@ -404,7 +407,9 @@ void WalkingController::react(double t) {
               const double t_old = std::max(0.0, t_new - delay * kControlPeriod_s);
               const double drift = (xi_y - p_y) * (std::exp(w * t_new) - std::exp(w * t_old));
               if (drift * (target.y() - p_y) > 0.0) {  // outward only
-                target.y() += std::clamp(rp.release_capture_gain * drift, -rp.release_capture_max_m, rp.release_capture_max_m);
+                const double shift = std::clamp(rp.release_capture_gain * drift, -rp.release_capture_max_m, rp.release_capture_max_m);
+                target.y() += shift;
+                capture_shift_y_ = shift;
                 swing_.set_target(target);
               }
             }

@@ -154,6 +154,7 @@ class WalkingController {
   std::array<double, 2> lift_pitch_{0.0, 0.0};
   std::array<double, 2> touch_pitch_{0.0, 0.0};
   std::array<double, 2> touch_time_s_{0.0, 0.0};
+  double capture_shift_y_ = 0.0;  ///< this swing's release-capture shift of the landing, m (y)
   bool pending_state_reset_ = false;  ///< put the pattern's reference COG on the measured one
   std::array<int, 2> unsupported_ticks_{};  ///< ticks a supporting foot has not touched the ground  ///< the foot that landed last, until the other lands  ///< landing compliance ticks remaining, per foot
   double force_difference_ = 0.0;

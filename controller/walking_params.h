@@ -121,10 +121,10 @@ struct ReactiveParams {
   /// further toward the swing side (the lateral DCM diverges from the stance foot as e^(w t)).
   /// The landing target then moves outward by this fraction of the extra lateral DCM drift the
   /// delay adds (linear inverted pendulum about the stance foot, from the measured COG), at most
-  /// release_capture_max_m, and goes to the pattern generator with the timing. 0: no shift.
-  /// Without it a late landing is caught on the sole's outer edge (13 of 18 noise falls of the
-  /// paper cases, seeds 21-60, started there).
-  double release_capture_gain = 0.5;
+  /// release_capture_max_m, and goes to the pattern generator with the timing (the following
+  /// steps keep their planned width). 0: no shift. Without it a late landing is caught on the
+  /// sole's outer edge (13 of 18 noise falls of the paper cases, seeds 21-60, started there).
+  double release_capture_gain = 0.3;
   double release_capture_max_m = 0.04;
   int horizontal_release_ticks = 6;
   double vertical_detect_n = 60.0;      ///< F_z contact of eq. (23)

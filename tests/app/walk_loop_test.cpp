@@ -222,6 +222,44 @@ TEST(Reactive, PaperTwoCentimetreBlockIsHitReleasedAndTheFootLandsNearThePlan) {
   EXPECT_LT(err, 0.05) << "landed " << err << " m from the plan";
 }
 
+// The release on paper_2cm delays the landing by the time the foot was held (0.1 s), which leaves
+// the robot that much longer on its left foot while its COG runs right: the release moves the
+// landing target outward (to the right) by 0.3 of the extra lateral DCM drift, and the foot lands
+// there; the steps after it keep their planned width. With release_capture_gain 0 the target
+// keeps its planned width.
+TEST(Reactive, ADelayedReleaseMovesTheLandingOutward) {
+  auto release_and_landing_y = [](const WalkRun& r, double& release_y, double& landing_y) {
+    const auto releases = events_of(r.summary, kRight, EventKind::kHorizontalRelease);
+    ASSERT_FALSE(releases.empty());
+    release_y = releases.front().target_m[1];
+    for (const auto& e : events_of(r.summary, kRight, EventKind::kLanding)) {
+      if (e.t_s > releases.front().t_s) {
+        landing_y = e.position_m[1];
+        return;
+      }
+    }
+    FAIL() << "no landing after the release";
+  };
+  const WalkRun capture = walk("data/scenarios/paper_2cm.yaml", {});
+  const WalkRun plain = walk("data/scenarios/paper_2cm.yaml", {"controller.reactive.release_capture_gain=0"});
+  const double planned_y = events_of(plain.summary, kRight, EventKind::kLiftOff)[1].target_m[1];
+  double y_capture = 0.0, land_capture = 0.0, y_plain = 0.0, land_plain = 0.0;
+  release_and_landing_y(capture, y_capture, land_capture);
+  release_and_landing_y(plain, y_plain, land_plain);
+  EXPECT_NEAR(y_plain, planned_y, 0.002);
+  EXPECT_LT(y_capture, planned_y - 0.01);   // outward: the right foot goes further right ...
+  EXPECT_GE(y_capture, planned_y - 0.04);   // ... by at most release_capture_max_m
+  EXPECT_NEAR(land_capture, y_capture, 0.005);
+  // The next right footprint is back on its planned line (within what the landing moved it).
+  const auto lifts = events_of(capture.summary, kRight, EventKind::kLiftOff);
+  const auto lifts_plain = events_of(plain.summary, kRight, EventKind::kLiftOff);
+  ASSERT_GE(lifts.size(), 3u);
+  ASSERT_GE(lifts_plain.size(), 3u);
+  EXPECT_NEAR(lifts[2].target_m[1], lifts_plain[2].target_m[1] + (land_capture - y_capture) - (land_plain - y_plain), 0.005);
+  EXPECT_FALSE(capture.summary.fell);
+  EXPECT_FALSE(plain.summary.fell);
+}
+
 // The landing of `foot` detected at t_s, as the summary pairs it with the simulator's touch-down.
 const WalkSummary::Landing* landing_at(const WalkSummary& s, int foot, double t_s) {
   for (const WalkSummary::Landing& l : s.landings) {
