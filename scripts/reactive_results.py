@@ -7,7 +7,7 @@ sideways slopes and hills with and without ground following.
 
 Usage: python3 scripts/reactive_results.py [--biped build/app/biped] [--fields 20] [--classes 8]
                                            [--noise-seeds 11-20] [--slopes [--follow-gain 2]]
-                                           [--out runs/results]
+                                           [--set K=V ...] [--out runs/results]
 Prints Markdown tables. Each run is a real closed-loop `biped walk` (no plots, no log).
 """
 import argparse, json, math, os, random, subprocess, sys
@@ -22,9 +22,12 @@ VARIANTS = [
 SCENARIOS = ["paper_2cm", "paper_3cm", "early_contact", "late_contact", "slope_landing", "ramp_landing", "rough"]
 
 
+EXTRA_SETS = []  # --set K=V: applied to every walk, before each variant's own settings
+
+
 def walk(biped, scenario, sets, out):
     cmd = [biped, "walk", "--scenario", scenario, "--out", out, "--no-record", "--no-plots"]
-    for s in sets:
+    for s in EXTRA_SETS + list(sets):
         cmd += ["--set", s]
     subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     with open(os.path.join(out, "summary.json")) as f:
@@ -151,8 +154,11 @@ def main():
     ap.add_argument("--slopes", action="store_true",
                     help="also walk sustained sideways slopes and hills, with and without ground following")
     ap.add_argument("--follow-gain", type=float, default=2.0, help="ground following gain for --slopes, 1/s")
+    ap.add_argument("--set", action="append", default=[], metavar="K=V",
+                    help="a parameter setting for every walk (e.g. controller.reactive.release_capture_gain=0)")
     ap.add_argument("--out", default="runs/results")
     a = ap.parse_args()
+    EXTRA_SETS.extend(a.set)
     os.makedirs(a.out, exist_ok=True)
     print("| scenario | variant | first horizontal contact (s) | released | landing error (m) | note | "
           "swing-foot horizontal impulse (N s) | max tilt (deg) | fell |")
