@@ -30,6 +30,11 @@ Eigen::Matrix3d roll_pitch(double roll, double pitch) {
       .toRotationMatrix();
 }
 
+// The roll and pitch that roll_pitch() composes R from (yaw ignored).
+Eigen::Vector2d roll_pitch_angles(const Eigen::Matrix3d& R) {
+  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0))};
+}
+
 void put2(std::array<double, 2>& a, const Eigen::Vector2d& v) { a = {v.x(), v.y()}; }
 
 }  // namespace
@@ -239,6 +244,7 @@ void WalkingController::enter_phase(std::size_t index) {
     lift_pitch_[static_cast<std::size_t>(ph.swing_foot)] = rolling_pitch_[static_cast<std::size_t>(ph.swing_foot)];
     swing_contact_ = false;
     airborne_ = false;
+    capture_shift_y_ = 0.0;
     admittance_[static_cast<std::size_t>(ph.swing_foot)].reset();
     detector_[static_cast<std::size_t>(ph.swing_foot)].reset(false);
     add_event(EventKind::kLiftOff, ph.swing_foot, -1, 0.0, st.start_m, st.target_m);
@@ -560,8 +566,8 @@ void WalkingController::estimate(const SensorFrame& s) {
                      Eigen::Vector3d(s.imu.accel_m_s2[0], s.imu.accel_m_s2[1], s.imu.accel_m_s2[2]));
   }
   const Eigen::Matrix3d R_WB = waist_rotation(s);
-  roll_pitch_[0] = std::atan2(R_WB(2, 1), R_WB(2, 2));
-  roll_pitch_[1] = std::asin(std::clamp(-R_WB(2, 0), -1.0, 1.0));
+  const Eigen::Vector2d rp = roll_pitch_angles(R_WB);
+  roll_pitch_ = {rp.x(), rp.y()};
 
   // Foot forces and centres of pressure from the ankle sensors.
   last_wrench_ = s.ankle_ft;
@@ -704,15 +710,15 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
       d[1] += dt * (err.x() * fz / sp.damping_nms_rad - (d[1] - hold[1]) / sp.damping_time_constant_s);   // pitch
       d[0] += dt * (-err.y() * fz / sp.damping_nms_rad - (d[0] - hold[0]) / sp.damping_time_constant_s);  // roll
       // Ground following: a loaded sole whose centre of pressure is well inside it is flat on
-      // the ground; the encoders and the IMU then give the ground's roll and pitch. The sole's
-      // command (and the angle it is held at) moves toward them, so the ankle turns and the
-      // body stays upright instead of leaning with the sole.
+      // the ground; the encoders and the IMU then give the ground's roll and pitch. The angle
+      // the damping holds moves toward them and the command with it (keeping the damping's own
+      // offset for the ankle torque), so the ankle turns and the body stays upright instead of
+      // leaning with the sole.
       const Eigen::Vector2d c = cop_sole_[fi];
       if (sp.ground_follow_gain_1_s > 0.0 && fz > sp.ground_follow_min_load * weight &&
           std::abs(c.x()) < sp.ground_follow_cop_fraction * sole_half_length_m_ &&
           std::abs(c.y()) < sp.ground_follow_cop_fraction * sole_half_width_m_) {
-        const Eigen::Matrix3d R = kin_.frame_pose(est_state_, kin_.sole_frame(f)).linear();
-        const double ground[2] = {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0))};
+        const Eigen::Vector2d ground = roll_pitch_angles(kin_.frame_pose(est_state_, kin_.sole_frame(f)).linear());
         for (int k = 0; k < 2; ++k) {
           const double step = dt * sp.ground_follow_gain_1_s * (ground[k] - hold[static_cast<std::size_t>(k)]);
           d[static_cast<std::size_t>(k)] += step;
