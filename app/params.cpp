@@ -1,6 +1,8 @@
 #include "app/params.h"
 
+#include <algorithm>
 #include <limits>
+#include <utility>
 
 #include "robot/input_error.h"
 
@@ -166,11 +168,28 @@ void check_all_used(const ParamSet& p) {
   }
 }
 
+const std::vector<std::pair<std::string, std::string>>& controller_keys_added_with_new_behaviour() {
+  // Keys whose current default changes what the controller did before the key existed: a log
+  // written then gets the value that reproduces its walk. Every other added key's default does.
+  static const std::vector<std::pair<std::string, std::string>> keys = {
+      {"controller.reactive.release_capture_gain", "0"},
+  };
+  return keys;
+}
+
 std::vector<std::string> add_missing_controller_defaults(ParamSet& from_log, const std::string& log_path) {
   std::vector<std::string> added;
   const ParamSet defaults = load_param_files(project_data_dir() + "/params");
   for (const ParamEntry& e : defaults.entries()) {
     if (e.key.rfind("controller.", 0) != 0 || from_log.has(e.key)) continue;
+    const auto& before = controller_keys_added_with_new_behaviour();
+    const auto it = std::find_if(before.begin(), before.end(), [&](const auto& kv) { return kv.first == e.key; });
+    if (it != before.end()) {
+      from_log.add(e.key, it->second, "the value before " + e.key + " existed, not in " + log_path);
+      added.push_back(log_path + ": parameter " + e.key + " is not in the log (an older build wrote it): " + it->second +
+                      ", the behaviour before it existed, is used (the current default is " + e.value_text + ")");
+      continue;
+    }
     from_log.add(e.key, e.value_text, "current default from " + e.source + ", not in " + log_path);
     added.push_back(log_path + ": parameter " + e.key + " is not in the log (an older build wrote it): the current default " +
                     e.value_text + " is used");

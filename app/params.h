@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/config.h"
@@ -37,6 +38,13 @@ void check_all_used(const ParamSet& p);
 /// "current default from FILE:LINE, not in LOG_PATH") and returns one warning per added key, in
 /// key order ("LOG_PATH: parameter KEY is not in the log (...): the current default VALUE is
 /// used"), so that replay and calibration can still read an older log and say what they assumed.
+/// A key whose default changed the controller's behaviour when it was added (listed by
+/// controller_keys_added_with_new_behaviour()) gets the value that reproduces the older walk
+/// instead, and its warning says so and names the current default.
 std::vector<std::string> add_missing_controller_defaults(ParamSet& from_log, const std::string& log_path);
+
+/// The `controller.*` keys whose default changes what the controller did before they existed,
+/// each with the value that reproduces that behaviour (e.g. release_capture_gain 0).
+const std::vector<std::pair<std::string, std::string>>& controller_keys_added_with_new_behaviour();
 
 }  // namespace biped::app

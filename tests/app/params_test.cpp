@@ -43,6 +43,23 @@ TEST(AddMissingControllerDefaults, AddsTheControllerKeysAnOlderLogLacks) {
   EXPECT_NO_THROW(bind_controller_params(old_log));
 }
 
+// A log written before the release capture existed walked without it: it gets gain 0 (so that
+// replay reproduces its walk), and the warning says so and names the current default.
+TEST(AddMissingControllerDefaults, AKeyThatChangedTheBehaviourGetsTheValueBeforeIt) {
+  const ParamSet current = load_param_files(project_data_dir() + "/params");
+  const std::string k = "controller.reactive.release_capture_gain";
+  ASSERT_NE(current.value_text(k), "0");
+  ParamSet old_log = without({k});
+  const std::vector<std::string> warnings = add_missing_controller_defaults(old_log, "old.mcap");
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(old_log.value_text(k), "0");
+  EXPECT_EQ(warnings[0], "old.mcap: parameter " + k + " is not in the log (an older build wrote it): 0, the behaviour before it "
+                         "existed, is used (the current default is " + current.value_text(k) + ")");
+  EXPECT_EQ(bind_controller_params(old_log).reactive.release_capture_gain, 0.0);
+  // Every listed key is a controller key of the parameter files.
+  for (const auto& kv : controller_keys_added_with_new_behaviour()) EXPECT_TRUE(current.has(kv.first)) << kv.first;
+}
+
 TEST(AddMissingControllerDefaults, ACompleteLogIsLeftAsItIs) {
   ParamSet log = load_param_files(project_data_dir() + "/params");
   const ParamSet before = log;
