@@ -29,6 +29,18 @@ execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_
 if(NOT BIPED_GIT_REV)
   set(BIPED_GIT_REV "unknown")
 endif()
+# A new commit re-runs this configuration at the next build, so that an incremental build does
+# not record the revision it was first configured at.
+if(EXISTS "${CMAKE_SOURCE_DIR}/.git/HEAD")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/.git/HEAD")
+  file(READ "${CMAKE_SOURCE_DIR}/.git/HEAD" BIPED_GIT_HEAD)
+  if(BIPED_GIT_HEAD MATCHES "^ref: ([^\n]+)")
+    string(STRIP "${CMAKE_MATCH_1}" BIPED_GIT_REF)
+    if(EXISTS "${CMAKE_SOURCE_DIR}/.git/${BIPED_GIT_REF}")
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/.git/${BIPED_GIT_REF}")
+    endif()
+  endif()
+endif()
 
 # biped_library(NAME SOURCES ... LIBS ...): one library per folder, exported as biped::NAME.
 function(biped_library name)
