@@ -11,6 +11,7 @@
 
 #include "app/log_schema.h"
 #include "app/params.h"
+#include "controller/kinematics.h"
 #include "controller/support_polygon.h"
 #include "controller/walking_controller.h"
 #include "recorder/mcap_writer.h"
@@ -51,11 +52,6 @@ double polygon_outside(const std::array<Eigen::Vector2d, controller::kTelemetryP
   return inside ? 0.0 : best;
 }
 
-// Roll and pitch (rad; pitch + = nose / toe down) of a rotation, yaw left out.
-Eigen::Vector2d roll_pitch_of(const Eigen::Matrix3d& R) {
-  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0))};
-}
-
 // What the robot stands on at the first large tilt: per sole the simulator's contact points,
 // the area of their hull in the ground plane, and the sole's roll and pitch.
 WalkSummary::LargeTilt large_tilt(const sim::GroundTruth& t, double tilt_deg, const controller::Telemetry& tm) {
@@ -69,16 +65,10 @@ WalkSummary::LargeTilt large_tilt(const sim::GroundTruth& t, double tilt_deg, co
     const int n = std::min(t.contact_count[fi], static_cast<int>(controller::ConvexPolygon::kMaxVertices));
     std::array<Eigen::Vector2d, controller::ConvexPolygon::kMaxVertices> pts;
     for (int i = 0; i < n; ++i) pts[static_cast<std::size_t>(i)] = t.contact_points_m[fi][static_cast<std::size_t>(i)].head<2>();
-    const controller::ConvexPolygon hull = controller::ConvexPolygon::hull(pts.data(), static_cast<std::size_t>(n));
-    double area_m2 = 0.0;  // shoelace formula over the counter-clockwise vertices
-    for (std::size_t i = 0; i < hull.size(); ++i) {
-      const Eigen::Vector2d& a = hull.vertex(i);
-      const Eigen::Vector2d& b = hull.vertex((i + 1) % hull.size());
-      area_m2 += 0.5 * (a.x() * b.y() - b.x() * a.y());
-    }
-    const Eigen::Vector2d rp = roll_pitch_of(t.X_W_sole[fi].linear()) * (180.0 / M_PI);
+    const double area_m2 = controller::ConvexPolygon::hull(pts.data(), static_cast<std::size_t>(n)).area_m2();
+    const Eigen::Vector2d rp = controller::roll_pitch_of(t.X_W_sole[fi].linear()) * (180.0 / M_PI);
     lt.contact_points[fi] = t.contact_count[fi];
-    lt.contact_area_cm2[fi] = std::abs(area_m2) * 1e4;
+    lt.contact_area_cm2[fi] = area_m2 * 1e4;
     lt.sole_roll_deg[fi] = rp.x();
     lt.sole_pitch_deg[fi] = rp.y();
   }
@@ -170,7 +160,7 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
   std::array<bool, 2> descending = {false, false};
   // Sole pitch (truth, deg, + = toe down) when the foot left the ground and when it touched.
   std::array<double, 2> leave_pitch = {0.0, 0.0}, touch_pitch = {0.0, 0.0};
-  auto sole_pitch_deg = [](const Eigen::Isometry3d& X) { return roll_pitch_of(X.linear()).y() * 180.0 / M_PI; };
+  auto sole_pitch_deg = [](const Eigen::Isometry3d& X) { return controller::roll_pitch_of(X.linear()).y() * 180.0 / M_PI; };
   for (; k < ticks; ++k) {
     const SensorFrame frame = sim.sensors();
     const controller::ControllerOutput& out = ctrl.step(frame);
@@ -223,7 +213,7 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
     }
     {
       // The controller's waist roll and pitch against the simulator's, at the frame's time.
-      const Eigen::Vector2d rp = roll_pitch_of(sim.truth().X_W_waist.linear());
+      const Eigen::Vector2d rp = controller::roll_pitch_of(sim.truth().X_W_waist.linear());
       const double err = std::max(std::abs(out.telemetry.imu_roll_pitch_rad[0] - rp.x()),
                                   std::abs(out.telemetry.imu_roll_pitch_rad[1] - rp.y()));
       s.max_attitude_error_deg = std::max(s.max_attitude_error_deg, err * 180.0 / M_PI);

@@ -432,4 +432,8 @@ void Kinematics::set_leg(int foot, const LegAngles& q_leg, JointAngles& q) {
   for (int i = 0; i < 6; ++i) q[static_cast<std::size_t>(first + i)] = q_leg[static_cast<std::size_t>(i)];
 }
 
+Eigen::Vector2d roll_pitch_of(const Eigen::Matrix3d& R) {
+  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0))};
+}
+
 }  // namespace biped::controller

@@ -236,4 +236,8 @@ class Kinematics {
   JointAngles upper_rad_{};
 };
 
+/// Roll and pitch (rad) of a rotation R = Ry(pitch) Rx(roll) (yaw left out; pitch + = nose /
+/// toe down): the waist's tilt from its attitude, a sole's from its pose.
+Eigen::Vector2d roll_pitch_of(const Eigen::Matrix3d& R);
+
 }  // namespace biped::controller

@@ -98,6 +98,16 @@ bool ConvexPolygon::contains(const Eigen::Vector2d& p_m, double tolerance_m) con
   return true;
 }
 
+double ConvexPolygon::area_m2() const {
+  double twice = 0.0;  // shoelace formula over the counter-clockwise vertices
+  for (std::size_t i = 0; i < count_; ++i) {
+    const Eigen::Vector2d& a = vertices_[i];
+    const Eigen::Vector2d& b = vertices_[(i + 1) % count_];
+    twice += a.x() * b.y() - b.x() * a.y();
+  }
+  return count_ < 3 ? 0.0 : 0.5 * twice;
+}
+
 double ConvexPolygon::distance(const Eigen::Vector2d& p_m) const {
   return (clamp(p_m) - p_m).norm();
 }

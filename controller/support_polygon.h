@@ -42,6 +42,9 @@ class ConvexPolygon {
   /// True when p_m (m) is inside or within tolerance_m (m) of the polygon.
   bool contains(const Eigen::Vector2d& p_m, double tolerance_m = 1e-12) const;
 
+  /// Enclosed area (m^2); 0 for fewer than three vertices.
+  double area_m2() const;
+
   /// Euclidean distance (m) from p_m to the polygon, 0 inside.
   double distance(const Eigen::Vector2d& p_m) const;
 

@@ -30,11 +30,6 @@ Eigen::Matrix3d roll_pitch(double roll, double pitch) {
       .toRotationMatrix();
 }
 
-// The roll and pitch that roll_pitch() composes R from (yaw ignored).
-Eigen::Vector2d roll_pitch_angles(const Eigen::Matrix3d& R) {
-  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0))};
-}
-
 void put2(std::array<double, 2>& a, const Eigen::Vector2d& v) { a = {v.x(), v.y()}; }
 
 }  // namespace
@@ -566,7 +561,7 @@ void WalkingController::estimate(const SensorFrame& s) {
                      Eigen::Vector3d(s.imu.accel_m_s2[0], s.imu.accel_m_s2[1], s.imu.accel_m_s2[2]));
   }
   const Eigen::Matrix3d R_WB = waist_rotation(s);
-  const Eigen::Vector2d rp = roll_pitch_angles(R_WB);
+  const Eigen::Vector2d rp = roll_pitch_of(R_WB);
   roll_pitch_ = {rp.x(), rp.y()};
 
   // Foot forces and centres of pressure from the ankle sensors.
@@ -718,7 +713,7 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
       if (sp.ground_follow_gain_1_s > 0.0 && fz > sp.ground_follow_min_load * weight &&
           std::abs(c.x()) < sp.ground_follow_cop_fraction * sole_half_length_m_ &&
           std::abs(c.y()) < sp.ground_follow_cop_fraction * sole_half_width_m_) {
-        const Eigen::Vector2d ground = roll_pitch_angles(kin_.frame_pose(est_state_, kin_.sole_frame(f)).linear());
+        const Eigen::Vector2d ground = roll_pitch_of(kin_.frame_pose(est_state_, kin_.sole_frame(f)).linear());
         for (int k = 0; k < 2; ++k) {
           const double step = dt * sp.ground_follow_gain_1_s * (ground[k] - hold[static_cast<std::size_t>(k)]);
           d[static_cast<std::size_t>(k)] += step;

@@ -488,5 +488,21 @@ TEST(KinematicsOptions, ValidateNamesTheField) {
   EXPECT_THROW(w.validate(), InputError);
 }
 
+// roll_pitch_of() inverts R = Ry(pitch) Rx(roll) and ignores a yaw applied on top.
+TEST(RollPitchOf, RecoversRollAndPitchWhateverTheYaw) {
+  for (double roll : {-0.3, 0.0, 0.05}) {
+    for (double pitch : {-0.2, 0.0, 0.4}) {
+      for (double yaw : {0.0, 1.2}) {
+        const Eigen::Matrix3d R = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                                   Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                                      .toRotationMatrix();
+        const Eigen::Vector2d rp = roll_pitch_of(R);
+        EXPECT_NEAR(rp.x(), roll, 1e-12) << roll << " " << pitch << " " << yaw;
+        EXPECT_NEAR(rp.y(), pitch, 1e-12) << roll << " " << pitch << " " << yaw;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace biped::controller

@@ -94,5 +94,17 @@ TEST(SupportPolygon, DegenerateInputs) {
   EXPECT_EQ(point.clamp({3.0, -2.0}), Eigen::Vector2d(1.0, 1.0));
 }
 
+// The enclosed area: a sole rectangle's length x width, a right triangle's half product of its
+// legs (from a hull of four points, one inside), and 0 for a point, a segment or no vertex.
+TEST(SupportPolygon, AreaOfRectanglesTrianglesAndDegeneratePolygons) {
+  EXPECT_NEAR(ConvexPolygon::rectangle({1.0, 2.0}, 0.115, 0.065, 0.3).area_m2(), 0.23 * 0.13, 1e-12);
+  const Eigen::Vector2d tri[4] = {{0.0, 0.0}, {0.2, 0.0}, {0.0, 0.1}, {0.05, 0.02}};
+  EXPECT_NEAR(ConvexPolygon::hull(tri, 4).area_m2(), 0.5 * 0.2 * 0.1, 1e-12);
+  const Eigen::Vector2d seg[2] = {{0.0, 0.0}, {0.2, 0.1}};
+  EXPECT_EQ(ConvexPolygon::hull(seg, 2).area_m2(), 0.0);
+  EXPECT_EQ(ConvexPolygon::hull(seg, 1).area_m2(), 0.0);
+  EXPECT_EQ(ConvexPolygon().area_m2(), 0.0);
+}
+
 }  // namespace
 }  // namespace biped::controller
