@@ -83,7 +83,9 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   st.posture_gain_1_s = p.get_double(s + "posture_gain_1_s", 0.0, 50.0);
   st.posture_time_constant_s = p.get_double(s + "posture_time_constant_s", 0.01, 100.0);
   st.posture_limit_rad = p.get_double(s + "posture_limit_rad", 0.0, 0.5);
-  st.ground_follow_gain_1_s = p.get_double(s + "ground_follow_gain_1_s", 0.0, 50.0);
+  st.ground_follow_gain_1_s = p.get_double(s + "ground_follow_gain_1_s", 0.0, 200.0);
+  st.ground_follow_dead_band_rad = p.get_double(s + "ground_follow_dead_band_rad", 0.0, 0.1);
+  st.ground_follow_lead = p.get_double(s + "ground_follow_lead", 0.0, 5.0);
   st.ground_follow_min_load = p.get_double(s + "ground_follow_min_load", 0.0, 1.0);
   st.ground_follow_cop_fraction = p.get_double(s + "ground_follow_cop_fraction", 0.0, 1.0);
   controller::ReactiveParams& r = c.reactive;
@@ -116,6 +118,8 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   r.max_extension_s = p.get_double(q + "max_extension_s", 0.0, 2.0);
   r.landing_hold_angle = p.get_bool(q + "landing_hold_angle");
   r.landing_edge_pivot = p.get_bool(q + "landing_edge_pivot");
+  r.landing_edge_reference_at_sole_only = p.get_bool(q + "landing_edge_reference_at_sole_only");
+  r.landing_settle_in_landing_phase = p.get_bool(q + "landing_settle_in_landing_phase");
   r.landing_compliance_s = p.get_double(q + "landing_compliance_s", 0.0, 2.0);
   r.landing_flat_fraction = p.get_double(q + "landing_flat_fraction", 0.0, 1.0);
   r.landing_edge_damping_nms_rad = p.get_double(q + "landing_edge_damping_nms_rad", 0.1, 1e5);
@@ -173,6 +177,11 @@ const std::vector<std::pair<std::string, std::string>>& controller_keys_added_wi
   // written then gets the value that reproduces its walk. Every other added key's default does.
   static const std::vector<std::pair<std::string, std::string>> keys = {
       {"controller.reactive.release_capture_gain", "0"},
+      {"controller.stabilizer.ground_follow_gain_1_s", "0"},
+      {"controller.stabilizer.ground_follow_dead_band_rad", "0"},
+      {"controller.stabilizer.ground_follow_lead", "0"},
+      {"controller.reactive.landing_edge_reference_at_sole_only", "false"},
+      {"controller.reactive.landing_settle_in_landing_phase", "false"},
   };
   return keys;
 }

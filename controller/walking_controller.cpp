@@ -15,6 +15,8 @@ constexpr double kAirborneClearance_m = 0.005;
 // A remembered obstacle applies to the next swing of the foot if it starts within this of where
 // the foot landed in front of it.
 constexpr double kObstacleRecall_m = 0.05;
+// A desired ZMP within this of a sole is "on" it (landing_edge_reference_at_sole_only).
+constexpr double kZmpOnSole_m = 0.005;
 // Toe-off only for a foot this far behind the other one (not from side-by-side feet).
 constexpr double kRollingMinStepBehind_m = 0.05;
 
@@ -685,7 +687,8 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
       const double ex = rp.landing_flat_fraction * sole_half_length_m_, ey = rp.landing_flat_fraction * sole_half_width_m_;
       // A centre of pressure on the rim where the stabilizer wants it (its reference is on the
       // rim too: the ZMP is saturated there) is no sign of a tilted sole.
-      const Eigen::Vector2d r = cop_ref[fi] - foot_planned_[fi].head<2>();
+      const bool ref_on_sole = !rp.landing_edge_reference_at_sole_only || sole_polygon(foot_planned_[fi], 0.0).distance(pd) < kZmpOnSole_m;
+      const Eigen::Vector2d r = ref_on_sole ? Eigen::Vector2d(cop_ref[fi] - foot_planned_[fi].head<2>()) : Eigen::Vector2d::Zero();
       const Eigen::Vector2d err(std::clamp(c.x(), std::min(-ex, r.x()), std::max(ex, r.x())) - c.x(),
                                 std::clamp(c.y(), std::min(-ey, r.y()), std::max(ey, r.y())) - c.y());
       const double lim = rp.landing_edge_rate_limit_rad_s;
@@ -694,7 +697,8 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
     }
     // A supporting foot that should carry weight but does not touch the ground (it bounced off
     // at touch-down, or the ground under it is lower than where it stopped) reaches down.
-    const bool unsupported = rp.phase_gains && last_landed_foot_ == f && !swinging && tm.force_ref_n[fi] > rp.landing_settle_force_n &&
+    const bool expected = tm.force_ref_n[fi] > rp.landing_settle_force_n || (rp.landing_settle_in_landing_phase && landing);
+    const bool unsupported = rp.phase_gains && last_landed_foot_ == f && !swinging && expected &&
                              fz < rp.vertical_release_n;
     unsupported_ticks_[fi] = unsupported ? unsupported_ticks_[fi] + 1 : 0;
     if (unsupported_ticks_[fi] > to_ticks(rp.landing_settle_delay_s)) foot_planned_[fi].z() -= dt * rp.landing_settle_speed_m_s;
@@ -704,22 +708,40 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
       const Eigen::Vector2d err = cop_ref[fi] - foot_planned_[fi].head<2>() - cop_sole_[fi];
       d[1] += dt * (err.x() * fz / sp.damping_nms_rad - (d[1] - hold[1]) / sp.damping_time_constant_s);   // pitch
       d[0] += dt * (-err.y() * fz / sp.damping_nms_rad - (d[0] - hold[0]) / sp.damping_time_constant_s);  // roll
-      // Ground following: a loaded sole whose centre of pressure is well inside it is flat on
-      // the ground; the encoders and the IMU then give the ground's roll and pitch. The angle
-      // the damping holds moves toward them and the command with it (keeping the damping's own
-      // offset for the ankle torque), so the ankle turns and the body stays upright instead of
-      // leaning with the sole.
+      // Ground following: a loaded sole whose centre of pressure is well inside it rests on the
+      // ground around that point; the encoders and the IMU then give its roll and pitch. The
+      // angle the damping holds moves toward them and the command with it (keeping the
+      // damping's own offset for the ankle torque), so the ankle turns and the body stays upright
+      // instead of leaning with the sole. Beyond the dead band, while the sole turns away from
+      // the held angle, the command also leads by the sole's own rotation since the last tick: a
+      // sole tipping on a ridge or an edge is driven down onto the ground, where it stops.
       const Eigen::Vector2d c = cop_sole_[fi];
-      if (sp.ground_follow_gain_1_s > 0.0 && fz > sp.ground_follow_min_load * weight &&
-          std::abs(c.x()) < sp.ground_follow_cop_fraction * sole_half_length_m_ &&
-          std::abs(c.y()) < sp.ground_follow_cop_fraction * sole_half_width_m_) {
+      const bool follow = sp.ground_follow_gain_1_s > 0.0 && fz > sp.ground_follow_min_load * weight &&
+                          std::abs(c.x()) < sp.ground_follow_cop_fraction * sole_half_length_m_ &&
+                          std::abs(c.y()) < sp.ground_follow_cop_fraction * sole_half_width_m_;
+      if (follow) {
         const Eigen::Vector2d ground = roll_pitch_of(kin_.frame_pose(est_state_, kin_.sole_frame(f)).linear());
+        const bool have_turn = follow_valid_[fi] && follow_tick_[fi] + 1 == tick_;
+        const Eigen::Vector2d turn = have_turn ? Eigen::Vector2d(ground - follow_ground_rad_[fi]) : Eigen::Vector2d::Zero();
+        follow_ground_rad_[fi] = ground;
+        follow_tick_[fi] = tick_;
+        const double band = sp.ground_follow_dead_band_rad;
         for (int k = 0; k < 2; ++k) {
-          const double step = dt * sp.ground_follow_gain_1_s * (ground[k] - hold[static_cast<std::size_t>(k)]);
-          d[static_cast<std::size_t>(k)] += step;
-          hold[static_cast<std::size_t>(k)] += step;
+          const std::size_t ki = static_cast<std::size_t>(k);
+          // The lead only while the sole turns away from the held angle (it tips), not while it
+          // comes back toward it: on a sustained slope a lead on the way back overshoots (the
+          // sideways slope falls at 14.2 s with it).
+          if (std::abs(ground[k] - hold[ki]) >= band && turn[k] * (ground[k] - hold[ki]) > 0.0) {
+            d[ki] += sp.ground_follow_lead * turn[k];
+            hold[ki] += sp.ground_follow_lead * turn[k];
+          }
+          const double diff = ground[k] - hold[ki];
+          const double beyond = diff > band ? diff - band : (diff < -band ? diff + band : 0.0);
+          d[ki] += dt * sp.ground_follow_gain_1_s * beyond;
+          hold[ki] += dt * sp.ground_follow_gain_1_s * beyond;
         }
       }
+      follow_valid_[fi] = follow;
     } else if (swinging) {
       // In the air: back to a flat sole for the next landing.
       hold = {0.0, 0.0};

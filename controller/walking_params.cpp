@@ -52,7 +52,9 @@ void StabilizerParams::validate() const {
   range(p + "posture_gain_1_s", posture_gain_1_s, 0.0, 50.0);
   range(p + "posture_time_constant_s", posture_time_constant_s, 0.01, 100.0);
   range(p + "posture_limit_rad", posture_limit_rad, 0.0, 0.5);
-  range(p + "ground_follow_gain_1_s", ground_follow_gain_1_s, 0.0, 50.0);
+  range(p + "ground_follow_gain_1_s", ground_follow_gain_1_s, 0.0, 200.0);
+  range(p + "ground_follow_dead_band_rad", ground_follow_dead_band_rad, 0.0, 0.1);
+  range(p + "ground_follow_lead", ground_follow_lead, 0.0, 5.0);
   range(p + "ground_follow_min_load", ground_follow_min_load, 0.0, 1.0);
   range(p + "ground_follow_cop_fraction", ground_follow_cop_fraction, 0.0, 1.0);
 }

@@ -48,15 +48,22 @@ struct StabilizerParams {
   double posture_gain_1_s = 0.5;
   double posture_time_constant_s = 1.0;
   double posture_limit_rad = 0.1;
-  /// Ground following (opt-in, 0 = off): a stance sole that carries at least
-  /// ground_follow_min_load of the weight with its centre of pressure inside
-  /// ground_follow_cop_fraction of the sole is flat on the ground, so its orientation seen from
-  /// the IMU and the encoders is the ground's; its commanded roll and pitch move toward it at
-  /// this rate. The ankle then turns instead of the body: on a sustained sideways slope or a
-  /// hill the body stays upright instead of leaning with the sole. Measured (README): with 2 1/s
-  /// sideways slopes of 1 and 1.9 deg and a 1.9 deg hill are walked (the default falls), but
-  /// noise-free paper_3cm falls, so it is off by default.
-  double ground_follow_gain_1_s = 0.0;
+  /// Ground following: a stance sole that carries at least ground_follow_min_load of the weight
+  /// with its centre of pressure inside ground_follow_cop_fraction of the sole rests on the
+  /// ground around that centre, so its orientation seen from the IMU and the encoders is the
+  /// ground's (or where the ground lets it tip to). The angle the damping holds, and the command
+  /// with it, moves toward that orientation at ground_follow_gain_1_s, on the part of the
+  /// difference beyond ground_follow_dead_band_rad, and besides turns by ground_follow_lead times
+  /// the sole's own rotation since the previous tick while the sole, off the hold by more than the
+  /// dead band, turns further away from it (it tips). The ankle then turns instead of the body: a sole that rests on a ridge, a
+  /// fold or a step's edge and tips is driven down onto the ground instead of carrying the body
+  /// with it, and on a sustained slope the body stays upright. The dead band leaves a sole that
+  /// is flat where the plan expected it to the damping alone (without it, sensor noise makes the
+  /// paper cases fall more often: 30 of 80 walks against 11). Measured in the README (random
+  /// tile fields, folded tiles, slopes); gain 0 turns it off (the behaviour before it existed).
+  double ground_follow_gain_1_s = 40.0;
+  double ground_follow_dead_band_rad = 0.003;
+  double ground_follow_lead = 1.0;
   double ground_follow_min_load = 0.3;      ///< fraction of the robot's weight on the sole
   double ground_follow_cop_fraction = 0.6;  ///< of the sole's half length and half width
 
@@ -139,16 +146,21 @@ struct ReactiveParams {
   /// its sole from vertical_release_n of load on (the stabilizer's edge damping), and with
   /// landing_hold_angle the angle it settles at becomes its reference for the rest of its
   /// support. With phase_gains false there is no landing phase: the foot is stiff as soon as it
-  /// lands. Any supporting foot expected to carry more than landing_settle_force_n that carries
-  /// less than vertical_release_n for landing_settle_delay_s (it bounced off at touch-down, or
-  /// the ground is lower than where it stopped) is lowered at landing_settle_speed_m_s; only the
-  /// foot that landed last does this.
+  /// lands. Any supporting foot expected to carry more than landing_settle_force_n (with
+  /// landing_settle_in_landing_phase: any foot in its landing phase) that carries less than
+  /// vertical_release_n for landing_settle_delay_s (it bounced off at touch-down, or the ground
+  /// is lower than where it stopped) is lowered at landing_settle_speed_m_s; only the foot that
+  /// landed last does this. Without landing_settle_in_landing_phase a foot that bounced off early
+  /// in the double support, when the weight is still on the other foot, stays in the air.
   double landing_compliance_s = 0.25;
   /// Edge damping in the landing phase: while the centre of pressure lies outside
   /// landing_flat_fraction of the sole's half length or width, the sole rests on an edge (not
   /// flat on the ground) and turns toward that edge at (excess x F_z) / landing_edge_damping,
   /// at most landing_edge_rate_limit, until it is flat. A centre of pressure on the rim where
-  /// the stabilizer's reference also is (the ZMP saturated there) is not taken for an edge.
+  /// the stabilizer's reference also is (the ZMP saturated there) is not taken for an edge;
+  /// with landing_edge_reference_at_sole_only, only when the desired ZMP is on this sole (in
+  /// double support a desired ZMP still over the other foot puts this sole's reference on its
+  /// rim too, and a sole resting on its heel on a step's edge would then never turn flat).
   double landing_flat_fraction = 0.7;
   double landing_edge_damping_nms_rad = 10.0;
   double landing_edge_rate_limit_rad_s = 1.5;
@@ -162,6 +174,8 @@ struct ReactiveParams {
   /// The landing edge damping turns the sole about the rim point it rests on, which stays on the
   /// ground (the sole centre, the foot's placement, moves with the turn); false: about its centre.
   bool landing_edge_pivot = true;
+  bool landing_edge_reference_at_sole_only = true;
+  bool landing_settle_in_landing_phase = true;
   double landing_settle_speed_m_s = 0.03;
   double landing_settle_force_n = 100.0;
   double landing_settle_delay_s = 0.03;  ///< ... after this long without touching

@@ -6,11 +6,12 @@ ramps, flat steps, warped fields) that show which capability fails, and, with --
 sideways slopes and hills with and without ground following.
 
 Usage: python3 scripts/reactive_results.py [--biped build/app/biped] [--fields 20] [--classes 8]
-                                           [--noise-seeds 11-20] [--slopes [--follow-gain 2]]
+                                           [--noise-seeds 11-20] [--slopes] [--jobs 2]
                                            [--set K=V ...] [--out runs/results]
 Prints Markdown tables. Each run is a real closed-loop `biped walk` (no plots, no log).
 """
-import argparse, json, math, os, random, subprocess, sys
+import argparse, json, math, os, random, shutil, subprocess, sys
+from concurrent.futures import ThreadPoolExecutor
 
 VARIANTS = [
     ("method", []),
@@ -25,13 +26,25 @@ SCENARIOS = ["paper_2cm", "paper_3cm", "early_contact", "late_contact", "slope_l
 EXTRA_SETS = []  # --set K=V: applied to every walk, before each variant's own settings
 
 
+JOBS = [2]  # --jobs N: walks run at once
+
+
 def walk(biped, scenario, sets, out):
     cmd = [biped, "walk", "--scenario", scenario, "--out", out, "--no-record", "--no-plots"]
     for s in EXTRA_SETS + list(sets):
         cmd += ["--set", s]
-    subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    with open(os.path.join(out, "summary.json")) as f:
+    run = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    path = os.path.join(out, "summary.json")
+    if run.returncode not in (0, 1, 3) or not os.path.exists(path):  # 0 walked, 3 fell, 1 time ran out
+        sys.exit("reactive_results.py: '%s' failed (exit %d): %s" % (" ".join(cmd), run.returncode, run.stderr.strip()[-500:]))
+    with open(path) as f:
         return json.load(f)
+
+
+def walk_all(biped, jobs):
+    """Summaries of every (scenario, sets, out) walk, in order, JOBS[0] at a time."""
+    with ThreadPoolExecutor(JOBS[0]) as ex:
+        return list(ex.map(lambda j: walk(biped, *j), jobs))
 
 
 def collision_row(summary):
@@ -153,32 +166,45 @@ def main():
                     help="also walk every scenario with sensor noise at seeds A..B (default: skip)")
     ap.add_argument("--slopes", action="store_true",
                     help="also walk sustained sideways slopes and hills, with and without ground following")
-    ap.add_argument("--follow-gain", type=float, default=2.0, help="ground following gain for --slopes, 1/s")
+    ap.add_argument("--jobs", type=int, default=2, help="walks run at once (default 2)")
     ap.add_argument("--set", action="append", default=[], metavar="K=V",
                     help="a parameter setting for every walk (e.g. controller.reactive.release_capture_gain=0)")
     ap.add_argument("--out", default="runs/results")
     a = ap.parse_args()
     EXTRA_SETS.extend(a.set)
+    if a.jobs < 1:
+        sys.exit("reactive_results.py: --jobs %d: expected at least 1" % a.jobs)
+    JOBS[0] = a.jobs
     os.makedirs(a.out, exist_ok=True)
+    if not os.path.exists(a.biped):
+        sys.exit("reactive_results.py: --biped %s: no such file (build first: bash scripts/build.sh)" % a.biped)
+    # Walk a copy of the binary, so that a rebuild during the run cannot pull it away.
+    copy = os.path.join(a.out, "biped")
+    shutil.copy2(a.biped, copy)
+    a.biped = copy
     print("| scenario | variant | first horizontal contact (s) | released | landing error (m) | note | "
           "swing-foot horizontal impulse (N s) | max tilt (deg) | fell |")
     print("|---|---|---|---|---|---|---|---|---|")
-    for sc in SCENARIOS:
-        for name, sets in VARIANTS:
-            s = walk(a.biped, "data/scenarios/%s.yaml" % sc, sets, os.path.join(a.out, sc, name.replace(" ", "_")))
-            t, rel, err, note = collision_row(s)
-            fell = "yes (%.2f s)" % s["fall_time_s"] if s["fell"] else "no"
-            print("| %s | %s | %s | %s | %s | %s | %.1f | %.1f | %s |" % (sc, name, t, rel, err, note,
-                                                                s["swing_horizontal_impulse_ns"], s["max_tilt_deg"], fell))
+    rows = [(sc, name, sets) for sc in SCENARIOS for name, sets in VARIANTS]
+    done = walk_all(a.biped, [("data/scenarios/%s.yaml" % sc, sets, os.path.join(a.out, sc, name.replace(" ", "_")))
+                              for sc, name, sets in rows])
+    for (sc, name, _), s in zip(rows, done):
+        t, rel, err, note = collision_row(s)
+        fell = "yes (%.2f s)" % s["fall_time_s"] if s["fell"] else "no"
+        print("| %s | %s | %s | %s | %s | %s | %.1f | %.1f | %s |" % (sc, name, t, rel, err, note,
+                                                            s["swing_horizontal_impulse_ns"], s["max_tilt_deg"], fell))
     if a.fields > 0:
         def no_falls(make, prefix):
             ok = {name: 0 for name, _ in VARIANTS}
+            jobs, names = [], []
             for seed in range(1, a.fields + 1):
                 path = os.path.join(a.out, "%s_%d.yaml" % (prefix, seed))
                 make(seed, path)
                 for name, sets in VARIANTS:
-                    s = walk(a.biped, path, sets, os.path.join(a.out, "%s_%d" % (prefix, seed), name.replace(" ", "_")))
-                    ok[name] += 0 if s["fell"] else 1
+                    jobs.append((path, sets, os.path.join(a.out, "%s_%d" % (prefix, seed), name.replace(" ", "_"))))
+                    names.append(name)
+            for name, s in zip(names, walk_all(a.biped, jobs)):
+                ok[name] += 0 if s["fell"] else 1
             return ok
         counts = no_falls(random_field, "random")
         smooth = no_falls(height_map, "height_map")
@@ -208,31 +234,34 @@ def main():
         print("|---|---|---|")
         for sc in SCENARIOS:
             fell = []
-            for seed in seeds:
-                s = walk(a.biped, "data/scenarios/%s.yaml" % sc, ["sim.sensor_noise=true", "seed=%d" % seed],
-                         os.path.join(a.out, "noise", "%s_%d" % (sc, seed)))
+            done = walk_all(a.biped, [("data/scenarios/%s.yaml" % sc, ["sim.sensor_noise=true", "seed=%d" % seed],
+                                       os.path.join(a.out, "noise", "%s_%d" % (sc, seed))) for seed in seeds])
+            for seed, s in zip(seeds, done):
                 if s["fell"]:
                     fell.append("%d (%.2f s)" % (seed, s["fall_time_s"]))
             print("| %s | %d / %d | %s |" % (sc, len(seeds) - len(fell), len(seeds), ", ".join(fell) or "-"))
     if a.slopes:
         print()
         print("Sustained slopes under the whole walk (sideways: the ground falls to the right; hill: up six "
-              "rows of tiles, then down), walked or fell, without and with ground following "
-              "(`controller.stabilizer.ground_follow_gain_1_s=%g`):" % a.follow_gain)
+              "rows of tiles, then down), walked or fell, with the method's ground following and without it "
+              "(`controller.stabilizer.ground_follow_gain_1_s=0`):")
         print()
-        print("| terrain | method | method + ground following |")
+        print("| terrain | method | without ground following |")
         print("|---|---|---|")
-        follow = [("method", []), ("ground following", ["controller.stabilizer.ground_follow_gain_1_s=%g" % a.follow_gain])]
+        follow = [("method", []), ("no ground following", ["controller.stabilizer.ground_follow_gain_1_s=0"])]
+        rows, jobs = [], []
         for kind in ("sideways", "hill"):
             for rise in (0.005, 0.01, 0.015):
                 path = os.path.join(a.out, "%s_%g.yaml" % (kind, rise))
                 sustained(kind, rise, path)
-                cells = []
-                for n, sets in follow:
-                    s = walk(a.biped, path, sets, os.path.join(a.out, "%s_%g" % (kind, rise), n.replace(" ", "_")))
-                    cells.append("fell (%.2f s)" % s["fall_time_s"] if s["fell"] else "walked (tilt %.1f deg)" % s["max_tilt_deg"])
-                print("| %s %.1f deg (%g cm per 0.3 m) | %s | %s |" % (kind, math.degrees(math.atan(rise / 0.3)), rise * 100,
-                                                                    cells[0], cells[1]))
+                rows.append((kind, rise))
+                jobs += [(path, sets, os.path.join(a.out, "%s_%g" % (kind, rise), n.replace(" ", "_"))) for n, sets in follow]
+        done = walk_all(a.biped, jobs)
+        for i, (kind, rise) in enumerate(rows):
+            cells = ["fell (%.2f s)" % s["fall_time_s"] if s["fell"] else "walked (tilt %.1f deg)" % s["max_tilt_deg"]
+                     for s in done[2 * i:2 * i + 2]]
+            print("| %s %.1f deg (%g cm per 0.3 m) | %s | %s |" % (kind, math.degrees(math.atan(rise / 0.3)), rise * 100,
+                                                                cells[0], cells[1]))
     if a.classes > 0:
         print()
         print("By kind of terrain, walks completed without a fall (method / no phase_gains):")
@@ -240,37 +269,43 @@ def main():
         print("| terrain | method | no phase_gains |")
         print("|---|---|---|")
         base = [("method", []), ("no phase_gains", ["controller.reactive.phase_gains=false"])]
-        for rise in (0.01, 0.02):
-            ok = {n: 0 for n, _ in base}
-            for shape in RAMPS:
-                path = os.path.join(a.out, "ramp_%g_%s.yaml" % (rise, shape.replace(" ", "_")))
-                ramp(rise, shape, path)
+
+        def count(paths, tag):
+            """Walks of every path with each of base's variants completed without a fall."""
+            jobs, names = [], []
+            for path in paths:
+                stem = os.path.splitext(os.path.basename(path))[0]
                 for n, sets in base:
-                    s = walk(a.biped, path, sets, os.path.join(a.out, "ramp", n.replace(" ", "_")))
-                    ok[n] += 0 if s["fell"] else 1
+                    jobs.append((path, sets, os.path.join(a.out, tag, stem, n.replace(" ", "_"))))
+                    names.append(n)
+            ok = {n: 0 for n, _ in base}
+            for n, s in zip(names, walk_all(a.biped, jobs)):
+                ok[n] += 0 if s["fell"] else 1
+            return ok
+        for rise in (0.01, 0.02):
+            paths = []
+            for shape in RAMPS:
+                paths.append(os.path.join(a.out, "ramp_%g_%s.yaml" % (rise, shape.replace(" ", "_"))))
+                ramp(rise, shape, paths[-1])
+            ok = count(paths, "ramp")
             print("| one ramp of %g cm under a landing (4 directions) | %d / 4 | %d / 4 |"
                   % (rise * 100, ok["method"], ok["no phase_gains"]))
         for rise in (0.01, 0.02, 0.03):
-            ok = {n: 0 for n, _ in base}
+            paths = []
             for shape in FOLDS:
                 for foot in ("left", "right"):
-                    path = os.path.join(a.out, "fold_%g_%s_%s.yaml" % (rise, shape, foot))
-                    fold(rise, shape, foot, path)
-                    for n, sets in base:
-                        s = walk(a.biped, path, sets, os.path.join(a.out, "fold", n.replace(" ", "_")))
-                        ok[n] += 0 if s["fell"] else 1
+                    paths.append(os.path.join(a.out, "fold_%g_%s_%s.yaml" % (rise, shape, foot)))
+                    fold(rise, shape, foot, paths[-1])
+            ok = count(paths, "fold")
             print("| one folded tile of %g cm under a landing (valley, ridge; either foot) | %d / 4 | %d / 4 |"
                   % (rise * 100, ok["method"], ok["no phase_gains"]))
         for kind in ("steps_1cm", "steps_3cm", "warped_1.5cm", "random"):
-            ok = {n: 0 for n, _ in base}
+            paths = []
             for seed in range(1, a.classes + 1):
-                path = os.path.join(a.out, "%s_%d.yaml" % (kind, seed))
-                random_field(seed, path, kind)
-                for n, sets in base:
-                    s = walk(a.biped, path, sets, os.path.join(a.out, kind, n.replace(" ", "_")))
-                    ok[n] += 0 if s["fell"] else 1
+                paths.append(os.path.join(a.out, "%s_%d.yaml" % (kind, seed)))
+                random_field(seed, paths[-1], kind)
+            ok = count(paths, kind)
             print("| field: %s | %d / %d | %d / %d |" % (kind, ok["method"], a.classes, ok["no phase_gains"], a.classes))
-
 
 if __name__ == "__main__":
     sys.exit(main())

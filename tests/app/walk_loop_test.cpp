@@ -349,18 +349,30 @@ TEST(Reactive, LandingOnAnUnseenSlopeTurnsTheSoleNotTheBody) {
 }
 
 // A sustained 1.9 deg sideways slope under the whole walk (side_slope.yaml): each sole lands
-// within the landing tolerances, so no landing phase turns it, and it becomes flat on the slope by
-// tipping the whole robot: the body leans downhill in every single support on the right foot
-// until the robot falls. With ground following the loaded stance sole's angle, seen from the
-// IMU and the encoders, becomes its command, the ankle turns instead of the body and the walk
-// is completed upright.
+// within the landing tolerances, so no landing phase turns it. Without ground following it
+// becomes flat on the slope by tipping the whole robot: the body leans downhill in every single
+// support on the right foot until the robot falls. With it (the default) the loaded stance
+// sole's angle, seen from the IMU and the encoders, becomes its command, the ankle turns instead
+// of the body and the walk is completed upright (3.5 deg at most, measured).
 TEST(Reactive, GroundFollowingKeepsTheBodyUprightOnASustainedSidewaysSlope) {
-  const WalkRun follow = walk("data/scenarios/side_slope.yaml", {"controller.stabilizer.ground_follow_gain_1_s=2"});
+  const WalkRun follow = walk("data/scenarios/side_slope.yaml", {});
   expect_every_step(follow.summary);
-  EXPECT_LT(follow.summary.max_tilt_deg, 2.0);
-  const WalkRun plain = walk("data/scenarios/side_slope.yaml", {});
-  EXPECT_TRUE(plain.summary.fell || plain.summary.max_tilt_deg > 2.0 * follow.summary.max_tilt_deg)
-      << "without ground following: tilt " << plain.summary.max_tilt_deg << " deg, with " << follow.summary.max_tilt_deg;
+  EXPECT_LT(follow.summary.max_tilt_deg, 4.0);
+  const WalkRun plain = walk("data/scenarios/side_slope.yaml", {"controller.stabilizer.ground_follow_gain_1_s=0"});
+  EXPECT_TRUE(plain.summary.fell) << "without ground following: tilt " << plain.summary.max_tilt_deg << " deg";
+}
+
+// A folded tile under one landing (folded_tile.yaml, a 2 cm valley): the flat sole rests on two
+// opposite corners, a line through its centre, and tips on it as the body moves over it. Ground
+// following turns the ankle with the tipping sole (and leads it on while it tips), so the sole
+// comes down onto the tile and the body stays upright; without it the sole carries the body over
+// and the robot falls.
+TEST(Reactive, GroundFollowingPutsASoleTippingOnAFoldDownOntoTheTile) {
+  const WalkRun method = walk("data/scenarios/folded_tile.yaml", {});
+  expect_every_step(method.summary);
+  EXPECT_LT(method.summary.max_tilt_deg, 4.0);
+  const WalkRun plain = walk("data/scenarios/folded_tile.yaml", {"controller.stabilizer.ground_follow_gain_1_s=0"});
+  EXPECT_TRUE(plain.summary.fell) << "without ground following: tilt " << plain.summary.max_tilt_deg << " deg";
 }
 
 // An unseen 4.4 deg ramp rising forward under one landing: the sole comes down on its toe and,
