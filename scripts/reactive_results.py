@@ -68,12 +68,16 @@ def collision_row(summary):
     return "%.3f" % hit["t_s"], "yes" if released else "no", err, "%s foot" % foot
 
 
+FIELD_ROWS = 11  # 0.3 m rows from x = 0.4 m to 3.7 m: the whole 12-step path (last footprints at 3.5 m)
+
+
 def write_field(path, name, seed, tile_corners):
-    """A 10 x 2 field of 0.3 m tiles from x = 0.4 m (the first row where the right foot's second
-    swing hits it, as in paper_2cm) under a 12-step walk; tile_corners(i, j) gives the corner
-    heights of the tile in row i (along x) and column j (0: right, 1: left)."""
+    """A FIELD_ROWS x 2 field of 0.3 m tiles from x = 0.4 m (the first row where the right foot's
+    second swing hits it, as in paper_2cm) to past the end of a 12-step walk, so that every
+    footprint is on the tiles; tile_corners(i, j) gives the corner heights of the tile in row i
+    (along x) and column j (0: right, 1: left)."""
     lines = ["name: %s" % name, "duration_s: 16.0", "seed: %d" % seed, "terrain:", "  tiles:"]
-    for i in range(10):
+    for i in range(FIELD_ROWS):
         for j, cy in enumerate((-0.15, 0.15)):
             lines.append("    - center_xy_m: [%.2f, %.2f]\n      size_m: 0.30\n      corner_heights_m: [%s]"
                          % (0.55 + 0.3 * i, cy, ", ".join(str(x) for x in tile_corners(i, j))))
@@ -86,7 +90,7 @@ def height_map(seed, path):
     """A continuous reading of Fig. 8: random heights 0-3 cm at the vertices of a 0.3 m grid,
     shared by the tiles around them (no steps between tiles; only the field's edges are steps)."""
     rng = random.Random(seed)
-    v = [[round(rng.uniform(0.0, 0.03), 4) for _ in range(3)] for _ in range(11)]
+    v = [[round(rng.uniform(0.0, 0.03), 4) for _ in range(3)] for _ in range(FIELD_ROWS + 1)]
     write_field(path, "height_map_%d" % seed, seed,
                 lambda i, j: [v[i][j], v[i + 1][j], v[i + 1][j + 1], v[i][j + 1]])
 
