@@ -34,6 +34,9 @@ Eigen::Matrix3d roll_pitch(double roll, double pitch) {
 
 void put2(std::array<double, 2>& a, const Eigen::Vector2d& v) { a = {v.x(), v.y()}; }
 
+// The part of d beyond a dead band of +-band (0 inside it).
+double beyond(double d, double band) { return d > band ? d - band : (d < -band ? d + band : 0.0); }
+
 }  // namespace
 
 WalkingController::WalkingController(const RobotModel& model, const ControllerParams& params,
@@ -735,10 +738,9 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
             d[ki] += sp.ground_follow_lead * turn[k];
             hold[ki] += sp.ground_follow_lead * turn[k];
           }
-          const double diff = ground[k] - hold[ki];
-          const double beyond = diff > band ? diff - band : (diff < -band ? diff + band : 0.0);
-          d[ki] += dt * sp.ground_follow_gain_1_s * beyond;
-          hold[ki] += dt * sp.ground_follow_gain_1_s * beyond;
+          const double step = dt * sp.ground_follow_gain_1_s * beyond(ground[k] - hold[ki], band);
+          d[ki] += step;
+          hold[ki] += step;
         }
       }
       follow_valid_[fi] = follow;
@@ -844,7 +846,6 @@ const ControllerOutput& WalkingController::step(const SensorFrame& s) {
     FeedbackState delta = FeedbackState::Zero();
     // Only the part beyond a dead band: the small errors of an undisturbed walk (and sensor
     // noise) stay with the stabilizer.
-    auto beyond = [](double d, double band) { return d > band ? d - band : (d < -band ? d + band : 0.0); };
     for (int i = 0; i < 2; ++i) {
       delta(0, i) = beyond(measured_cog_[i] - (ideal.cog_m[i] + e(0, i)), params_.measured_state_band_m);
       delta(1, i) = beyond(measured_cog_vel_[i] - (ideal.cog_vel_m_s[i] + e(1, i)), params_.measured_state_band_m_s);

@@ -61,6 +61,7 @@ struct StabilizerParams {
   /// is flat where the plan expected it to the damping alone (without it, sensor noise makes the
   /// paper cases fall more often: 30 of 80 walks against 11). Measured in the README (random
   /// tile fields, folded tiles, slopes); gain 0 turns it off (the behaviour before it existed).
+  /// At most 200 1/s: at the 5 ms tick that closes the whole difference in one tick.
   double ground_follow_gain_1_s = 40.0;
   double ground_follow_dead_band_rad = 0.003;
   double ground_follow_lead = 1.0;

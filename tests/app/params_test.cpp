@@ -60,6 +60,28 @@ TEST(AddMissingControllerDefaults, AKeyThatChangedTheBehaviourGetsTheValueBefore
   for (const auto& kv : controller_keys_added_with_new_behaviour()) EXPECT_TRUE(current.has(kv.first)) << kv.first;
 }
 
+// A log written before ground following and the two landing changes were the default (they
+// were added or turned on together) replays them off: every one of their keys gets the value
+// that reproduces the older walk.
+TEST(AddMissingControllerDefaults, ALogFromBeforeGroundFollowingGetsItOff) {
+  const std::vector<std::string> keys = {"controller.stabilizer.ground_follow_gain_1_s",
+                                         "controller.stabilizer.ground_follow_dead_band_rad",
+                                         "controller.stabilizer.ground_follow_lead",
+                                         "controller.reactive.landing_edge_reference_at_sole_only",
+                                         "controller.reactive.landing_settle_in_landing_phase"};
+  ParamSet old_log = without(keys);
+  EXPECT_EQ(add_missing_controller_defaults(old_log, "old.mcap").size(), keys.size());
+  const controller::ControllerParams c = bind_controller_params(old_log);
+  EXPECT_EQ(c.stabilizer.ground_follow_gain_1_s, 0.0);
+  EXPECT_EQ(c.stabilizer.ground_follow_dead_band_rad, 0.0);
+  EXPECT_EQ(c.stabilizer.ground_follow_lead, 0.0);
+  EXPECT_FALSE(c.reactive.landing_edge_reference_at_sole_only);
+  EXPECT_FALSE(c.reactive.landing_settle_in_landing_phase);
+  const controller::ControllerParams now = bind_controller_params(load_param_files(project_data_dir() + "/params"));
+  EXPECT_GT(now.stabilizer.ground_follow_gain_1_s, 0.0);
+  EXPECT_TRUE(now.reactive.landing_settle_in_landing_phase);
+}
+
 TEST(AddMissingControllerDefaults, ACompleteLogIsLeftAsItIs) {
   ParamSet log = load_param_files(project_data_dir() + "/params");
   const ParamSet before = log;
