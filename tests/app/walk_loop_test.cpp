@@ -348,6 +348,16 @@ TEST(Reactive, LandingOnAnUnseenSlopeTurnsTheSoleNotTheBody) {
   EXPECT_GT(lt.sole_roll_deg[kLeft], 2.2);
 }
 
+// The method walks `scenario` through every step with the waist tilted less than max_tilt_deg,
+// and falls on it with ground following off.
+void expect_upright_only_with_ground_following(const std::string& scenario, double max_tilt_deg) {
+  const WalkRun follow = walk(scenario, {});
+  expect_every_step(follow.summary);
+  EXPECT_LT(follow.summary.max_tilt_deg, max_tilt_deg);
+  const WalkRun plain = walk(scenario, {"controller.stabilizer.ground_follow_gain_1_s=0"});
+  EXPECT_TRUE(plain.summary.fell) << "without ground following: tilt " << plain.summary.max_tilt_deg << " deg";
+}
+
 // A sustained 1.9 deg sideways slope under the whole walk (side_slope.yaml): each sole lands
 // within the landing tolerances, so no landing phase turns it. Without ground following it
 // becomes flat on the slope by tipping the whole robot: the body leans downhill in every single
@@ -355,24 +365,16 @@ TEST(Reactive, LandingOnAnUnseenSlopeTurnsTheSoleNotTheBody) {
 // sole's angle, seen from the IMU and the encoders, becomes its command, the ankle turns instead
 // of the body and the walk is completed upright (3.5 deg at most, measured).
 TEST(Reactive, GroundFollowingKeepsTheBodyUprightOnASustainedSidewaysSlope) {
-  const WalkRun follow = walk("data/scenarios/side_slope.yaml", {});
-  expect_every_step(follow.summary);
-  EXPECT_LT(follow.summary.max_tilt_deg, 4.0);
-  const WalkRun plain = walk("data/scenarios/side_slope.yaml", {"controller.stabilizer.ground_follow_gain_1_s=0"});
-  EXPECT_TRUE(plain.summary.fell) << "without ground following: tilt " << plain.summary.max_tilt_deg << " deg";
+  expect_upright_only_with_ground_following("data/scenarios/side_slope.yaml", 4.0);
 }
 
 // A folded tile under one landing (folded_tile.yaml, a 2 cm valley): the flat sole rests on two
 // opposite corners, a line through its centre, and tips on it as the body moves over it. Ground
 // following turns the ankle with the tipping sole (and leads it on while it tips), so the sole
-// comes down onto the tile and the body stays upright; without it the sole carries the body over
-// and the robot falls.
+// comes down onto the tile and the body stays upright (3.0 deg at most, measured); without it
+// the sole carries the body over and the robot falls.
 TEST(Reactive, GroundFollowingPutsASoleTippingOnAFoldDownOntoTheTile) {
-  const WalkRun method = walk("data/scenarios/folded_tile.yaml", {});
-  expect_every_step(method.summary);
-  EXPECT_LT(method.summary.max_tilt_deg, 4.0);
-  const WalkRun plain = walk("data/scenarios/folded_tile.yaml", {"controller.stabilizer.ground_follow_gain_1_s=0"});
-  EXPECT_TRUE(plain.summary.fell) << "without ground following: tilt " << plain.summary.max_tilt_deg << " deg";
+  expect_upright_only_with_ground_following("data/scenarios/folded_tile.yaml", 4.0);
 }
 
 // An unseen 4.4 deg ramp rising forward under one landing: the sole comes down on its toe and,
