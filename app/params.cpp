@@ -129,6 +129,7 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   r.landing_settle_speed_m_s = p.get_double(q + "landing_settle_speed_m_s", 0.0, 1.0);
   r.landing_settle_force_n = p.get_double(q + "landing_settle_force_n", 0.0, 2000.0);
   r.landing_settle_delay_s = p.get_double(q + "landing_settle_delay_s", 0.0, 2.0);
+  r.off_plan_damping_nms_rad = p.get_double(q + "off_plan_damping_nms_rad", 0.0, 1e5);
   (void)kBig;
   c.validate();
   return c;
@@ -182,6 +183,7 @@ const std::vector<std::pair<std::string, std::string>>& controller_keys_added_wi
       {"controller.stabilizer.ground_follow_lead", "0"},
       {"controller.reactive.landing_edge_reference_at_sole_only", "false"},
       {"controller.reactive.landing_settle_in_landing_phase", "false"},
+      {"controller.reactive.off_plan_damping_nms_rad", "0"},
   };
   return keys;
 }

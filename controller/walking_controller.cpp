@@ -280,6 +280,7 @@ void WalkingController::land(int foot, const Eigen::Vector3d& position) {
   // Only the foot that landed last may reach down for the ground (the other one, now trailing,
   // unloads as it should before its lift-off).
   last_landed_foot_ = foot;
+  landed_off_plan_[static_cast<std::size_t>(foot)] = params_.reactive.phase_gains && unexpected;
   if (params_.reactive.phase_gains && unexpected) {
     landing_ticks_left_[static_cast<std::size_t>(foot)] = to_ticks(params_.reactive.landing_compliance_s);
     edge_pivot_valid_[static_cast<std::size_t>(foot)] = false;
@@ -709,8 +710,10 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
       if (--landing_ticks_left_[fi] == 0 && rp.landing_hold_angle) hold = d;
     } else if (touching && share[fi] > 0.0) {
       const Eigen::Vector2d err = cop_ref[fi] - foot_planned_[fi].head<2>() - cop_sole_[fi];
-      d[1] += dt * (err.x() * fz / sp.damping_nms_rad - (d[1] - hold[1]) / sp.damping_time_constant_s);   // pitch
-      d[0] += dt * (-err.y() * fz / sp.damping_nms_rad - (d[0] - hold[0]) / sp.damping_time_constant_s);  // roll
+      // Softer on a foot that landed off the plan: its sole turns onto a ground it did not expect.
+      const double D = landed_off_plan_[fi] && rp.off_plan_damping_nms_rad > 0.0 ? rp.off_plan_damping_nms_rad : sp.damping_nms_rad;
+      d[1] += dt * (err.x() * fz / D - (d[1] - hold[1]) / sp.damping_time_constant_s);   // pitch
+      d[0] += dt * (-err.y() * fz / D - (d[0] - hold[0]) / sp.damping_time_constant_s);  // roll
       // Ground following: a loaded sole whose centre of pressure is well inside it rests on the
       // ground around that point; the encoders and the IMU then give its roll and pitch. The
       // angle the damping holds moves toward them and the command with it (keeping the

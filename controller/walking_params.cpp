@@ -93,6 +93,8 @@ void ReactiveParams::validate() const {
   range(p + "landing_settle_speed_m_s", landing_settle_speed_m_s, 0.0, 1.0);
   range(p + "landing_settle_force_n", landing_settle_force_n, 0.0, 2000.0);
   range(p + "landing_settle_delay_s", landing_settle_delay_s, 0.0, 2.0);
+  check(off_plan_damping_nms_rad == 0.0 || (off_plan_damping_nms_rad >= 1.0 && off_plan_damping_nms_rad <= 1e5),
+        p + "off_plan_damping_nms_rad", off_plan_damping_nms_rad, "0 (off) or in [1, 100000]");
   swing_gains().validate();
   detector().validate();
 }

@@ -180,6 +180,17 @@ struct ReactiveParams {
   double landing_settle_speed_m_s = 0.03;
   double landing_settle_force_n = 100.0;
   double landing_settle_delay_s = 0.03;  ///< ... after this long without touching
+  /// Foot damping D_R (StabilizerParams::damping_nms_rad, eq. (18)) of a foot whose landing was
+  /// off the plan (the landing phase's test: height or time beyond the tolerances above), from
+  /// that landing to its lift-off; 0: the stance value for every foot (the behaviour before this
+  /// key). A phase-dependent gain (key component 1), so only with phase_gains. A sole that lands
+  /// on a tilted or warped tile, or across a step between tiles, must turn onto it while it
+  /// carries the body: at 1000 N m s/rad a 5 cm centre-of-pressure error under 540 N turns it at
+  /// 0.03 rad/s, and the body tips with it. On the planned ground the stiff value stays (with a
+  /// soft one for every foot paper_3cm's foot is released, sensor noise makes the paper cases fall
+  /// twice as often at 200). Measured in the README: random tile fields, tuning seeds 101-300,
+  /// 116 of 200 walked against 39 without it.
+  double off_plan_damping_nms_rad = 400.0;
 
   void validate() const;
   FootAdmittanceGains swing_gains() const;

@@ -82,6 +82,15 @@ TEST(AddMissingControllerDefaults, ALogFromBeforeGroundFollowingGetsItOff) {
   EXPECT_TRUE(now.reactive.landing_settle_in_landing_phase);
 }
 
+// A log from before the softer damping of a foot that landed off the plan replays without it.
+TEST(AddMissingControllerDefaults, ALogFromBeforeTheOffPlanDampingGetsTheStanceValue) {
+  ParamSet old_log = without({"controller.reactive.off_plan_damping_nms_rad"});
+  EXPECT_EQ(add_missing_controller_defaults(old_log, "old.mcap").size(), 1u);
+  EXPECT_EQ(bind_controller_params(old_log).reactive.off_plan_damping_nms_rad, 0.0);
+  const controller::ControllerParams now = bind_controller_params(load_param_files(project_data_dir() + "/params"));
+  EXPECT_GT(now.reactive.off_plan_damping_nms_rad, 0.0);
+}
+
 TEST(AddMissingControllerDefaults, ACompleteLogIsLeftAsItIs) {
   ParamSet log = load_param_files(project_data_dir() + "/params");
   const ParamSet before = log;

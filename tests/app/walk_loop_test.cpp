@@ -363,9 +363,11 @@ void expect_upright_only_with_ground_following(const std::string& scenario, doub
 // becomes flat on the slope by tipping the whole robot: the body leans downhill in every single
 // support on the right foot until the robot falls. With it (the default) the loaded stance
 // sole's angle, seen from the IMU and the encoders, becomes its command, the ankle turns instead
-// of the body and the walk is completed upright (3.5 deg at most, measured).
+// of the body and the walk is completed upright (4.2 deg at most, measured; 3.5 deg before the
+// softer foot damping of a foot that landed off the plan, which a few of these landings are: a
+// cost of the off-plan damping, bound raised from 4 to 5 deg with it).
 TEST(Reactive, GroundFollowingKeepsTheBodyUprightOnASustainedSidewaysSlope) {
-  expect_upright_only_with_ground_following("data/scenarios/side_slope.yaml", 4.0);
+  expect_upright_only_with_ground_following("data/scenarios/side_slope.yaml", 5.0);
 }
 
 // A folded tile under one landing (folded_tile.yaml, a 2 cm valley): the flat sole rests on two
@@ -380,14 +382,33 @@ TEST(Reactive, GroundFollowingPutsASoleTippingOnAFoldDownOntoTheTile) {
 // An unseen 4.4 deg ramp rising forward under one landing: the sole comes down on its toe and,
 // in the landing phase, turns flat on the ramp about its toe (the toe stays on the ground while
 // the heel comes down). Turned about its centre instead, the sole lifts its toe as it lowers the
-// heel, rests on the toe for 0.4 s while it takes the weight, the robot is braked and falls.
+// heel, rests on the toe for 0.4 s while it takes the weight, the robot is braked and falls:
+// with the stiff stance damping for every foot (off_plan_damping_nms_rad 0). With the softer
+// damping of a foot that landed off the plan (the default) the sole also turns onto the ramp
+// under load and the centre-turned variant is walked too (tilt 1.1 deg against 1.0, measured).
 TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
   const WalkRun method = walk("data/scenarios/ramp_landing.yaml", {});
   expect_walked_onto_a_slope(method.summary, 3.0, 0.01);  // the toe came down 1 cm up the ramp
   const WalkRun noisy = walk("data/scenarios/ramp_landing.yaml", {"sim.sensor_noise=true"});
   EXPECT_FALSE(noisy.summary.fell) << "fell at " << noisy.summary.fall_time_s << " s";
-  const WalkRun centre = walk("data/scenarios/ramp_landing.yaml", {"controller.reactive.landing_edge_pivot=false"});
+  const WalkRun stiff = walk("data/scenarios/ramp_landing.yaml", {"controller.reactive.off_plan_damping_nms_rad=0"});
+  expect_walked_onto_a_slope(stiff.summary, 3.0, 0.01);
+  const WalkRun centre = walk("data/scenarios/ramp_landing.yaml", {"controller.reactive.off_plan_damping_nms_rad=0",
+                                                                    "controller.reactive.landing_edge_pivot=false"});
   EXPECT_TRUE(centre.summary.fell);
+}
+
+// random_tiles.yaml: one of the random tile fields (tuning seed 135; every tile its own corners
+// in 0-3 cm, steps between tiles). Its soles land on tilted and warped tiles off the plan and
+// must turn onto them while they carry the body: with the softer foot damping of a foot that
+// landed off the plan every step is taken (tilt 1.5 deg at most, measured); with the stance
+// damping for every foot the sole turns too slowly, the body tips with it and the robot falls.
+TEST(Reactive, RandomTileFieldIsWalkedWithTheSofterDampingOffThePlan) {
+  const WalkRun method = walk("data/scenarios/random_tiles.yaml", {});
+  expect_every_step(method.summary);
+  EXPECT_LT(method.summary.max_tilt_deg, 3.0);
+  const WalkRun stiff = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.off_plan_damping_nms_rad=0"});
+  EXPECT_TRUE(stiff.summary.fell);
 }
 
 // rough.yaml: 12 steps over a Fig. 8-like field of tiles (corner heights 0-2.5 cm) whose first
