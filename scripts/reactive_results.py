@@ -170,6 +170,9 @@ def main():
                     help="also walk every scenario with sensor noise at seeds A..B (default: skip)")
     ap.add_argument("--slopes", action="store_true",
                     help="also walk sustained sideways slopes and hills, with and without ground following")
+    ap.add_argument("--tuning-fields", type=int, default=0, metavar="N",
+                    help="also walk the random tile fields of seeds 101..100+N (the tuning seeds, kept apart "
+                         "from the issue's 1..20) with the method and with the stance damping for every foot")
     ap.add_argument("--jobs", type=int, default=2, help="walks run at once (default 2)")
     ap.add_argument("--set", action="append", default=[], metavar="K=V",
                     help="a parameter setting for every walk (e.g. controller.reactive.release_capture_gain=0)")
@@ -222,6 +225,26 @@ def main():
         print("|---|---|---|")
         for name, _ in VARIANTS:
             print("| %s | %d / %d | %d / %d |" % (name, counts[name], a.fields, smooth[name], a.fields))
+    if a.tuning_fields > 0:
+        variants = [("method", []), ("stance damping for every foot", ["controller.reactive.off_plan_damping_nms_rad=0"])]
+        jobs, names = [], []
+        for seed in range(101, 101 + a.tuning_fields):
+            path = os.path.join(a.out, "tuning_%d.yaml" % seed)
+            random_field(seed, path)
+            for name, sets in variants:
+                jobs.append((path, sets, os.path.join(a.out, "tuning_%d" % seed, name.replace(" ", "_"))))
+                names.append(name)
+        ok = {name: 0 for name, _ in variants}
+        for name, s in zip(names, walk_all(a.biped, jobs)):
+            ok[name] += 0 if s["fell"] else 1
+        print()
+        print("Tuning fields (random tile fields of seeds 101-%d, drawn like the issue's), walks completed "
+              "without a fall:" % (100 + a.tuning_fields))
+        print()
+        print("| variant | walked |")
+        print("|---|---|")
+        for name, _ in variants:
+            print("| %s | %d / %d |" % (name, ok[name], a.tuning_fields))
     if a.noise_seeds:
         try:
             lo, hi = (int(v) for v in a.noise_seeds.split("-"))
