@@ -88,6 +88,9 @@ struct StabilizerParams {
 ///    roll and pitch are soft (edge damping below) for landing_compliance_s, so a flat sole on
 ///    an unseen slope turns flat on it instead of tipping the robot; and the foot that landed
 ///    reaches down if it is not touching the ground while it should carry weight.
+///  - after a landing off the planned ground, until that foot lifts off again: its foot damping
+///    (eq. (18)) is softer (off_plan_damping_nms_rad), so the sole keeps turning onto the tilted
+///    or warped ground it found while it carries the body; on the planned ground it stays stiff.
 /// With phase_gains false the swing foot gets the stance gains (stiff, K_f = 0) too: nothing
 /// yields, x_c stays 0 and no horizontal collision can be detected.
 struct ReactiveParams {
@@ -186,10 +189,10 @@ struct ReactiveParams {
   /// key). A phase-dependent gain (key component 1), so only with phase_gains. A sole that lands
   /// on a tilted or warped tile, or across a step between tiles, must turn onto it while it
   /// carries the body: at 1000 N m s/rad a 5 cm centre-of-pressure error under 540 N turns it at
-  /// 0.03 rad/s, and the body tips with it. On the planned ground the stiff value stays (with a
-  /// soft one for every foot paper_3cm's foot is released, sensor noise makes the paper cases fall
-  /// twice as often at 200). Measured in the README: random tile fields, tuning seeds 101-300,
-  /// 116 of 200 walked against 39 without it.
+  /// 0.03 rad/s, and the body tips with it. On the planned ground the stiff value stays: 400 for
+  /// every foot releases paper_3cm's foot, and 200 for every foot doubles the paper cases' falls
+  /// with sensor noise. Measured in the README: random tile fields of tuning seeds 101-300, 116 of
+  /// 200 walked against 39 without it.
   double off_plan_damping_nms_rad = 400.0;
 
   void validate() const;
