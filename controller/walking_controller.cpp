@@ -280,8 +280,9 @@ void WalkingController::land(int foot, const Eigen::Vector3d& position) {
   // Only the foot that landed last may reach down for the ground (the other one, now trailing,
   // unloads as it should before its lift-off).
   last_landed_foot_ = foot;
-  landed_off_plan_[static_cast<std::size_t>(foot)] = params_.reactive.phase_gains && unexpected;
-  if (params_.reactive.phase_gains && unexpected) {
+  const bool off_plan = params_.reactive.phase_gains && unexpected;
+  landed_off_plan_[static_cast<std::size_t>(foot)] = off_plan;
+  if (off_plan) {
     landing_ticks_left_[static_cast<std::size_t>(foot)] = to_ticks(params_.reactive.landing_compliance_s);
     edge_pivot_valid_[static_cast<std::size_t>(foot)] = false;
   }
@@ -727,10 +728,10 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
                           std::abs(c.y()) < sp.ground_follow_cop_fraction * sole_half_width_m_;
       if (follow) {
         const Eigen::Vector2d ground = roll_pitch_of(kin_.frame_pose(est_state_, kin_.sole_frame(f)).linear());
-        const bool have_turn = follow_valid_[fi] && follow_tick_[fi] + 1 == tick_;
+        const bool have_turn = follow_tick_[fi] + 1 == static_cast<std::int64_t>(tick_);
         const Eigen::Vector2d turn = have_turn ? Eigen::Vector2d(ground - follow_ground_rad_[fi]) : Eigen::Vector2d::Zero();
         follow_ground_rad_[fi] = ground;
-        follow_tick_[fi] = tick_;
+        follow_tick_[fi] = static_cast<std::int64_t>(tick_);
         const double band = sp.ground_follow_dead_band_rad;
         for (int k = 0; k < 2; ++k) {
           const std::size_t ki = static_cast<std::size_t>(k);
@@ -746,7 +747,6 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
           hold[ki] += step;
         }
       }
-      follow_valid_[fi] = follow;
     } else if (swinging) {
       // In the air: back to a flat sole for the next landing.
       hold = {0.0, 0.0};

@@ -141,10 +141,9 @@ class WalkingController {
   std::array<std::array<double, 2>, 2> damping_{};  ///< per foot (roll, pitch)
   std::array<std::array<double, 2>, 2> damping_hold_{};  ///< per foot: the angle found at landing
   /// Ground following: the sole's roll and pitch (IMU + encoders) at the tick it was last
-  /// followed, per foot, and that tick (its rotation per tick drives the lead).
+  /// followed, per foot, and that tick (its rotation per tick drives the lead; -2: never).
   std::array<Eigen::Vector2d, 2> follow_ground_rad_{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
-  std::array<std::uint64_t, 2> follow_tick_{};
-  std::array<bool, 2> follow_valid_{};
+  std::array<std::int64_t, 2> follow_tick_{-2, -2};
   std::array<int, 2> landing_ticks_left_{};
   // Landing edge damping about the rim point the sole rests on (ReactiveParams::landing_edge_pivot).
   std::array<bool, 2> edge_pivot_valid_{};

@@ -349,25 +349,41 @@ TEST(Reactive, LandingOnAnUnseenSlopeTurnsTheSoleNotTheBody) {
 }
 
 // The method walks `scenario` through every step with the waist tilted less than max_tilt_deg,
-// and falls on it with ground following off.
-void expect_upright_only_with_ground_following(const std::string& scenario, double max_tilt_deg) {
-  const WalkRun follow = walk(scenario, {});
+// and falls on it with ground following off; `sets` change both walks alike.
+void expect_upright_only_with_ground_following(const std::string& scenario, double max_tilt_deg,
+                                               std::vector<std::string> sets = {}) {
+  const WalkRun follow = walk(scenario, sets);
   expect_every_step(follow.summary);
   EXPECT_LT(follow.summary.max_tilt_deg, max_tilt_deg);
-  const WalkRun plain = walk(scenario, {"controller.stabilizer.ground_follow_gain_1_s=0"});
+  sets.push_back("controller.stabilizer.ground_follow_gain_1_s=0");
+  const WalkRun plain = walk(scenario, sets);
   EXPECT_TRUE(plain.summary.fell) << "without ground following: tilt " << plain.summary.max_tilt_deg << " deg";
 }
 
 // A sustained 1.9 deg sideways slope under the whole walk (side_slope.yaml): each sole lands
 // within the landing tolerances, so no landing phase turns it. Without ground following it
 // becomes flat on the slope by tipping the whole robot: the body leans downhill in every single
-// support on the right foot until the robot falls. With it (the default) the loaded stance
-// sole's angle, seen from the IMU and the encoders, becomes its command, the ankle turns instead
-// of the body and the walk is completed upright (4.2 deg at most, measured; 3.5 deg before the
-// softer foot damping of a foot that landed off the plan, which a few of these landings are: a
-// cost of the off-plan damping, bound raised from 4 to 5 deg with it).
+// support on the right foot until the robot falls. With it the loaded stance sole's angle, seen
+// from the IMU and the encoders, becomes its command, the ankle turns instead of the body and
+// the walk is completed upright. Checked on three configurations, each against the bound it was
+// measured with: ground following as first built (gain 2 1/s, no dead band, no lead, the landing
+// rules and the stance damping of that time): 0.9 deg, bound 2; ground following as it is with
+// the stance damping for every foot: 3.5 deg, bound 4; the default, whose softer damping off the
+// plan (a few of these landings are) costs some tilt: 4.2 deg, bound 5.
 TEST(Reactive, GroundFollowingKeepsTheBodyUprightOnASustainedSidewaysSlope) {
-  expect_upright_only_with_ground_following("data/scenarios/side_slope.yaml", 5.0);
+  const std::string slope = "data/scenarios/side_slope.yaml";
+  const WalkRun first = walk(slope, {"controller.stabilizer.ground_follow_gain_1_s=2",
+                                     "controller.stabilizer.ground_follow_dead_band_rad=0",
+                                     "controller.stabilizer.ground_follow_lead=0",
+                                     "controller.reactive.landing_edge_reference_at_sole_only=false",
+                                     "controller.reactive.landing_settle_in_landing_phase=false",
+                                     "controller.reactive.off_plan_damping_nms_rad=0"});
+  expect_every_step(first.summary);
+  EXPECT_LT(first.summary.max_tilt_deg, 2.0);
+  expect_upright_only_with_ground_following(slope, 4.0, {"controller.reactive.off_plan_damping_nms_rad=0"});
+  const WalkRun method = walk(slope, {});
+  expect_every_step(method.summary);
+  EXPECT_LT(method.summary.max_tilt_deg, 5.0);
 }
 
 // A folded tile under one landing (folded_tile.yaml, a 2 cm valley): the flat sole rests on two
