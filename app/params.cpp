@@ -102,6 +102,7 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   r.horizontal_detect_m = p.get_double(q + "horizontal_detect_m", 1e-4, 0.2);
   r.horizontal_release_m = p.get_double(q + "horizontal_release_m", 0.0, 0.2);
   r.release_min_time_to_landing_s = p.get_double(q + "release_min_time_to_landing_s", 0.0, 5.0);
+  r.retreat_at_release_deadline = p.get_bool(q + "retreat_at_release_deadline");
   r.replan_on_contact = p.get_bool(q + "replan_on_contact");
   r.release_delay_max_s = p.get_double(q + "release_delay_max_s", 0.0, 1.0);
   r.release_capture_gain = p.get_double(q + "release_capture_gain", 0.0, 2.0);
@@ -184,6 +185,7 @@ const std::vector<std::pair<std::string, std::string>>& controller_keys_added_wi
       {"controller.reactive.landing_edge_reference_at_sole_only", "false"},
       {"controller.reactive.landing_settle_in_landing_phase", "false"},
       {"controller.reactive.off_plan_damping_nms_rad", "0"},
+      {"controller.reactive.retreat_at_release_deadline", "false"},
   };
   return keys;
 }

@@ -245,6 +245,7 @@ void WalkingController::enter_phase(std::size_t index) {
     swing_contact_ = false;
     airborne_ = false;
     capture_shift_y_ = 0.0;
+    held_retreat_ = false;
     admittance_[static_cast<std::size_t>(ph.swing_foot)].reset();
     detector_[static_cast<std::size_t>(ph.swing_foot)].reset(false);
     add_event(EventKind::kLiftOff, ph.swing_foot, -1, 0.0, st.start_m, st.target_m);
@@ -338,6 +339,25 @@ void WalkingController::react(double t) {
     }
     const VerticalPhase vp = swing_.vertical_phase();
     const bool descending = vp == VerticalPhase::kDescent || vp == VerticalPhase::kConstant;
+    // From release_min_time_to_landing_s before the planned landing a release would not be acted
+    // on: a foot still held retreats now (retreat_m behind where it touched) instead of waiting
+    // for a release that may not come while its toe scrapes along the obstacle's top edge.
+    const double t_land_now = (phase_start_tick_ + phases_[phase_index_].ticks) * kControlPeriod_s;
+    if (swinging && airborne_ && rp.swing_replan && rp.retreat_at_release_deadline && swing_record_.collided &&
+        !swing_record_.release_acted && t_land_now - t < rp.release_min_time_to_landing_s) {
+      for (int axis = 0; axis < 2; ++axis) {
+        const HorizontalMode m = swing_.horizontal_mode(axis);
+        if (m != HorizontalMode::kStopping && m != HorizontalMode::kStopped) continue;
+        swing_.on_horizontal_release(axis, t);
+        held_retreat_ = true;
+        Eigen::Vector3d target = swing_.target_m();
+        target[axis] = contact_position_[static_cast<std::size_t>(axis)] -
+                       contact_direction_[static_cast<std::size_t>(axis)] * rp.retreat_m;
+        swing_.set_target(target);
+        footprints_[static_cast<std::size_t>(ph.footprint)].sole_m.head<2>() = target.head<2>();
+        pending_replan_ = true;
+      }
+    }
     if (!(swinging && airborne_ && rp.phase_gains)) {
       adm.set_gains(rp.stance_gains());
     } else {
@@ -375,6 +395,8 @@ void WalkingController::react(double t) {
             pending_replan_ = true;
           }
           add_event(EventKind::kHorizontalContact, f, axis, e.value, swing_command_, swing_.target_m());
+        } else if (held_retreat_) {
+          // Already retreating (retreat_at_release_deadline): a release now changes nothing.
         } else {
           // A release this close to the planned landing cannot carry the foot over what it hit:
           // the foot stays stopped and lands where it is (the paper's 3 cm case).

@@ -151,6 +151,8 @@ class WalkingController {
   std::array<std::array<double, 2>, 2> edge_pivot_start_rad_{};  ///< damping angles at the first rest
   std::array<Eigen::Vector3d, 2> edge_pivot_shift_m_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< applied so far
   int last_landed_foot_ = -1;  ///< the foot that landed last (-1: none yet)
+  /// The swing foot retreats from what holds it (ReactiveParams::retreat_at_release_deadline).
+  bool held_retreat_ = false;
   // Foot rolling (eqs. (6)-(7)): per foot the commanded pitch about the pivot (sole frame, m),
   // the pitch at lift-off, and the pitch and time at touch-down.
   std::array<double, 2> rolling_pitch_{0.0, 0.0};

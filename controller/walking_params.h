@@ -108,6 +108,13 @@ struct ReactiveParams {
   /// A release later than this before the planned landing is not acted on: the foot stays
   /// stopped and lands where it is (there is no time left to carry it over the obstacle).
   double release_min_time_to_landing_s = 0.3;
+  /// ... and from that time before the planned landing on, a foot still held by what it hit
+  /// (stopped, not released) does not wait for a release any more: it retreats at once,
+  /// retreat_m behind where it touched, and comes down in front of the obstacle. Waiting, a foot
+  /// whose toe scrapes along the obstacle's top edge is never released and lands on that edge
+  /// (paper_3cm with sensor noise, seeds 21-60: 5 of 40 walks fell there). false: it waits (the
+  /// behaviour before this key). Part of swing_replan.
+  bool retreat_at_release_deadline = true;
   double retreat_m = 0.02;  ///< a foot not released lands this far behind where it touched
   /// A foot that landed in front of what stopped it (not released) remembers it: its next swing
   /// from there rises to the height at which the obstacle let go of it (or its apex) before it

@@ -91,6 +91,15 @@ TEST(AddMissingControllerDefaults, ALogFromBeforeTheOffPlanDampingGetsTheStanceV
   EXPECT_GT(now.reactive.off_plan_damping_nms_rad, 0.0);
 }
 
+// A log from before the retreat at the release deadline replays with the held foot waiting.
+TEST(AddMissingControllerDefaults, ALogFromBeforeTheRetreatAtTheReleaseDeadlineWaits) {
+  ParamSet old_log = without({"controller.reactive.retreat_at_release_deadline"});
+  EXPECT_EQ(add_missing_controller_defaults(old_log, "old.mcap").size(), 1u);
+  EXPECT_FALSE(bind_controller_params(old_log).reactive.retreat_at_release_deadline);
+  const controller::ControllerParams now = bind_controller_params(load_param_files(project_data_dir() + "/params"));
+  EXPECT_TRUE(now.reactive.retreat_at_release_deadline);
+}
+
 TEST(AddMissingControllerDefaults, ACompleteLogIsLeftAsItIs) {
   ParamSet log = load_param_files(project_data_dir() + "/params");
   const ParamSet before = log;

@@ -484,6 +484,27 @@ TEST(Reactive, PaperThreeCentimetresIsNotReleasedAndTheFootLandsWhereItStopped) 
   }
 }
 
+// paper_3cm with sensor noise (seed 36): the toe of the held foot scrapes along the block's top
+// edge and the block never lets go of it. From release_min_time_to_landing_s before the planned
+// landing the foot retreats at once (retreat_at_release_deadline) and lands on the floor in front
+// of the block; waiting for the release instead, it comes down on the block's edge and the robot
+// falls (measured: 0.2 cm against 3.05 cm high).
+TEST(Reactive, AHeldFootRetreatsAtTheReleaseDeadlineAndLandsInFrontOfTheBlock) {
+  const std::vector<std::string> noise = {"sim.sensor_noise=true", "seed=36"};
+  auto second_right_landing_z = [](const WalkSummary& s) {
+    const auto lands = events_of(s, kRight, EventKind::kLanding);
+    return lands.size() > 1 ? lands[1].position_m[2] : -1.0;
+  };
+  const WalkRun retreat = walk("data/scenarios/paper_3cm.yaml", noise);
+  expect_every_step(retreat.summary);
+  EXPECT_LT(second_right_landing_z(retreat.summary), 0.01);
+  std::vector<std::string> wait = noise;
+  wait.push_back("controller.reactive.retreat_at_release_deadline=false");
+  const WalkRun waited = walk("data/scenarios/paper_3cm.yaml", wait);
+  EXPECT_GT(second_right_landing_z(waited.summary), 0.025);
+  EXPECT_TRUE(waited.summary.fell);
+}
+
 // Ablations on paper_3cm, measured: without swing replanning the stopped foot pushes on along
 // its plan (three times the horizontal impulse), without phase-dependent gains it is stiff and
 // nothing is detected (four times), without the replan at detection the COG runs past the
