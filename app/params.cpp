@@ -103,6 +103,7 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   r.horizontal_release_m = p.get_double(q + "horizontal_release_m", 0.0, 0.2);
   r.release_min_time_to_landing_s = p.get_double(q + "release_min_time_to_landing_s", 0.0, 5.0);
   r.retreat_at_release_deadline = p.get_bool(q + "retreat_at_release_deadline");
+  r.landing_height_from_feet = p.get_bool(q + "landing_height_from_feet");
   r.replan_on_contact = p.get_bool(q + "replan_on_contact");
   r.release_delay_max_s = p.get_double(q + "release_delay_max_s", 0.0, 1.0);
   r.release_capture_gain = p.get_double(q + "release_capture_gain", 0.0, 2.0);

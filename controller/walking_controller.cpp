@@ -226,6 +226,11 @@ void WalkingController::enter_phase(std::size_t index) {
     SwingStep st;
     st.start_m = foot_planned_[static_cast<std::size_t>(ph.swing_foot)];
     st.target_m = footprints_[static_cast<std::size_t>(ph.footprint)].sole_m;
+    // Where the feet have found the ground, not where the plan put it (the plan's height stays
+    // the reference of the off-plan test at landing).
+    if (params_.reactive.landing_height_from_feet) {
+      st.target_m.z() = 0.5 * (st.start_m.z() + foot_planned_[static_cast<std::size_t>(1 - ph.swing_foot)].z());
+    }
     st.lift_off_s = t;
     st.landing_s = t + ph.ticks * kControlPeriod_s;
     Obstacle& ob = obstacle_[static_cast<std::size_t>(ph.swing_foot)];

@@ -115,6 +115,12 @@ struct ReactiveParams {
   /// (paper_3cm with sensor noise, seeds 21-60: 5 of 40 walks fell there). false: it waits (the
   /// behaviour before this key). Part of swing_replan.
   bool retreat_at_release_deadline = true;
+  /// The height a swing comes down to (the end of its constant-velocity descent) is the mean of
+  /// the heights the two feet stand at when it lifts off, each found by that foot's own landing,
+  /// instead of the plan's: the controller cannot see the terrain, but its feet have felt it.
+  /// With the plan's floor height every landing on a field of 0-3 cm tiles comes early, up to
+  /// 3 cm above where the descent aims, at full speed. false: the plan's height.
+  bool landing_height_from_feet = false;
   double retreat_m = 0.02;  ///< a foot not released lands this far behind where it touched
   /// A foot that landed in front of what stopped it (not released) remembers it: its next swing
   /// from there rises to the height at which the obstacle let go of it (or its apex) before it

@@ -427,6 +427,37 @@ TEST(Reactive, RandomTileFieldIsWalkedWithTheSofterDampingOffThePlan) {
   EXPECT_TRUE(stiff.summary.fell);
 }
 
+// landing_height_from_feet (off by default): each swing comes down to the mean height of the
+// two feet at its lift-off instead of the plan's floor. On random_tiles.yaml every landing then
+// comes nearer its planned time (the plan's floor lies 0-3 cm under the tiles: with it 12 of 13
+// landings are early, by 42 ms on average; measured with the option 7 early, 2 late, 28 ms).
+TEST(Reactive, SwingsAimedAtTheFeetsHeightLandNearerThePlannedTime) {
+  auto mean_landing_offset_s = [](const WalkSummary& s, int* early) {
+    double sum = 0.0;
+    int n = 0;
+    for (const auto& lift : s.events) {
+      if (lift.kind != static_cast<int>(EventKind::kLiftOff)) continue;
+      for (const auto& land : s.events) {
+        if (land.kind == static_cast<int>(EventKind::kLanding) && land.foot == lift.foot && land.t_s > lift.t_s) {
+          sum += std::abs(land.t_s - (lift.t_s + 0.7));  // single support 0.7 s in the plan
+          ++n;
+          break;
+        }
+      }
+    }
+    *early = static_cast<int>(events_of(s, kRight, EventKind::kEarlyLanding).size() + events_of(s, kLeft, EventKind::kEarlyLanding).size());
+    return n > 0 ? sum / n : 0.0;
+  };
+  const WalkRun plan = walk("data/scenarios/random_tiles.yaml", {});
+  const WalkRun feet = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.landing_height_from_feet=true"});
+  expect_every_step(feet.summary);
+  int early_plan = 0, early_feet = 0;
+  const double off_plan = mean_landing_offset_s(plan.summary, &early_plan);
+  const double off_feet = mean_landing_offset_s(feet.summary, &early_feet);
+  EXPECT_LT(off_feet, 0.75 * off_plan) << off_feet << " s against " << off_plan << " s";
+  EXPECT_LT(early_feet, early_plan);
+}
+
 // rough.yaml: 12 steps over a Fig. 8-like field of tiles (corner heights 0-2.5 cm) whose first
 // tile the right foot hits early in single support, walked without a fall.
 TEST(Reactive, RoughFieldIsWalked) {
