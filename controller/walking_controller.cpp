@@ -322,6 +322,18 @@ void WalkingController::land(int foot, const Eigen::Vector3d& position) {
   pending_replan_ = true;
 }
 
+void WalkingController::retreat_behind_contact(int axis, double t) {
+  // The swing axis tracks again, toward retreat_m behind where the foot touched (it lands in
+  // front of what stopped it); the pattern generator gets the new landing at once.
+  swing_.on_horizontal_release(axis, t);
+  Eigen::Vector3d target = swing_.target_m();
+  target[axis] = contact_position_[static_cast<std::size_t>(axis)] -
+                 contact_direction_[static_cast<std::size_t>(axis)] * params_.reactive.retreat_m;
+  swing_.set_target(target);
+  footprints_[static_cast<std::size_t>(phases_[phase_index_].footprint)].sole_m.head<2>() = target.head<2>();
+  pending_replan_ = true;
+}
+
 void WalkingController::react(double t) {
   const WalkPhaseSpec& ph = phases_[phase_index_];
   const ReactiveParams& rp = params_.reactive;
@@ -353,14 +365,8 @@ void WalkingController::react(double t) {
       for (int axis = 0; axis < 2; ++axis) {
         const HorizontalMode m = swing_.horizontal_mode(axis);
         if (m != HorizontalMode::kStopping && m != HorizontalMode::kStopped) continue;
-        swing_.on_horizontal_release(axis, t);
         held_retreat_ = true;
-        Eigen::Vector3d target = swing_.target_m();
-        target[axis] = contact_position_[static_cast<std::size_t>(axis)] -
-                       contact_direction_[static_cast<std::size_t>(axis)] * rp.retreat_m;
-        swing_.set_target(target);
-        footprints_[static_cast<std::size_t>(ph.footprint)].sole_m.head<2>() = target.head<2>();
-        pending_replan_ = true;
+        retreat_behind_contact(axis, t);
       }
     }
     if (!(swinging && airborne_ && rp.phase_gains)) {
@@ -405,19 +411,12 @@ void WalkingController::react(double t) {
         } else {
           // A release this close to the planned landing cannot carry the foot over what it hit:
           // the foot stays stopped and lands where it is (the paper's 3 cm case).
-          const double t_land = (phase_start_tick_ + phases_[phase_index_].ticks) * kControlPeriod_s;
-          if (rp.swing_replan && t_land - t < rp.release_min_time_to_landing_s) {
+          if (rp.swing_replan && t_land_now - t < rp.release_min_time_to_landing_s) {
             // The foot is not released. It has sprung forward as the contact force vanished
             // (the obstacle is now below it): bring it back to where it touched, a little
             // behind, so that it lands in front of the obstacle, not on its edge.
-            swing_.on_horizontal_release(axis, t);
             swing_record_.held_release_z_m = swing_command_.z();
-            Eigen::Vector3d target = swing_.target_m();
-            target[axis] = contact_position_[static_cast<std::size_t>(axis)] -
-                           contact_direction_[static_cast<std::size_t>(axis)] * rp.retreat_m;
-            swing_.set_target(target);
-            footprints_[static_cast<std::size_t>(ph.footprint)].sole_m.head<2>() = target.head<2>();
-            pending_replan_ = true;
+            retreat_behind_contact(axis, t);
             continue;
           }
           if (rp.swing_replan) {

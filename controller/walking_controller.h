@@ -88,6 +88,8 @@ class WalkingController {
   void stabilize(const PatternGeneratorOutput& pg);
   void react(double t);
   void land(int foot, const Eigen::Vector3d& position);
+  /// A held swing foot stops waiting for a release and retreats behind where it touched.
+  void retreat_behind_contact(int axis, double t);
   void update_rolling(double t);
   void add_event(EventKind kind, int foot, int axis, double value, const Eigen::Vector3d& position,
                  const Eigen::Vector3d& target);
