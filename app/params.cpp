@@ -132,6 +132,9 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   r.landing_settle_force_n = p.get_double(q + "landing_settle_force_n", 0.0, 2000.0);
   r.landing_settle_delay_s = p.get_double(q + "landing_settle_delay_s", 0.0, 2.0);
   r.off_plan_damping_nms_rad = p.get_double(q + "off_plan_damping_nms_rad", 0.0, 1e5);
+  r.off_plan_tilt_rad = p.get_double(q + "off_plan_tilt_rad", 0.0, 0.5);
+  r.off_plan_tilt_window_s = p.get_double(q + "off_plan_tilt_window_s", 0.0, 2.0);
+  r.tilted_damping_nms_rad = p.get_double(q + "tilted_damping_nms_rad", 0.0, 1e5);
   (void)kBig;
   c.validate();
   return c;
@@ -187,6 +190,8 @@ const std::vector<std::pair<std::string, std::string>>& controller_keys_added_wi
       {"controller.reactive.landing_settle_in_landing_phase", "false"},
       {"controller.reactive.off_plan_damping_nms_rad", "0"},
       {"controller.reactive.retreat_at_release_deadline", "false"},
+      {"controller.reactive.landing_height_from_feet", "false"},
+      {"controller.reactive.off_plan_tilt_rad", "0"},
   };
   return keys;
 }

@@ -288,6 +288,7 @@ void WalkingController::land(int foot, const Eigen::Vector3d& position) {
   last_landed_foot_ = foot;
   const bool off_plan = params_.reactive.phase_gains && unexpected;
   landed_off_plan_[static_cast<std::size_t>(foot)] = off_plan;
+  landed_tilted_[static_cast<std::size_t>(foot)] = false;
   if (off_plan) {
     landing_ticks_left_[static_cast<std::size_t>(foot)] = to_ticks(params_.reactive.landing_compliance_s);
     edge_pivot_valid_[static_cast<std::size_t>(foot)] = false;
@@ -711,6 +712,17 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
     const double fz = fz_[fi];
     const bool landing = landing_ticks_left_[fi] > 0;
     const bool swinging = ph.type == WalkPhase::kSingleSupport && ph.swing_foot == f;
+    // A landing on the plan whose loaded sole then tilts found ground other than the planned
+    // floor (a slope under the whole sole): from then on it is off the plan too.
+    const double since_touch_s = static_cast<double>(tick_) * kControlPeriod_s - touch_time_s_[fi];
+    if (rp.phase_gains && rp.off_plan_tilt_rad > 0.0 && !landed_off_plan_[fi] && !swinging &&
+        since_touch_s < rp.off_plan_tilt_window_s && fz > sp.ground_follow_min_load * weight) {
+      const Eigen::Vector2d tilt = roll_pitch_of(kin_.frame_pose(est_state_, kin_.sole_frame(f)).linear());
+      if (std::abs(tilt.x()) > rp.off_plan_tilt_rad || std::abs(tilt.y()) > rp.off_plan_tilt_rad) {
+        landed_off_plan_[fi] = true;
+        landed_tilted_[fi] = true;
+      }
+    }
     const bool touching = sp.enabled && (landing || !swinging) && fz > (landing ? rp.vertical_release_n : sp.damping_min_force_n);
     const std::array<double, 2> d_before = d;
     if (touching && landing) {
@@ -738,7 +750,8 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
     } else if (touching && share[fi] > 0.0) {
       const Eigen::Vector2d err = cop_ref[fi] - foot_planned_[fi].head<2>() - cop_sole_[fi];
       // Softer on a foot that landed off the plan: its sole turns onto a ground it did not expect.
-      const double D = landed_off_plan_[fi] && rp.off_plan_damping_nms_rad > 0.0 ? rp.off_plan_damping_nms_rad : sp.damping_nms_rad;
+      double D = landed_off_plan_[fi] && rp.off_plan_damping_nms_rad > 0.0 ? rp.off_plan_damping_nms_rad : sp.damping_nms_rad;
+      if (landed_tilted_[fi] && rp.tilted_damping_nms_rad > 0.0) D = rp.tilted_damping_nms_rad;
       d[1] += dt * (err.x() * fz / D - (d[1] - hold[1]) / sp.damping_time_constant_s);   // pitch
       d[0] += dt * (-err.y() * fz / D - (d[0] - hold[0]) / sp.damping_time_constant_s);  // roll
       // Ground following: a loaded sole whose centre of pressure is well inside it rests on the

@@ -119,8 +119,9 @@ struct ReactiveParams {
   /// the heights the two feet stand at when it lifts off, each found by that foot's own landing,
   /// instead of the plan's: the controller cannot see the terrain, but its feet have felt it.
   /// With the plan's floor height every landing on a field of 0-3 cm tiles comes early, up to
-  /// 3 cm above where the descent aims, at full speed. false: the plan's height.
-  bool landing_height_from_feet = false;
+  /// 3 cm above where the descent aims, at full speed. false: the plan's height (the behaviour
+  /// before this key became the default).
+  bool landing_height_from_feet = true;
   double retreat_m = 0.02;  ///< a foot not released lands this far behind where it touched
   /// A foot that landed in front of what stopped it (not released) remembers it: its next swing
   /// from there rises to the height at which the obstacle let go of it (or its apex) before it
@@ -207,6 +208,21 @@ struct ReactiveParams {
   /// with sensor noise. Measured in the README: random tile fields of tuning seeds 101-300, 116 of
   /// 200 walked against 39 without it.
   double off_plan_damping_nms_rad = 400.0;
+  /// A landing within the tolerances above, on the plan, whose sole then tilts: within
+  /// off_plan_tilt_window_s of its touch-down, while it carries more than
+  /// StabilizerParams::ground_follow_min_load of the weight, the sole's roll or pitch (IMU +
+  /// encoders, as ground following reads it) goes beyond off_plan_tilt_rad. The ground under it
+  /// is then not the planned flat floor: the foot is treated as landed off the plan (no landing
+  /// phase, it is already loaded) with the foot damping tilted_damping_nms_rad until it lifts
+  /// off (0: off_plan_damping_nms_rad). Found on the sustained sideways slope (side_slope.yaml):
+  /// the downhill foot lands flat, within 5 mm of the planned height, on its inner edge; as it
+  /// takes the weight its sole turns 0.033 rad onto the slope and, stiff, takes the body with it
+  /// (waist roll 0.02-0.05 rad outward in every single support on it) until the DCM runs out over
+  /// the outer rim: with sensor noise (seeds 21-40) 17 falls in 20 without this, none with it.
+  /// 0: off (the behaviour before this key). Only with phase_gains.
+  double off_plan_tilt_rad = 0.015;
+  double off_plan_tilt_window_s = 0.3;
+  double tilted_damping_nms_rad = 200.0;
 
   void validate() const;
   FootAdmittanceGains swing_gains() const;

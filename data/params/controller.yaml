@@ -67,7 +67,7 @@ controller:
     horizontal_release_ticks: 6
     release_min_time_to_landing_s: 0.3  # a later release is not acted on: the foot lands where it stopped
     retreat_at_release_deadline: true  # from then on a foot still held retreats at once (no wait for a release)
-    landing_height_from_feet: false    # a swing comes down to the mean height of both feet, not the plan's
+    landing_height_from_feet: true     # a swing comes down to the mean height of both feet, not the plan's
     release_delay_max_s: 0.1         # on release the landing comes later by the time held, at most this
     release_capture_gain: 0.3        # ... and the landing target moves outward by this fraction of the lateral DCM drift that delay adds ...
     release_capture_max_m: 0.04      # ... at most this
@@ -95,3 +95,6 @@ controller:
     landing_settle_force_n: 100.0    # ... when it is expected to carry more than this ...
     landing_settle_delay_s: 0.03     # ... and has not touched for this long
     off_plan_damping_nms_rad: 400.0  # foot damping D_R of a foot that landed off the plan, until its lift-off (0: damping_nms_rad)
+    off_plan_tilt_rad: 0.015         # a foot landed on the plan whose loaded sole tilts beyond this ...
+    off_plan_tilt_window_s: 0.3      # ... within this of its touch-down counts as off the plan ...
+    tilted_damping_nms_rad: 200.0    # ... with this foot damping until its lift-off (0: off_plan_damping_nms_rad)

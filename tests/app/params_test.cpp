@@ -100,6 +100,20 @@ TEST(AddMissingControllerDefaults, ALogFromBeforeTheRetreatAtTheReleaseDeadlineW
   EXPECT_TRUE(now.reactive.retreat_at_release_deadline);
 }
 
+// A log from before the landing height from the feet and the tilted sole's softer damping
+// replays with the plan's landing height and without the tilt test.
+TEST(AddMissingControllerDefaults, ALogFromBeforeTheFeetHeightAndTheTiltTestGetsNeither) {
+  ParamSet old_log = without({"controller.reactive.landing_height_from_feet", "controller.reactive.off_plan_tilt_rad",
+                              "controller.reactive.off_plan_tilt_window_s", "controller.reactive.tilted_damping_nms_rad"});
+  EXPECT_EQ(add_missing_controller_defaults(old_log, "old.mcap").size(), 4u);
+  const controller::ControllerParams then = bind_controller_params(old_log);
+  EXPECT_FALSE(then.reactive.landing_height_from_feet);
+  EXPECT_EQ(then.reactive.off_plan_tilt_rad, 0.0);
+  const controller::ControllerParams now = bind_controller_params(load_param_files(project_data_dir() + "/params"));
+  EXPECT_TRUE(now.reactive.landing_height_from_feet);
+  EXPECT_GT(now.reactive.off_plan_tilt_rad, 0.0);
+}
+
 TEST(AddMissingControllerDefaults, ACompleteLogIsLeftAsItIs) {
   ParamSet log = load_param_files(project_data_dir() + "/params");
   const ParamSet before = log;

@@ -368,8 +368,8 @@ void expect_upright_only_with_ground_following(const std::string& scenario, doub
 // the walk is completed upright. Checked on three configurations, each against the bound it was
 // measured with: ground following as first built (gain 2 1/s, no dead band, no lead, the landing
 // rules and the stance damping of that time): 0.9 deg, bound 2; ground following as it is with
-// the stance damping for every foot: 3.5 deg, bound 4; the default, whose softer damping off the
-// plan (a few of these landings are) costs some tilt: 4.2 deg, bound 5.
+// the stance damping for every foot: 3.5 deg, bound 4; the default (with the tilted sole's
+// softer damping, see the next test): 2.3 deg, bound 3.
 TEST(Reactive, GroundFollowingKeepsTheBodyUprightOnASustainedSidewaysSlope) {
   const std::string slope = "data/scenarios/side_slope.yaml";
   const WalkRun first = walk(slope, {"controller.stabilizer.ground_follow_gain_1_s=2",
@@ -383,16 +383,41 @@ TEST(Reactive, GroundFollowingKeepsTheBodyUprightOnASustainedSidewaysSlope) {
   expect_upright_only_with_ground_following(slope, 4.0, {"controller.reactive.off_plan_damping_nms_rad=0"});
   const WalkRun method = walk(slope, {});
   expect_every_step(method.summary);
-  EXPECT_LT(method.summary.max_tilt_deg, 5.0);
+  EXPECT_LT(method.summary.max_tilt_deg, 3.0);
+}
+
+// On the same slope the downhill (right) foot lands flat on its inner edge within 5 mm of the
+// planned height and on time: on the plan, so stiff. As it takes the weight its sole turns onto
+// the slope and takes the body with it (waist roll outward in every single support on it) until
+// the DCM runs out over the outer rim. Its sole's tilt (IMU + encoders) while it is loaded, soon
+// after the landing, marks it as landed off the plan, with a softer foot damping: the ankle
+// turns instead of the body. Measured: with sensor noise (seeds 21-40) no fall in 20 with it,
+// 20 in 20 without; without noise it falls without it too.
+TEST(Reactive, ASoleThatTiltsAfterAnOnPlanLandingTurnsOntoTheSlopeAndTheBodyStaysUpright) {
+  const std::string slope = "data/scenarios/side_slope.yaml";
+  for (const std::string seed : {"", "21", "24"}) {
+    std::vector<std::string> sets;
+    if (!seed.empty()) sets = {"sim.sensor_noise=true", "seed=" + seed};
+    const WalkRun tilted = walk(slope, sets);
+    expect_every_step(tilted.summary);
+    sets.push_back("controller.reactive.off_plan_tilt_rad=0");
+    const WalkRun stiff = walk(slope, sets);
+    EXPECT_TRUE(stiff.summary.fell) << "noise seed '" << seed << "': tilt " << stiff.summary.max_tilt_deg << " deg";
+  }
 }
 
 // A folded tile under one landing (folded_tile.yaml, a 2 cm valley): the flat sole rests on two
 // opposite corners, a line through its centre, and tips on it as the body moves over it. Ground
 // following turns the ankle with the tipping sole (and leads it on while it tips), so the sole
 // comes down onto the tile and the body stays upright (3.0 deg at most, measured); without it
-// the sole carries the body over and the robot falls.
+// the sole carries the body over and the robot falls. So with the plan's landing height; with
+// the landing height from the feet (the default) the foot comes down nearer its planned time and
+// the noise-free walk is completed without ground following too (tilt 2.1 against 1.3 deg), but
+// with sensor noise it falls without it 3 times in 5 (seeds 21-25; with it none): tested on 22.
 TEST(Reactive, GroundFollowingPutsASoleTippingOnAFoldDownOntoTheTile) {
-  expect_upright_only_with_ground_following("data/scenarios/folded_tile.yaml", 4.0);
+  const std::string fold = "data/scenarios/folded_tile.yaml";
+  expect_upright_only_with_ground_following(fold, 4.0, {"controller.reactive.landing_height_from_feet=false"});
+  expect_upright_only_with_ground_following(fold, 4.0, {"sim.sensor_noise=true", "seed=22"});
 }
 
 // An unseen 4.4 deg ramp rising forward under one landing: the sole comes down on its toe and,
@@ -417,17 +442,20 @@ TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
 // random_tiles.yaml: one of the random tile fields (tuning seed 135; every tile its own corners
 // in 0-3 cm, steps between tiles). Its soles land on tilted and warped tiles off the plan and
 // must turn onto them while they carry the body: with the softer foot damping of a foot that
-// landed off the plan every step is taken (tilt 1.5 deg at most, measured); with the stance
-// damping for every foot the sole turns too slowly, the body tips with it and the robot falls.
+// landed off the plan every step is taken (tilt 2.0 deg at most, measured); with the stance
+// damping for every foot the sole turns too slowly, the body tips with it and the robot falls
+// (the stance damping for every foot: off_plan_damping_nms_rad 0 and no tilt test, whose softer
+// damping of an on-plan landing on a tilted tile walks this field by itself, 2.8 deg).
 TEST(Reactive, RandomTileFieldIsWalkedWithTheSofterDampingOffThePlan) {
   const WalkRun method = walk("data/scenarios/random_tiles.yaml", {});
   expect_every_step(method.summary);
   EXPECT_LT(method.summary.max_tilt_deg, 3.0);
-  const WalkRun stiff = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.off_plan_damping_nms_rad=0"});
+  const WalkRun stiff = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.off_plan_damping_nms_rad=0",
+                                                                  "controller.reactive.off_plan_tilt_rad=0"});
   EXPECT_TRUE(stiff.summary.fell);
 }
 
-// landing_height_from_feet (off by default): each swing comes down to the mean height of the
+// landing_height_from_feet (on by default): each swing comes down to the mean height of the
 // two feet at its lift-off instead of the plan's floor. On random_tiles.yaml every landing then
 // comes nearer its planned time (the plan's floor lies 0-3 cm under the tiles: with it 12 of 13
 // landings are early, by 42 ms on average; measured with the option 7 early, 2 late, 28 ms).
@@ -448,8 +476,8 @@ TEST(Reactive, SwingsAimedAtTheFeetsHeightLandNearerThePlannedTime) {
     *early = static_cast<int>(events_of(s, kRight, EventKind::kEarlyLanding).size() + events_of(s, kLeft, EventKind::kEarlyLanding).size());
     return n > 0 ? sum / n : 0.0;
   };
-  const WalkRun plan = walk("data/scenarios/random_tiles.yaml", {});
-  const WalkRun feet = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.landing_height_from_feet=true"});
+  const WalkRun plan = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.landing_height_from_feet=false"});
+  const WalkRun feet = walk("data/scenarios/random_tiles.yaml", {});
   expect_every_step(feet.summary);
   int early_plan = 0, early_feet = 0;
   const double off_plan = mean_landing_offset_s(plan.summary, &early_plan);
@@ -515,13 +543,13 @@ TEST(Reactive, PaperThreeCentimetresIsNotReleasedAndTheFootLandsWhereItStopped) 
   }
 }
 
-// paper_3cm with sensor noise (seed 36): the toe of the held foot scrapes along the block's top
+// paper_3cm with sensor noise (seed 24): the toe of the held foot scrapes along the block's top
 // edge and the block never lets go of it. From release_min_time_to_landing_s before the planned
 // landing the foot retreats at once (retreat_at_release_deadline) and lands on the floor in front
 // of the block; waiting for the release instead, it comes down on the block's edge and the robot
-// falls (measured: 0.2 cm against 3.05 cm high).
+// falls (measured: 0.2 cm against 3.1 cm high; waiting, seeds 21-60 land on the edge 5 times).
 TEST(Reactive, AHeldFootRetreatsAtTheReleaseDeadlineAndLandsInFrontOfTheBlock) {
-  const std::vector<std::string> noise = {"sim.sensor_noise=true", "seed=36"};
+  const std::vector<std::string> noise = {"sim.sensor_noise=true", "seed=24"};
   auto second_right_landing_z = [](const WalkSummary& s) {
     const auto lands = events_of(s, kRight, EventKind::kLanding);
     return lands.size() > 1 ? lands[1].position_m[2] : -1.0;
@@ -566,7 +594,10 @@ TEST(Reactive, AblationsOnPaperThreeCentimetres) {
 // horizontal impulse of the method on the block); the paper's robot falls, ours (whose pattern
 // restarts from the measured COG at each landing) survives it here but tilts 2.3 times more
 // (3.9 vs 1.7 deg). Without the swing replanning the foot pushes on along its plan: survived,
-// with 1.8 times the impulse. Without the timing update the robot falls.
+// with 1.8 times the impulse. Without the timing update the released foot lands at its planned
+// time, 0.14 s before the method's late landing: the noise-free walk survives that (since the
+// landing height from the feet; it fell with the plan's), but with sensor noise it falls 15
+// times in 20 (seeds 21-40) against none for the method: tested on seed 22.
 TEST(Reactive, AblationsOnPaperTwoCentimetresDifferFromTheMethod) {
   const WalkRun method = walk("data/scenarios/paper_2cm.yaml", {});
   const WalkRun no_gains = walk("data/scenarios/paper_2cm.yaml", {"controller.reactive.phase_gains=false"});
@@ -581,7 +612,13 @@ TEST(Reactive, AblationsOnPaperTwoCentimetresDifferFromTheMethod) {
   EXPECT_GT(no_gains.summary.swing_horizontal_impulse_ns, 1.5 * j);
   EXPECT_GT(no_replan.summary.swing_horizontal_impulse_ns, 1.5 * j)
       << "no swing_replan: " << no_replan.summary.swing_horizontal_impulse_ns << " N s, method " << j;
-  EXPECT_TRUE(no_timing.summary.fell);
+  EXPECT_TRUE(events_of(no_timing.summary, kRight, EventKind::kLateLanding).empty());
+  EXPECT_FALSE(events_of(method.summary, kRight, EventKind::kLateLanding).empty());
+  const std::vector<std::string> noise = {"sim.sensor_noise=true", "seed=22"};
+  std::vector<std::string> noisy_no_timing = noise;
+  noisy_no_timing.push_back("controller.reactive.update_timing=false");
+  EXPECT_FALSE(walk("data/scenarios/paper_2cm.yaml", noise).summary.fell);
+  EXPECT_TRUE(walk("data/scenarios/paper_2cm.yaml", noisy_no_timing).summary.fell);
 }
 
 }  // namespace
