@@ -91,6 +91,8 @@ struct StabilizerParams {
 ///  - after a landing off the planned ground, until that foot lifts off again: its foot damping
 ///    (eq. (18)) is softer (off_plan_damping_nms_rad), so the sole keeps turning onto the tilted
 ///    or warped ground it found while it carries the body; on the planned ground it stays stiff.
+///  - after a landing on the plan whose loaded sole then tilts (off_plan_tilt_rad): softer still
+///    (tilted_damping_nms_rad) until its lift-off; no landing phase (the sole is loaded already).
 /// With phase_gains false the swing foot gets the stance gains (stiff, K_f = 0) too: nothing
 /// yields, x_c stays 0 and no horizontal collision can be detected.
 struct ReactiveParams {
@@ -218,7 +220,8 @@ struct ReactiveParams {
   /// the downhill foot lands flat, within 5 mm of the planned height, on its inner edge; as it
   /// takes the weight its sole turns 0.033 rad onto the slope and, stiff, takes the body with it
   /// (waist roll 0.02-0.05 rad outward in every single support on it) until the DCM runs out over
-  /// the outer rim: with sensor noise (seeds 21-40) 17 falls in 20 without this, none with it.
+  /// the outer rim: with sensor noise (seeds 21-40) 20 falls in 20 without this (17 with the
+  /// plan's landing height), none with it; with 150 or 300 N m s/rad instead of 200, 7 and 6.
   /// 0: off (the behaviour before this key). Only with phase_gains.
   double off_plan_tilt_rad = 0.015;
   double off_plan_tilt_window_s = 0.3;

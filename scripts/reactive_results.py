@@ -226,7 +226,8 @@ def main():
         for name, _ in VARIANTS:
             print("| %s | %d / %d | %d / %d |" % (name, counts[name], a.fields, smooth[name], a.fields))
     if a.tuning_fields > 0:
-        variants = [("method", []), ("stance damping for every foot", ["controller.reactive.off_plan_damping_nms_rad=0"])]
+        variants = [("method", []), ("stance damping for every foot", ["controller.reactive.off_plan_damping_nms_rad=0",
+                                                         "controller.reactive.off_plan_tilt_rad=0"])]
         jobs, names = [], []
         for seed in range(101, 101 + a.tuning_fields):
             path = os.path.join(a.out, "tuning_%d.yaml" % seed)
