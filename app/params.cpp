@@ -132,6 +132,8 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   r.landing_settle_force_n = p.get_double(q + "landing_settle_force_n", 0.0, 2000.0);
   r.landing_settle_delay_s = p.get_double(q + "landing_settle_delay_s", 0.0, 2.0);
   r.off_plan_damping_nms_rad = p.get_double(q + "off_plan_damping_nms_rad", 0.0, 1e5);
+  r.rise_to_stance_height = p.get_bool(q + "rise_to_stance_height");
+  r.rise_to_stance_margin_m = p.get_double(q + "rise_to_stance_margin_m", 0.0, 0.1);
   r.off_plan_tilt_rad = p.get_double(q + "off_plan_tilt_rad", 0.0, 0.5);
   r.off_plan_tilt_window_s = p.get_double(q + "off_plan_tilt_window_s", 0.0, 2.0);
   r.tilted_damping_nms_rad = p.get_double(q + "tilted_damping_nms_rad", 0.0, 1e5);
@@ -192,6 +194,7 @@ const std::vector<std::pair<std::string, std::string>>& controller_keys_added_wi
       {"controller.reactive.retreat_at_release_deadline", "false"},
       {"controller.reactive.landing_height_from_feet", "false"},
       {"controller.reactive.off_plan_tilt_rad", "0"},
+      {"controller.reactive.rise_to_stance_height", "false"},
   };
   return keys;
 }

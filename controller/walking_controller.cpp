@@ -233,6 +233,15 @@ void WalkingController::enter_phase(std::size_t index) {
     }
     st.lift_off_s = t;
     st.landing_s = t + ph.ticks * kControlPeriod_s;
+    // The stance foot's height is ground the swing crosses: the apex clears it too, and a foot
+    // that stands lower first rises to about that height before it moves forward.
+    const double stance_z = foot_planned_[static_cast<std::size_t>(1 - ph.swing_foot)].z();
+    if (params_.reactive.rise_to_stance_height) {
+      st.min_apex_m = std::max(st.min_apex_m, stance_z + params_.swing.swing_height_m);
+      if (stance_z - params_.reactive.rise_to_stance_margin_m > st.start_m.z()) {
+        st.horizontal_start_height_m = stance_z - params_.reactive.rise_to_stance_margin_m;
+      }
+    }
     Obstacle& ob = obstacle_[static_cast<std::size_t>(ph.swing_foot)];
     if (ob.valid && (ob.at_m - st.start_m.head<2>()).norm() < kObstacleRecall_m) {
       st.min_apex_m = ob.top_m + params_.reactive.obstacle_clearance_m;

@@ -124,6 +124,18 @@ struct ReactiveParams {
   /// 3 cm above where the descent aims, at full speed. false: the plan's height (the behaviour
   /// before this key became the default).
   bool landing_height_from_feet = true;
+  /// The stance foot's height counts as ground the swing crosses: the apex is swing_height_m
+  /// above the higher of the two feet (not only of start and target), and a swing that starts
+  /// more than rise_to_stance_margin_m below the stance foot first rises to within that margin
+  /// of the stance foot's height before it moves forward (eq. (11) starts from there). The ground
+  /// between a lower foot and a higher one is likely as high as the higher one (a step between
+  /// tiles), and a toe that moves forward at once, low, catches its edge. Only the feet's own
+  /// landing heights are used. The margin keeps the rise off on flat ground, where the feet
+  /// differ by a millimetre or so (with 0 paper_3cm's held foot is released: its swing then moves
+  /// forward a tick later). false: apex above start and target, forward from lift-off (the
+  /// behaviour before this key).
+  bool rise_to_stance_height = true;
+  double rise_to_stance_margin_m = 0.003;
   double retreat_m = 0.02;  ///< a foot not released lands this far behind where it touched
   /// A foot that landed in front of what stopped it (not released) remembers it: its next swing
   /// from there rises to the height at which the obstacle let go of it (or its apex) before it

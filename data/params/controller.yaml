@@ -68,6 +68,8 @@ controller:
     release_min_time_to_landing_s: 0.3  # a later release is not acted on: the foot lands where it stopped
     retreat_at_release_deadline: true  # from then on a foot still held retreats at once (no wait for a release)
     landing_height_from_feet: true     # a swing comes down to the mean height of both feet, not the plan's
+    rise_to_stance_height: true      # the swing's apex clears the stance foot too, and a lower foot rises to it before moving forward ...
+    rise_to_stance_margin_m: 0.003   # ... when it starts more than this below it
     release_delay_max_s: 0.1         # on release the landing comes later by the time held, at most this
     release_capture_gain: 0.3        # ... and the landing target moves outward by this fraction of the lateral DCM drift that delay adds ...
     release_capture_max_m: 0.04      # ... at most this

@@ -114,6 +114,15 @@ TEST(AddMissingControllerDefaults, ALogFromBeforeTheFeetHeightAndTheTiltTestGets
   EXPECT_GT(now.reactive.off_plan_tilt_rad, 0.0);
 }
 
+// A log from before the rise to the stance foot's height replays with the foot moving forward
+// from lift-off.
+TEST(AddMissingControllerDefaults, ALogFromBeforeTheRiseToTheStanceHeightMovesForwardAtOnce) {
+  ParamSet old_log = without({"controller.reactive.rise_to_stance_height", "controller.reactive.rise_to_stance_margin_m"});
+  EXPECT_EQ(add_missing_controller_defaults(old_log, "old.mcap").size(), 2u);
+  EXPECT_FALSE(bind_controller_params(old_log).reactive.rise_to_stance_height);
+  EXPECT_TRUE(bind_controller_params(load_param_files(project_data_dir() + "/params")).reactive.rise_to_stance_height);
+}
+
 TEST(AddMissingControllerDefaults, ACompleteLogIsLeftAsItIs) {
   ParamSet log = load_param_files(project_data_dir() + "/params");
   const ParamSet before = log;

@@ -445,12 +445,18 @@ TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
 // landed off the plan every step is taken (tilt 2.0 deg at most, measured); with the stance
 // damping for every foot the sole turns too slowly, the body tips with it and the robot falls
 // (the stance damping for every foot: off_plan_damping_nms_rad 0 and no tilt test, whose softer
-// damping of an on-plan landing on a tilted tile walks this field by itself, 2.8 deg).
+// damping of an on-plan landing on a tilted tile walks this field by itself, 2.8 deg). So with
+// the swing's rise to the stance foot's height off; with it (the default) this field is walked
+// with the stance damping too (2.0 deg): the tuning fields in the README show the damping's
+// worth there.
 TEST(Reactive, RandomTileFieldIsWalkedWithTheSofterDampingOffThePlan) {
   const WalkRun method = walk("data/scenarios/random_tiles.yaml", {});
   expect_every_step(method.summary);
   EXPECT_LT(method.summary.max_tilt_deg, 3.0);
-  const WalkRun stiff = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.off_plan_damping_nms_rad=0",
+  const WalkRun no_rise = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.rise_to_stance_height=false"});
+  expect_every_step(no_rise.summary);
+  const WalkRun stiff = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.rise_to_stance_height=false",
+                                                                  "controller.reactive.off_plan_damping_nms_rad=0",
                                                                   "controller.reactive.off_plan_tilt_rad=0"});
   EXPECT_TRUE(stiff.summary.fell);
 }
@@ -476,14 +482,32 @@ TEST(Reactive, SwingsAimedAtTheFeetsHeightLandNearerThePlannedTime) {
     *early = static_cast<int>(events_of(s, kRight, EventKind::kEarlyLanding).size() + events_of(s, kLeft, EventKind::kEarlyLanding).size());
     return n > 0 ? sum / n : 0.0;
   };
-  const WalkRun plan = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.landing_height_from_feet=false"});
-  const WalkRun feet = walk("data/scenarios/random_tiles.yaml", {});
+  // Measured with the swing's rise to the stance foot's height off, as this was built (with it
+  // the plan's height falls on this field, 12.4 s, so its landings cannot all be counted).
+  const WalkRun plan = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.landing_height_from_feet=false",
+                                                                 "controller.reactive.rise_to_stance_height=false"});
+  const WalkRun feet = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.rise_to_stance_height=false"});
   expect_every_step(feet.summary);
   int early_plan = 0, early_feet = 0;
   const double off_plan = mean_landing_offset_s(plan.summary, &early_plan);
   const double off_feet = mean_landing_offset_s(feet.summary, &early_feet);
   EXPECT_LT(off_feet, 0.75 * off_plan) << off_feet << " s against " << off_plan << " s";
   EXPECT_LT(early_feet, early_plan);
+}
+
+// step_up.yaml: a 2 cm platform under both feet from x = 0.4 m on. The left foot steps onto it
+// late in its first swing; the right foot's next swing starts on the floor and would cross the
+// platform's edge early, still low, as the paper's tile. Standing 2 cm below the stance foot, it
+// first rises to that height (rise_to_stance_height) and does not touch the edge (measured: no
+// horizontal contact, swing impulse 5.5 N s); moving forward at once it hits the edge, is stopped
+// and released (21.1 N s).
+TEST(Reactive, AFootBelowTheStanceFootRisesToItsHeightBeforeItMovesForward) {
+  const WalkRun rise = walk("data/scenarios/step_up.yaml", {});
+  expect_every_step(rise.summary);
+  EXPECT_TRUE(events_of(rise.summary, kRight, EventKind::kHorizontalContact).empty());
+  const WalkRun at_once = walk("data/scenarios/step_up.yaml", {"controller.reactive.rise_to_stance_height=false"});
+  EXPECT_FALSE(events_of(at_once.summary, kRight, EventKind::kHorizontalContact).empty());
+  EXPECT_GT(at_once.summary.swing_horizontal_impulse_ns, 2.0 * rise.summary.swing_horizontal_impulse_ns);
 }
 
 // rough.yaml: 12 steps over a Fig. 8-like field of tiles (corner heights 0-2.5 cm) whose first
