@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "robot/input_error.h"
 
@@ -226,16 +227,14 @@ void WalkingController::enter_phase(std::size_t index) {
     SwingStep st;
     st.start_m = foot_planned_[static_cast<std::size_t>(ph.swing_foot)];
     st.target_m = footprints_[static_cast<std::size_t>(ph.footprint)].sole_m;
+    const double stance_z = foot_planned_[static_cast<std::size_t>(1 - ph.swing_foot)].z();
     // Where the feet have found the ground, not where the plan put it (the plan's height stays
     // the reference of the off-plan test at landing).
-    if (params_.reactive.landing_height_from_feet) {
-      st.target_m.z() = 0.5 * (st.start_m.z() + foot_planned_[static_cast<std::size_t>(1 - ph.swing_foot)].z());
-    }
+    if (params_.reactive.landing_height_from_feet) st.target_m.z() = 0.5 * (st.start_m.z() + stance_z);
     st.lift_off_s = t;
     st.landing_s = t + ph.ticks * kControlPeriod_s;
     // The stance foot's height is ground the swing crosses: the apex clears it too, and a foot
     // that stands lower first rises to about that height before it moves forward.
-    const double stance_z = foot_planned_[static_cast<std::size_t>(1 - ph.swing_foot)].z();
     if (params_.reactive.rise_to_stance_height) {
       st.min_apex_m = std::max(st.min_apex_m, stance_z + params_.swing.swing_height_m);
       if (stance_z - params_.reactive.rise_to_stance_margin_m > st.start_m.z()) {
@@ -721,12 +720,19 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
     const double fz = fz_[fi];
     const bool landing = landing_ticks_left_[fi] > 0;
     const bool swinging = ph.type == WalkPhase::kSingleSupport && ph.swing_foot == f;
+    // The sole's roll and pitch from the IMU and the encoders, computed once per foot and tick
+    // when the tilt test or ground following needs it.
+    std::optional<Eigen::Vector2d> sole_angle;
+    auto sole_roll_pitch = [&]() -> const Eigen::Vector2d& {
+      if (!sole_angle) sole_angle = roll_pitch_of(kin_.frame_pose(est_state_, kin_.sole_frame(f)).linear());
+      return *sole_angle;
+    };
     // A landing on the plan whose loaded sole then tilts found ground other than the planned
     // floor (a slope under the whole sole): from then on it is off the plan too.
     const double since_touch_s = static_cast<double>(tick_) * kControlPeriod_s - touch_time_s_[fi];
     if (rp.phase_gains && rp.off_plan_tilt_rad > 0.0 && !landed_off_plan_[fi] && !swinging &&
         since_touch_s < rp.off_plan_tilt_window_s && fz > sp.ground_follow_min_load * weight) {
-      const Eigen::Vector2d tilt = roll_pitch_of(kin_.frame_pose(est_state_, kin_.sole_frame(f)).linear());
+      const Eigen::Vector2d& tilt = sole_roll_pitch();
       if (std::abs(tilt.x()) > rp.off_plan_tilt_rad || std::abs(tilt.y()) > rp.off_plan_tilt_rad) {
         landed_off_plan_[fi] = true;
         landed_tilted_[fi] = true;
@@ -775,7 +781,7 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
                           std::abs(c.x()) < sp.ground_follow_cop_fraction * sole_half_length_m_ &&
                           std::abs(c.y()) < sp.ground_follow_cop_fraction * sole_half_width_m_;
       if (follow) {
-        const Eigen::Vector2d ground = roll_pitch_of(kin_.frame_pose(est_state_, kin_.sole_frame(f)).linear());
+        const Eigen::Vector2d ground = sole_roll_pitch();
         const bool have_turn = follow_tick_[fi] + 1 == static_cast<std::int64_t>(tick_);
         const Eigen::Vector2d turn = have_turn ? Eigen::Vector2d(ground - follow_ground_rad_[fi]) : Eigen::Vector2d::Zero();
         follow_ground_rad_[fi] = ground;
