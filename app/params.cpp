@@ -47,6 +47,7 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   c.final_shift_s = p.get_double("controller.final_shift_s", 0.05, 5.0);
   c.lookahead_steps = p.get_int("controller.lookahead_steps", 1, 12);
   c.measured_state_at_landing = p.get_bool("controller.measured_state_at_landing");
+  c.ik_clamp_to_limits = p.get_bool("controller.ik_clamp_to_limits");
   c.measured_state_gain = p.get_double("controller.measured_state_gain", 0.0, 1.0);
   c.measured_state_band_m = p.get_double("controller.measured_state_band_m", 0.0, 1.0);
   c.measured_state_band_m_s = p.get_double("controller.measured_state_band_m_s", 0.0, 10.0);
@@ -134,6 +135,7 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   r.off_plan_damping_nms_rad = p.get_double(q + "off_plan_damping_nms_rad", 0.0, 1e5);
   r.rise_to_stance_height = p.get_bool(q + "rise_to_stance_height");
   r.rise_to_stance_margin_m = p.get_double(q + "rise_to_stance_margin_m", 0.0, 0.1);
+  r.rise_wait_max_extension = p.get_double(q + "rise_wait_max_extension", 0.5, 1.0);
   r.off_plan_tilt_rad = p.get_double(q + "off_plan_tilt_rad", 0.0, 0.5);
   r.off_plan_tilt_window_s = p.get_double(q + "off_plan_tilt_window_s", 0.0, 2.0);
   r.tilted_damping_nms_rad = p.get_double(q + "tilted_damping_nms_rad", 0.0, 1e5);
@@ -195,6 +197,8 @@ const std::vector<std::pair<std::string, std::string>>& controller_keys_added_wi
       {"controller.reactive.landing_height_from_feet", "false"},
       {"controller.reactive.off_plan_tilt_rad", "0"},
       {"controller.reactive.rise_to_stance_height", "false"},
+      {"controller.reactive.rise_wait_max_extension", "1"},
+      {"controller.ik_clamp_to_limits", "false"},
   };
   return keys;
 }

@@ -295,6 +295,12 @@ LegJacobian Kinematics::leg_jacobian(int foot, const Eigen::Isometry3d& X_WB, co
   return J;
 }
 
+double Kinematics::leg_extension(int foot, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_WS) const {
+  const LegData& leg = legs_[static_cast<std::size_t>(foot)];
+  const Eigen::Vector3d p_B_ankle = (X_WB.inverse() * X_WS * leg.X_AS.inverse()).translation();
+  return (p_B_ankle - leg.p_B_hip).norm() / leg.reach_m;
+}
+
 LegIkStatus Kinematics::solve_leg_ik(int foot, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_WS_target,
                                      const LegAngles& q_init, LegAngles& q_out, const LegIkOptions& options) const {
   const LegData& leg = legs_[static_cast<std::size_t>(foot)];
@@ -306,6 +312,7 @@ LegIkStatus Kinematics::solve_leg_ik(int foot, const Eigen::Isometry3d& X_WB, co
   Eigen::Matrix<double, 6, 1> q;
   for (int i = 0; i < 6; ++i) q(i) = q_init[static_cast<std::size_t>(i)];
   LegAngles qa{};
+  std::uint8_t held = 0;  // clamp_to_limits: joints the last step pushed beyond a limit
   for (int it = 0;; ++it) {
     for (int i = 0; i < 6; ++i) qa[static_cast<std::size_t>(i)] = q(i);
     Eigen::Isometry3d X_BS;
@@ -331,9 +338,18 @@ LegIkStatus Kinematics::solve_leg_ik(int foot, const Eigen::Isometry3d& X_WB, co
       dq *= options.max_step_rad / m;
     }
     q += dq;
+    if (options.clamp_to_limits) {
+      held = 0;
+      for (int i = 0; i < 6; ++i) {
+        const std::size_t a = static_cast<std::size_t>(leg.first_joint + i);
+        const double c = std::clamp(q(i), lower_rad_[a], upper_rad_[a]);
+        if (c != q(i)) held = static_cast<std::uint8_t>(held | (1u << i));
+        q(i) = c;
+      }
+    }
   }
   q_out = qa;
-  st.limit_mask = leg_limit_mask(foot, q_out);
+  st.limit_mask = options.clamp_to_limits ? held : leg_limit_mask(foot, q_out);
   st.limit_hit = st.limit_mask != 0;
   for (int i = 0; i < 6; ++i) {
     if (st.limit_mask & (1u << i)) {

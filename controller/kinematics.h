@@ -40,6 +40,12 @@ struct LegIkOptions {
   /// last steps are plain Newton steps), [0, 1e3].
   double damping = 1e-2;
   double max_step_rad = 0.4;  ///< largest change of any joint in one iteration, (0, 3.2]
+  /// Every iterate is clamped into the joint limits, so the returned angles always lie within
+  /// them: a target out of reach (a stretched leg) gives the closest pose with the joint held at
+  /// its limit (the knee straight), not an iterate through the singularity with the knee bent
+  /// backwards (which position servos cannot follow and turn into a jerk of the foot).
+  /// limit_hit / limit_mask / limit_joint then name the joints held at a limit by the last step.
+  bool clamp_to_limits = false;
   /// Throws InputError naming the field, the value and the allowed range.
   void validate() const;
 };
@@ -53,7 +59,7 @@ struct LegIkStatus {
   /// The ankle point of the target is farther from the hip than the leg's length (an upper bound
   /// from the model's link offsets); the solver still runs and returns its closest iterate.
   bool unreachable = false;
-  bool limit_hit = false;  ///< a returned angle lies outside [lower, upper] of its joint
+  bool limit_hit = false;  ///< a returned angle lies outside [lower, upper] of its joint (clamp_to_limits: was held at it)
   int limit_joint = -1;    ///< actuated index (kJointNames) of the first such joint, -1 when none
   std::uint8_t limit_mask = 0;  ///< bit i set when leg joint i (0 hip yaw .. 5 ankle roll) is outside
 };
@@ -121,6 +127,10 @@ class Kinematics {
   int ankle_link(int foot) const { return legs_[static_cast<std::size_t>(foot)].ankle_link; }
   /// Frame index of the waist IMU.
   int imu_frame() const { return imu_frame_; }
+  /// How stretched a leg would be with its sole at X_WS and the waist at X_WB: the distance
+  /// from the hip to the ankle over the leg's reach (an upper bound on that distance from the
+  /// model's link offsets; the knee is straight a little below 1).
+  double leg_extension(int foot, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_WS) const;
   /// Total mass of the model, kg.
   double total_mass_kg() const { return total_mass_kg_; }
   /// Joint limits in kJointNames order, rad.

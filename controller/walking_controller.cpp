@@ -82,6 +82,7 @@ WalkingController::WalkingController(const RobotModel& model, const ControllerPa
   waist_options_.leg_ik.position_tolerance_m = 1e-10;
   waist_options_.leg_ik.rotation_tolerance_rad = 1e-10;
   waist_options_.leg_ik.max_iterations = 20;
+  waist_options_.leg_ik.clamp_to_limits = params_.ik_clamp_to_limits;
   footprints_.reserve(static_cast<std::size_t>(walk_.steps) + 4);
   phases_.reserve(2 * static_cast<std::size_t>(walk_.steps) + 8);
 }
@@ -920,6 +921,15 @@ const ControllerOutput& WalkingController::step(const SensorFrame& s) {
   for (int f = 0; f < 2; ++f) {
     Eigen::Vector3d p = foot_planned_[static_cast<std::size_t>(f)];
     if (ph.type == WalkPhase::kSingleSupport && ph.swing_foot == f && !swing_contact_) {
+      if (swing_.waiting_to_rise() && params_.reactive.rise_wait_max_extension < 1.0) {
+        // A foot rising out of a hole waits to move forward only while its leg can still reach.
+        Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+        X_WB.linear() = roll_pitch(posture_[0], posture_[1]);
+        X_WB.translation() = waist_position_;
+        Eigen::Isometry3d X_S = Eigen::Isometry3d::Identity();
+        X_S.translation() = swing_.state().position_m;
+        if (kin_.leg_extension(f, X_WB, X_S) > params_.reactive.rise_wait_max_extension) swing_.end_horizontal_wait();
+      }
       p = swing_.advance(t).position_m + x_c_[static_cast<std::size_t>(f)];
       swing_command_ = p;
       swing_record_.max_z_m = std::max(swing_record_.max_z_m, p.z());

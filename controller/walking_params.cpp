@@ -96,6 +96,7 @@ void ReactiveParams::validate() const {
   check(off_plan_damping_nms_rad == 0.0 || (off_plan_damping_nms_rad >= 1.0 && off_plan_damping_nms_rad <= 1e5),
         p + "off_plan_damping_nms_rad", off_plan_damping_nms_rad, "0 (off) or in [1, 100000]");
   range(p + "rise_to_stance_margin_m", rise_to_stance_margin_m, 0.0, 0.1);
+  range(p + "rise_wait_max_extension", rise_wait_max_extension, 0.5, 1.0);
   range(p + "off_plan_tilt_rad", off_plan_tilt_rad, 0.0, 0.5);
   range(p + "off_plan_tilt_window_s", off_plan_tilt_window_s, 0.0, 2.0);
   check(tilted_damping_nms_rad == 0.0 || (tilted_damping_nms_rad >= 1.0 && tilted_damping_nms_rad <= 1e5),

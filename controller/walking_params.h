@@ -136,6 +136,14 @@ struct ReactiveParams {
   /// behaviour before this key).
   bool rise_to_stance_height = true;
   double rise_to_stance_margin_m = 0.003;
+  /// That rise waits for the foot only while the leg is not stretched: once the swing leg's
+  /// extension (Kinematics::leg_extension of the commanded sole, with the waist where the last
+  /// tick put it) passes this, the foot moves forward at once. A foot in a hole behind the body
+  /// (late_contact) would otherwise hold back while the body walks on, until its leg is out of
+  /// reach: the knee straightens against its limit, the inverse kinematics fails and the foot
+  /// jerks (falls with sensor noise). The knee is straight at about 0.955; on flat ground a swing
+  /// lifts off at about 0.93. 1: no limit (the behaviour before this key).
+  double rise_wait_max_extension = 0.945;
   double retreat_m = 0.02;  ///< a foot not released lands this far behind where it touched
   /// A foot that landed in front of what stopped it (not released) remembers it: its next swing
   /// from there rises to the height at which the obstacle let go of it (or its apex) before it
@@ -262,6 +270,11 @@ struct ControllerParams {
   int lookahead_steps = 4;                  ///< single supports planned ahead (terminal rest after)
   double zmp_forward_offset_m = 0.01;       ///< planned ZMP ahead of the ankle, in the sole frame
   double support_margin_m = 0.01;           ///< support polygon shrunk by this from the sole edges
+  /// The whole-body inverse kinematics keeps every leg joint within its limits
+  /// (LegIkOptions::clamp_to_limits): an out-of-reach sole target gives a straight knee and the
+  /// closest pose instead of a knee bent backwards. false: unclamped iterates (the behaviour
+  /// before this key; the servos then saw commands beyond the limits).
+  bool ik_clamp_to_limits = true;
   PatternGeneratorParams pattern;
   SwingParams swing;
   StabilizerParams stabilizer;

@@ -13,6 +13,7 @@ controller:
   lookahead_steps: 4             # single supports planned ahead; the COG comes to rest after them
   zmp_forward_offset_m: 0.01     # planned ZMP ahead of the ankle
   support_margin_m: 0.01         # support polygon shrunk by this from the sole edges
+  ik_clamp_to_limits: true       # the inverse kinematics keeps the leg joints within their limits (a stretched leg: knee straight)
   pattern:
     feedback_fast_pole_per_s: 50.0   # feedback poles {-w, -w, -this}
   swing:
@@ -69,7 +70,8 @@ controller:
     retreat_at_release_deadline: true  # from then on a foot still held retreats at once (no wait for a release)
     landing_height_from_feet: true     # a swing comes down to the mean height of both feet, not the plan's
     rise_to_stance_height: true      # the swing's apex clears the stance foot too, and a lower foot rises to it before moving forward ...
-    rise_to_stance_margin_m: 0.003   # ... when it starts more than this below it
+    rise_to_stance_margin_m: 0.003   # ... when it starts more than this below it ...
+    rise_wait_max_extension: 0.945   # ... but moves forward at once when its leg is this stretched (hip-ankle distance / reach)
     release_delay_max_s: 0.1         # on release the landing comes later by the time held, at most this
     release_capture_gain: 0.3        # ... and the landing target moves outward by this fraction of the lateral DCM drift that delay adds ...
     release_capture_max_m: 0.04      # ... at most this

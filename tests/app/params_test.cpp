@@ -123,6 +123,19 @@ TEST(AddMissingControllerDefaults, ALogFromBeforeTheRiseToTheStanceHeightMovesFo
   EXPECT_TRUE(bind_controller_params(load_param_files(project_data_dir() + "/params")).reactive.rise_to_stance_height);
 }
 
+// A log from before the leg-stretch limit on that rise and the clamped inverse kinematics
+// replays with neither.
+TEST(AddMissingControllerDefaults, ALogFromBeforeTheStretchLimitAndTheClampedIkGetsNeither) {
+  ParamSet old_log = without({"controller.reactive.rise_wait_max_extension", "controller.ik_clamp_to_limits"});
+  EXPECT_EQ(add_missing_controller_defaults(old_log, "old.mcap").size(), 2u);
+  const controller::ControllerParams then = bind_controller_params(old_log);
+  EXPECT_EQ(then.reactive.rise_wait_max_extension, 1.0);
+  EXPECT_FALSE(then.ik_clamp_to_limits);
+  const controller::ControllerParams now = bind_controller_params(load_param_files(project_data_dir() + "/params"));
+  EXPECT_LT(now.reactive.rise_wait_max_extension, 1.0);
+  EXPECT_TRUE(now.ik_clamp_to_limits);
+}
+
 TEST(AddMissingControllerDefaults, ACompleteLogIsLeftAsItIs) {
   ParamSet log = load_param_files(project_data_dir() + "/params");
   const ParamSet before = log;

@@ -319,6 +319,97 @@ TEST_P(KinematicsTest, LegIkReportsJointBeyondLimitUnclipped) {
   }
 }
 
+// clamp_to_limits: a sole target 3 cm beyond the straight leg gives the straight leg itself
+// (knee held at its limit, every angle within limits, residual the 3 cm), where the unclamped
+// solver is free to leave the limits; on reachable targets inside the limits both agree.
+// HRP-2's knee stops at 0 (straight); the test biped's allows -0.05 rad.
+TEST(KinematicsHrp2, LegIkClampedToLimitsGivesTheStraightLegForAnOutOfReachTarget) {
+  const RobotModel model = load_urdf_file(kHrp2);
+  const Kinematics kin(model);
+  KinematicsState st = kin.make_state();
+  LegIkOptions clamped;
+  clamped.clamp_to_limits = true;
+  for (int foot = 0; foot < 2; ++foot) {
+    const int first = foot == kRight ? JointIndex::kRightLeg : JointIndex::kLeftLeg;
+    const int knee = first + 3;
+    // The leg straight down (all leg angles 0: the knee at its lower limit 0).
+    ASSERT_EQ(kin.lower_limits_rad()[static_cast<std::size_t>(knee)], 0.0);
+    JointAngles q_straight = half_sitting_posture();
+    for (int i = 0; i < 6; ++i) q_straight[static_cast<std::size_t>(first + i)] = 0.0;
+    kin.forward(Eigen::Isometry3d::Identity(), q_straight, st);
+    const Eigen::Isometry3d X_straight = kin.frame_pose(st, kin.sole_frame(foot));
+    Eigen::Isometry3d target = X_straight;
+    target.translation().z() -= 0.03;
+    const LegAngles q_init = Kinematics::leg_of(foot, half_sitting_posture());
+    LegAngles q_sol{};
+    const LegIkStatus s = kin.solve_leg_ik(foot, Eigen::Isometry3d::Identity(), target, q_init, q_sol, clamped);
+    EXPECT_FALSE(s.converged);
+    EXPECT_TRUE(s.limit_hit);
+    EXPECT_EQ(s.limit_joint, knee) << kJointNames[static_cast<std::size_t>(s.limit_joint < 0 ? 0 : s.limit_joint)];
+    EXPECT_EQ(kin.leg_limit_mask(foot, q_sol), 0u);  // the returned angles are within the limits
+    EXPECT_EQ(q_sol[3], 0.0);
+    EXPECT_NEAR(s.position_residual_m, 0.03, 1e-4);
+    JointAngles q_all = q_straight;
+    Kinematics::set_leg(foot, q_sol, q_all);
+    kin.forward(Eigen::Isometry3d::Identity(), q_all, st);
+    EXPECT_LT((kin.frame_pose(st, kin.sole_frame(foot)).translation() - X_straight.translation()).norm(), 1e-4);
+    // Unclamped, the same solve leaves the limits (the knee bends backwards through the
+    // singularity) or at least ends no closer to the target.
+    LegAngles q_free{};
+    const LegIkStatus f = kin.solve_leg_ik(foot, Eigen::Isometry3d::Identity(), target, q_init, q_free);
+    EXPECT_TRUE(f.limit_hit || f.position_residual_m >= s.position_residual_m - 1e-6);
+    // Reachable targets well inside the limits: the clamped solve finds the same angles.
+    std::mt19937 rng(7 + static_cast<unsigned>(foot));
+    for (int k = 0; k < 20; ++k) {
+      const LegAngles q_goal = random_leg(kin, foot, rng);
+      JointAngles q_g = half_sitting_posture();
+      Kinematics::set_leg(foot, q_goal, q_g);
+      kin.forward(Eigen::Isometry3d::Identity(), q_g, st);
+      const Eigen::Isometry3d X_WS = kin.frame_pose(st, kin.sole_frame(foot));
+      LegAngles a{}, b{};
+      const LegIkStatus sa = kin.solve_leg_ik(foot, Eigen::Isometry3d::Identity(), X_WS, q_init, a);
+      const LegIkStatus sb = kin.solve_leg_ik(foot, Eigen::Isometry3d::Identity(), X_WS, q_init, b, clamped);
+      ASSERT_TRUE(sa.converged);
+      if (sa.limit_hit) continue;  // another branch of the solution, beyond a limit
+      EXPECT_TRUE(sb.converged) << "target " << k;
+      EXPECT_FALSE(sb.limit_hit) << "target " << k;
+      for (int i = 0; i < 6; ++i) EXPECT_NEAR(a[static_cast<std::size_t>(i)], b[static_cast<std::size_t>(i)], 1e-8) << "target " << k;
+    }
+  }
+}
+
+// leg_extension is the hip-to-ankle distance over a fixed reach: the ratio between two poses is
+// the ratio of the distances forward kinematics gives, and the straight leg is just below 1.
+TEST_P(KinematicsTest, LegExtensionIsTheHipToAnkleDistanceOverTheReach) {
+  const Kinematics& kin = *kin_;
+  KinematicsState st = kin.make_state();
+  for (int foot = 0; foot < 2; ++foot) {
+    const int first = foot == kRight ? JointIndex::kRightLeg : JointIndex::kLeftLeg;
+    const int hip_link = kin.link_index(foot == kRight ? "R_HIP_Y_LINK" : "L_HIP_Y_LINK");
+    ASSERT_GE(hip_link, 0);
+    auto measure = [&](const JointAngles& q, double* distance) {
+      kin.forward(Eigen::Isometry3d::Identity(), q, st);
+      *distance = (kin.link_pose(st, kin.ankle_link(foot)).translation() - kin.link_pose(st, hip_link).translation()).norm();
+      return kin.leg_extension(foot, Eigen::Isometry3d::Identity(), kin.frame_pose(st, kin.sole_frame(foot)));
+    };
+    JointAngles q_straight = half_sitting_posture();
+    for (int i = 0; i < 6; ++i) q_straight[static_cast<std::size_t>(first + i)] = 0.0;
+    double d_straight = 0.0, d_half = 0.0;
+    const double e_straight = measure(q_straight, &d_straight);
+    const double e_half = measure(half_sitting_posture(), &d_half);
+    EXPECT_GT(e_straight, 0.9);
+    EXPECT_LE(e_straight, 1.0);
+    EXPECT_LT(e_half, e_straight);
+    EXPECT_NEAR(e_half / e_straight, d_half / d_straight, 1e-12);
+    // Independent of where the waist is: the same relative pose, the same extension.
+    Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+    X_WB.translation() = Eigen::Vector3d(0.3, -0.2, 1.1);
+    X_WB.linear() = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    kin.forward(X_WB, half_sitting_posture(), st);
+    EXPECT_NEAR(kin.leg_extension(foot, X_WB, kin.frame_pose(st, kin.sole_frame(foot))), e_half, 1e-12);
+  }
+}
+
 TEST_P(KinematicsTest, WaistForComPutsComOnTarget) {
   const Kinematics& kin = *kin_;
   KinematicsState st = kin.make_state();
