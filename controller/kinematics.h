@@ -129,7 +129,8 @@ class Kinematics {
   int imu_frame() const { return imu_frame_; }
   /// How stretched a leg would be with its sole at X_WS and the waist at X_WB: the distance
   /// from the hip to the ankle over the leg's reach (an upper bound on that distance from the
-  /// model's link offsets; the knee is straight a little below 1).
+  /// model's link offsets, so below 1 in every pose; HRP-2's leg hanging straight down is 0.946,
+  /// turned sideways a straight leg reaches further).
   double leg_extension(int foot, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_WS) const;
   /// Total mass of the model, kg.
   double total_mass_kg() const { return total_mass_kg_; }

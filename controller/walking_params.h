@@ -141,9 +141,12 @@ struct ReactiveParams {
   /// tick put it) passes this, the foot moves forward at once. A foot in a hole behind the body
   /// (late_contact) would otherwise hold back while the body walks on, until its leg is out of
   /// reach: the knee straightens against its limit, the inverse kinematics fails and the foot
-  /// jerks (falls with sensor noise). The knee is straight at about 0.955; on flat ground a swing
-  /// lifts off at about 0.93. 1: no limit (the behaviour before this key).
-  double rise_wait_max_extension = 0.945;
+  /// jerks (falls with sensor noise). Measured: such a swing reached 0.954 with its solves
+  /// failing; a swing lifting off flat ground is at about 0.93, one rising from a 3 cm fold peaked
+  /// at 0.947 and solved (with 0.945 that fold's walk falls); the straight leg hanging down is
+  /// 0.946 (the hip's joint offsets let a leg turned sideways reach further). 1: no limit (the
+  /// behaviour before this key).
+  double rise_wait_max_extension = 0.95;
   double retreat_m = 0.02;  ///< a foot not released lands this far behind where it touched
   /// A foot that landed in front of what stopped it (not released) remembers it: its next swing
   /// from there rises to the height at which the obstacle let go of it (or its apex) before it
