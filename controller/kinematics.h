@@ -50,7 +50,9 @@ struct LegIkOptions {
   void validate() const;
 };
 
-/// Outcome of one leg IK solve. Joint limits are reported, never silently applied.
+/// Outcome of one leg IK solve. Joint limits are reported, never silently applied: unclamped, the
+/// returned angles may lie beyond them (limit_hit); with LegIkOptions::clamp_to_limits, asked for
+/// by the caller, they are applied and the joints held at them are reported.
 struct LegIkStatus {
   bool converged = false;             ///< both residuals below their tolerances
   int iterations = 0;                 ///< Newton iterations done
