@@ -182,8 +182,10 @@ struct ReactiveParams {
   int min_hold_ticks = 4;               ///< no state change of an axis faster than this
   double min_next_double_support_s = 0.1;  ///< floor on eq. (16)'s shortened double support
   /// After a landing more than landing_time_tolerance_s late the next double support shrinks by
-  /// twice the delay, to this floor.
-  double min_late_double_support_s = 0.02;
+  /// twice the delay, to this floor. The body is ahead of a late foot: the sooner the other foot
+  /// swings, the better (late_contact with sensor noise, seeds 21-60: 3 falls with 0.02 s, all
+  /// tipping forward over the toe of the foot in the hole; none with 0.01 s; 35 with 0.05 s).
+  double min_late_double_support_s = 0.01;
   double max_extension_s = 0.25;        ///< a late landing is forced after this extension
   /// Landing: for landing_compliance_s after a foot touches down it turns flat on the rim of
   /// its sole from vertical_release_n of load on (the stabilizer's edge damping), and with

@@ -83,7 +83,7 @@ controller:
     vertical_release_n: 25.0
     min_hold_ticks: 4
     min_next_double_support_s: 0.1   # floor on eq. (16)
-    min_late_double_support_s: 0.02  # after a landing over 30 ms late (landing_time_tolerance_s) the double support shrinks by twice the delay, to this
+    min_late_double_support_s: 0.01  # after a landing over 30 ms late (landing_time_tolerance_s) the double support shrinks by twice the delay, to this
     max_extension_s: 0.25            # a late landing is forced after this extension
     landing_compliance_s: 0.25       # landing phase (off the planned ground): edge damping from a light load on
     landing_flat_fraction: 0.7       # ... a COP beyond this fraction of the sole turns it flat ...

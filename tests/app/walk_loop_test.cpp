@@ -328,27 +328,36 @@ TEST(Reactive, LateContactExtendsTheSingleSupportAndTheWalkGoesOn) {
   EXPECT_TRUE(full_ds.summary.fell);
 }
 
-// Out of the hole with sensor noise (seed 25): the right foot's next swing starts 2.5 cm below
-// the stance foot and would first rise to its height (rise_to_stance_height) while the body walks
-// on. Its leg stretches out of reach: the knee straightens against its limit, the unclamped
-// inverse kinematics bends it backwards, the foot jerks, false contacts follow and the robot
-// falls (6.96 s, 211 failed solves; measured). It takes both changes to walk: the wait ends when
-// the leg is stretched (rise_wait_max_extension) and the solves that still fail hold the knee
-// straight (ik_clamp_to_limits): 12 failed solves. Either alone falls (6.81 s with the clamp
-// only, 6.99 s with the stretch limit only). Seeds 21-60: 3 falls with both, 7 with the clamp
-// only, 8 with the limit only or neither.
+// Out of the hole with sensor noise (seed 25), with the double support after the late landing
+// at its earlier floor of 0.02 s: the right foot's next swing starts 2.5 cm below the stance foot
+// and would first rise to its height (rise_to_stance_height) while the body walks on. Its leg
+// stretches out of reach: the knee straightens against its limit, the unclamped inverse
+// kinematics bends it backwards, the foot jerks, false contacts follow and the robot falls
+// (6.96 s, 211 failed solves; measured). It takes both changes to walk: the wait ends when the
+// leg is stretched (rise_wait_max_extension) and the solves that still fail hold the knee
+// straight (ik_clamp_to_limits): 12 failed solves; either alone falls (6.81 s with the clamp
+// only, 6.99 s with the stretch limit only). With the floor at 0.01 s (the default now) the
+// swing leaves the hole before the body is that far ahead: no failed solve at all, and seed 29,
+// which tipped forward over the toe in the hole and fell with 0.02 s, walks too.
 TEST(Reactive, AFootLeavingAHoleDoesNotWaitUntilItsLegIsOutOfReach) {
-  auto noisy = [](std::vector<std::string> sets) {
-    sets.insert(sets.begin(), {"sim.sensor_noise=true", "seed=25"});
+  auto noisy = [](int seed, std::vector<std::string> sets) {
+    sets.insert(sets.begin(), {"sim.sensor_noise=true", "seed=" + std::to_string(seed)});
     return walk("data/scenarios/late_contact.yaml", sets);
   };
-  const WalkRun method = noisy({});
-  expect_every_step(method.summary);
-  const WalkRun neither = noisy({"controller.reactive.rise_wait_max_extension=1", "controller.ik_clamp_to_limits=false"});
+  const std::string floor_before = "controller.reactive.min_late_double_support_s=0.02";
+  const WalkRun both = noisy(25, {floor_before});
+  expect_every_step(both.summary);
+  const WalkRun neither =
+      noisy(25, {floor_before, "controller.reactive.rise_wait_max_extension=1", "controller.ik_clamp_to_limits=false"});
   EXPECT_TRUE(neither.summary.fell);
-  EXPECT_GT(neither.summary.ik_failures, 5 * method.summary.ik_failures);
-  EXPECT_TRUE(noisy({"controller.reactive.rise_wait_max_extension=1"}).summary.fell);
-  EXPECT_TRUE(noisy({"controller.ik_clamp_to_limits=false"}).summary.fell);
+  EXPECT_GT(neither.summary.ik_failures, 5 * both.summary.ik_failures);
+  EXPECT_TRUE(noisy(25, {floor_before, "controller.reactive.rise_wait_max_extension=1"}).summary.fell);
+  EXPECT_TRUE(noisy(25, {floor_before, "controller.ik_clamp_to_limits=false"}).summary.fell);
+  const WalkRun now = noisy(25, {});
+  expect_every_step(now.summary);
+  EXPECT_EQ(now.summary.ik_failures, 0);
+  EXPECT_TRUE(noisy(29, {floor_before}).summary.fell);
+  expect_every_step(noisy(29, {}).summary);
 }
 
 // An unseen 2.2 deg slope under one landing: in the landing phase the sole turns flat on the
