@@ -235,7 +235,7 @@ const SoleState& SwingFootGenerator::advance(double t_s) {
     switch (horizontal_mode_[axis]) {
       case HorizontalMode::kTracking:
         // Over a known obstacle the foot first rises clear of it.
-        if (state_.position_m.z() < step_.horizontal_start_height_m && vertical_phase_ == VerticalPhase::kLift && v == 0.0) break;
+        if (holds_for_rise(v)) break;
         next = min_velocity_step(x, v, step_.target_m[axis], horizontal_end_s_ - time_s_, dt);
         break;
       case HorizontalMode::kStopping: {

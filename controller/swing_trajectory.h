@@ -210,10 +210,7 @@ class SwingFootGenerator {
 
   /// True while the horizontal axes wait for the foot to rise to the step's
   /// horizontal_start_height_m (they have not moved yet).
-  bool waiting_to_rise() const {
-    return vertical_phase_ == VerticalPhase::kLift && state_.position_m.z() < step_.horizontal_start_height_m &&
-           state_.velocity_m_s.x() == 0.0 && state_.velocity_m_s.y() == 0.0;
-  }
+  bool waiting_to_rise() const { return holds_for_rise(state_.velocity_m_s.x()) && holds_for_rise(state_.velocity_m_s.y()); }
   /// Ends that wait: the horizontal axes track the landing target from the next advance on.
   void end_horizontal_wait() { step_.horizontal_start_height_m = -std::numeric_limits<double>::infinity(); }
 
@@ -243,6 +240,10 @@ class SwingFootGenerator {
   const SwingParams& params() const { return params_; }
 
  private:
+  /// A tracking axis at rest (velocity v) holds while the foot rises to horizontal_start_height_m.
+  bool holds_for_rise(double v) const {
+    return state_.position_m.z() < step_.horizontal_start_height_m && vertical_phase_ == VerticalPhase::kLift && v == 0.0;
+  }
   void advance_vertical(double dt_s);
 
   SwingParams params_;
