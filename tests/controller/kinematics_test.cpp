@@ -360,6 +360,7 @@ TEST(KinematicsHrp2, LegIkClampedToLimitsGivesTheStraightLegForAnOutOfReachTarge
     EXPECT_TRUE(f.limit_hit || f.position_residual_m >= s.position_residual_m - 1e-6);
     // Reachable targets well inside the limits: the clamped solve finds the same angles.
     std::mt19937 rng(7 + static_cast<unsigned>(foot));
+    int compared = 0;
     for (int k = 0; k < 20; ++k) {
       const LegAngles q_goal = random_leg(kin, foot, rng);
       JointAngles q_g = half_sitting_posture();
@@ -371,10 +372,12 @@ TEST(KinematicsHrp2, LegIkClampedToLimitsGivesTheStraightLegForAnOutOfReachTarge
       const LegIkStatus sb = kin.solve_leg_ik(foot, Eigen::Isometry3d::Identity(), X_WS, q_init, b, clamped);
       ASSERT_TRUE(sa.converged);
       if (sa.limit_hit) continue;  // another branch of the solution, beyond a limit
+      ++compared;
       EXPECT_TRUE(sb.converged) << "target " << k;
       EXPECT_FALSE(sb.limit_hit) << "target " << k;
       for (int i = 0; i < 6; ++i) EXPECT_NEAR(a[static_cast<std::size_t>(i)], b[static_cast<std::size_t>(i)], 1e-8) << "target " << k;
     }
+    EXPECT_GE(compared, 15) << "most random targets inside the limits are solved inside them";
   }
 }
 
