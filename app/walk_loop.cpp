@@ -60,6 +60,9 @@ WalkSummary::LargeTilt large_tilt(const sim::GroundTruth& t, double tilt_deg, co
   lt.tilt_deg = tilt_deg;
   lt.phase = tm.phase;
   lt.swing_foot = tm.swing_foot;
+  const Eigen::Vector2d waist = controller::roll_pitch_of(t.X_W_waist.linear()) * (180.0 / M_PI);
+  lt.waist_roll_deg = waist.x();
+  lt.waist_pitch_deg = waist.y();
   for (int f = 0; f < 2; ++f) {
     const std::size_t fi = static_cast<std::size_t>(f);
     const int n = std::min(t.contact_count[fi], static_cast<int>(controller::ConvexPolygon::kMaxVertices));
@@ -261,6 +264,18 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
     if (tilt > kFallTilt_deg || t.X_W_waist.translation().z() < kFallWaistHeight_m) {
       s.fell = true;
       s.fall_time_s = t.time_s;
+      const Eigen::Vector2d rp = controller::roll_pitch_of(t.X_W_waist.linear());
+      s.fall.direction = fall_direction(rp.x(), rp.y());
+      s.fall.waist_roll_deg = rp.x() * 180.0 / M_PI;
+      s.fall.waist_pitch_deg = rp.y() * 180.0 / M_PI;
+      s.fall.steps_completed = ctrl.steps_completed();
+      s.fall.after_last_step = ctrl.steps_completed() >= static_cast<int>(ctrl.footprints().size()) - 2;
+      for (auto e = s.events.rbegin(); e != s.events.rend(); ++e) {
+        if (e->kind != static_cast<int>(controller::EventKind::kLanding)) continue;
+        s.fall.last_landing_foot = e->foot;
+        s.fall.since_last_landing_s = t.time_s - e->t_s;
+        break;
+      }
       if (options.stop_on_fall) {
         ++k;
         break;
@@ -282,6 +297,11 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
   return s;
 }
 
+const char* fall_direction(double roll_rad, double pitch_rad) {
+  if (std::abs(pitch_rad) >= std::abs(roll_rad)) return pitch_rad >= 0.0 ? "forward" : "backward";
+  return roll_rad >= 0.0 ? "right" : "left";
+}
+
 std::string summary_json(const WalkSummary& s) {
   nlohmann::ordered_json j;
   j["scenario"] = s.scenario;
@@ -299,6 +319,9 @@ std::string summary_json(const WalkSummary& s) {
     nlohmann::ordered_json o;
     o["t_s"] = lt.t_s;
     o["tilt_deg"] = lt.tilt_deg;
+    o["direction"] = fall_direction(lt.waist_roll_deg, lt.waist_pitch_deg);
+    o["waist_roll_deg"] = lt.waist_roll_deg;
+    o["waist_pitch_deg"] = lt.waist_pitch_deg;
     o["phase"] = phase_name(lt.phase, lt.swing_foot);
     nlohmann::ordered_json feet = nlohmann::ordered_json::array();
     for (int f = 0; f < 2; ++f) {
@@ -315,6 +338,23 @@ std::string summary_json(const WalkSummary& s) {
     j["first_large_tilt"] = o;
   } else {
     j["first_large_tilt"] = nullptr;
+  }
+  if (s.fell) {
+    nlohmann::ordered_json o;
+    o["direction"] = s.fall.direction;
+    o["waist_roll_deg"] = s.fall.waist_roll_deg;
+    o["waist_pitch_deg"] = s.fall.waist_pitch_deg;
+    o["steps_completed"] = s.fall.steps_completed;
+    o["after_last_step"] = s.fall.after_last_step;
+    if (s.fall.last_landing_foot >= 0) {
+      o["last_landing_foot"] = foot_name(s.fall.last_landing_foot);
+    } else {
+      o["last_landing_foot"] = nullptr;
+    }
+    o["since_last_landing_s"] = s.fall.since_last_landing_s;
+    j["fall"] = o;
+  } else {
+    j["fall"] = nullptr;
   }
   j["max_attitude_error_deg"] = s.max_attitude_error_deg;
   j["max_swing_horizontal_force_n"] = s.max_swing_horizontal_force_n;

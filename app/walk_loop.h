@@ -77,6 +77,8 @@ struct WalkSummary {
   struct LargeTilt {
     double t_s = -1.0;
     double tilt_deg = 0.0;
+    double waist_roll_deg = 0.0;   ///< + = leaning right
+    double waist_pitch_deg = 0.0;  ///< + = leaning forward
     int phase = 0;        ///< controller::WalkPhase at that tick
     int swing_foot = -1;  ///< -1 in double support
     std::array<int, 2> contact_points{};
@@ -85,6 +87,18 @@ struct WalkSummary {
     std::array<double, 2> sole_pitch_deg{};  ///< + = toe down
   };
   LargeTilt first_large_tilt;
+  /// How the robot fell (only when it fell): the way the waist (ground truth) went over when a
+  /// fall criterion was met (fall_direction() of its roll and pitch) and where in the walk.
+  struct Fall {
+    const char* direction = "";
+    double waist_roll_deg = 0.0;
+    double waist_pitch_deg = 0.0;
+    int steps_completed = 0;         ///< landings before the fall
+    bool after_last_step = false;    ///< every planned step had landed: it fell standing, the walk done
+    int last_landing_foot = -1;      ///< the foot of the last landing before the fall; -1: none
+    double since_last_landing_s = -1.0;  ///< time from that landing's detection to the fall; -1: none
+  };
+  Fall fall;
   double wall_time_s = 0.0;
   double realtime_factor = 0.0;
   std::uint64_t command_hash = 0;   ///< FNV-1a of every command's bytes (determinism checks)
@@ -98,6 +112,10 @@ constexpr double kLargeTilt_deg = 3.0;
 /// Vertical contact force (ground truth) above which a swinging foot counts as touching, N.
 constexpr double kTouchForce_n = 20.0;
 constexpr double kFallWaistHeight_m = 0.40;
+
+/// The way a waist with this roll and pitch (rad; + roll = leaning right, + pitch = leaning
+/// forward) leans: the larger of the two names it, "forward", "backward", "left" or "right".
+const char* fall_direction(double roll_rad, double pitch_rad);
 
 /// Runs the scenario closed loop. Throws InputError on bad input (before the run starts).
 WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const RobotModel& model,

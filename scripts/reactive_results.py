@@ -161,6 +161,47 @@ def sustained(kind, rise_m, path):
         f.write("\n".join(lines) + "\n")
 
 
+def wilson(k, n, z=1.96):
+    """The 95 % Wilson score interval of a rate of k successes in n trials."""
+    p = k / n
+    c = (p + z * z / (2 * n)) / (1 + z * z / n)
+    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return c - h, c + h
+
+
+def fall_mode(s):
+    """Where a fall started (the waist first past 3 deg, summary.json first_large_tilt) and the
+    way it went over (fall.direction): sideways falls in single support split into over the
+    stance foot's outer edge and toward the swinging foot."""
+    d = s["fall"]["direction"]
+    start = s["first_large_tilt"]["phase"] if s["first_large_tilt"] else "?"
+    if d in ("forward", "backward"):
+        return d
+    if start.startswith("single support"):
+        swing = "right" if "right swings" in start else "left"
+        return "sideways in single support, " + ("toward the swinging foot" if d == swing else
+                                                "over the stance foot's outer edge")
+    return "sideways, started in " + start
+
+
+def print_fall_modes(falls, what):
+    """A table of falls by fall_mode(), with how many of them came after the walk's last step."""
+    if not falls:
+        return
+    modes = {}
+    for s in falls:
+        m = modes.setdefault(fall_mode(s), [0, 0])
+        m[0] += 1
+        m[1] += 1 if s["fall"]["after_last_step"] else 0
+    print()
+    print("How %s went (summary.json `fall` and `first_large_tilt`):" % what)
+    print()
+    print("| fall | count | of which after the last step |")
+    print("|---|---|---|")
+    for mode, (n, after) in sorted(modes.items(), key=lambda kv: (-kv[1][0], kv[0])):
+        print("| %s | %d | %d |" % (mode, n, after))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--biped", default="build/app/biped")
@@ -236,16 +277,21 @@ def main():
                 jobs.append((path, sets, os.path.join(a.out, "tuning_%d" % seed, name.replace(" ", "_"))))
                 names.append(name)
         ok = {name: 0 for name, _ in variants}
+        falls = []
         for name, s in zip(names, walk_all(a.biped, jobs)):
             ok[name] += 0 if s["fell"] else 1
+            if s["fell"] and name == "method":
+                falls.append(s)
         print()
         print("Tuning fields (random tile fields of seeds 101-%d, drawn like the issue's), walks completed "
               "without a fall:" % (100 + a.tuning_fields))
         print()
-        print("| variant | walked |")
-        print("|---|---|")
+        print("| variant | walked | per-field rate, 95 % Wilson interval |")
+        print("|---|---|---|")
         for name, _ in variants:
-            print("| %s | %d / %d |" % (name, ok[name], a.tuning_fields))
+            lo, hi = wilson(ok[name], a.tuning_fields)
+            print("| %s | %d / %d | %.0f-%.0f %% |" % (name, ok[name], a.tuning_fields, 100 * lo, 100 * hi))
+        print_fall_modes(falls, "the method's falls on the tuning fields")
     if a.noise_seeds:
         try:
             lo, hi = (int(v) for v in a.noise_seeds.split("-"))

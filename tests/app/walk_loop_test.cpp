@@ -159,6 +159,14 @@ TEST(Summary, JsonHasTheDocumentedKeys) {
     EXPECT_NE(j.find(key), std::string::npos) << key;
   }
   EXPECT_NE(j.find("\"landing\""), std::string::npos);
+  EXPECT_NE(j.find("\"fall\": null"), std::string::npos) << "a walk that did not fall has no fall record";
+}
+
+TEST(Summary, FallDirectionIsTheLargerOfRollAndPitch) {
+  EXPECT_STREQ(fall_direction(0.1, 0.3), "forward");
+  EXPECT_STREQ(fall_direction(0.1, -0.3), "backward");
+  EXPECT_STREQ(fall_direction(0.3, -0.1), "right");
+  EXPECT_STREQ(fall_direction(-0.3, 0.29), "left");
 }
 
 }  // namespace
@@ -378,6 +386,19 @@ TEST(Reactive, LandingOnAnUnseenSlopeTurnsTheSoleNotTheBody) {
   EXPECT_GT(lt.contact_points[kLeft], 0);
   EXPECT_LT(lt.contact_area_cm2[kLeft], 150.0);
   EXPECT_GT(lt.sole_roll_deg[kLeft], 2.2);
+  // It leans right from the start (over the left sole's inner edge, toward the swinging foot)
+  // and goes over that way, one step after the right foot's last landing, with steps left.
+  EXPECT_GT(lt.waist_roll_deg, 2.0);
+  const WalkSummary::Fall& fall = no_gains.summary.fall;
+  EXPECT_STREQ(fall.direction, "right");
+  EXPECT_GT(fall.waist_roll_deg, std::abs(fall.waist_pitch_deg));
+  EXPECT_EQ(fall.steps_completed, no_gains.summary.steps_completed);
+  EXPECT_FALSE(fall.after_last_step);
+  const auto right_landings = events_of(no_gains.summary, kRight, EventKind::kLanding);
+  ASSERT_FALSE(right_landings.empty());
+  EXPECT_EQ(fall.last_landing_foot, kRight);
+  EXPECT_NEAR(fall.since_last_landing_s, no_gains.summary.fall_time_s - right_landings.back().t_s, 1e-9);
+  EXPECT_GT(right_landings.back().t_s, events_of(no_gains.summary, kLeft, EventKind::kLanding).back().t_s);
 }
 
 // The method walks `scenario` through every step with the waist tilted less than max_tilt_deg,
