@@ -163,6 +163,7 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
   std::array<bool, 2> descending = {false, false};
   // Sole pitch (truth, deg, + = toe down) when the foot left the ground and when it touched.
   std::array<double, 2> leave_pitch = {0.0, 0.0}, touch_pitch = {0.0, 0.0};
+  bool tilt_rearmed = true;
   auto sole_pitch_deg = [](const Eigen::Isometry3d& X) { return controller::roll_pitch_of(X.linear()).y() * 180.0 / M_PI; };
   for (; k < ticks; ++k) {
     const SensorFrame frame = sim.sensors();
@@ -225,7 +226,14 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
     const sim::GroundTruth& t = sim.truth();
     const double tilt = std::acos(std::clamp(t.X_W_waist.linear()(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
     s.max_tilt_deg = std::max(s.max_tilt_deg, tilt);
-    if (tilt > kLargeTilt_deg && s.first_large_tilt.t_s < 0.0) s.first_large_tilt = large_tilt(t, tilt, out.telemetry);
+    // A tilt past kLargeTilt_deg starts a new excursion only after the waist has come back
+    // below half of it (an oscillation about the threshold is one excursion).
+    if (tilt < 0.5 * kLargeTilt_deg) tilt_rearmed = true;
+    if (tilt > kLargeTilt_deg && tilt_rearmed) {
+      tilt_rearmed = false;
+      s.fall.start = large_tilt(t, tilt, out.telemetry);
+      if (s.first_large_tilt.t_s < 0.0) s.first_large_tilt = s.fall.start;
+    }
     // The swing's touch-down, seen by the simulator: the first tick after the foot has risen
     // (its contact force gone) at which it carries kTouchForce_n again.
     for (int f = 0; f < 2; ++f) {
@@ -314,12 +322,11 @@ std::string summary_json(const WalkSummary& s) {
   j["steps_completed"] = s.steps_completed;
   j["steps_planned"] = s.steps_planned;
   j["max_tilt_deg"] = s.max_tilt_deg;
-  if (s.first_large_tilt.t_s >= 0.0) {
-    const WalkSummary::LargeTilt& lt = s.first_large_tilt;
+  auto tilt_json = [](const WalkSummary::LargeTilt& lt) {
     nlohmann::ordered_json o;
     o["t_s"] = lt.t_s;
     o["tilt_deg"] = lt.tilt_deg;
-    o["direction"] = fall_direction(lt.waist_roll_deg, lt.waist_pitch_deg);
+    o["direction"] = fall_direction(lt.waist_roll_deg * M_PI / 180.0, lt.waist_pitch_deg * M_PI / 180.0);
     o["waist_roll_deg"] = lt.waist_roll_deg;
     o["waist_pitch_deg"] = lt.waist_pitch_deg;
     o["phase"] = phase_name(lt.phase, lt.swing_foot);
@@ -335,12 +342,20 @@ std::string summary_json(const WalkSummary& s) {
       feet.push_back(ft);
     }
     o["soles"] = feet;
-    j["first_large_tilt"] = o;
+    return o;
+  };
+  if (s.first_large_tilt.t_s >= 0.0) {
+    j["first_large_tilt"] = tilt_json(s.first_large_tilt);
   } else {
     j["first_large_tilt"] = nullptr;
   }
   if (s.fell) {
     nlohmann::ordered_json o;
+    if (s.fall.start.t_s >= 0.0) {
+      o["start"] = tilt_json(s.fall.start);
+    } else {
+      o["start"] = nullptr;  // fell without tilting (the waist too low)
+    }
     o["direction"] = s.fall.direction;
     o["waist_roll_deg"] = s.fall.waist_roll_deg;
     o["waist_pitch_deg"] = s.fall.waist_pitch_deg;

@@ -90,6 +90,10 @@ struct WalkSummary {
   /// How the robot fell (only when it fell): the way the waist (ground truth) went over when a
   /// fall criterion was met (fall_direction() of its roll and pitch) and where in the walk.
   struct Fall {
+    /// The start of the tilt that ended in the fall: the first tick past kLargeTilt_deg after
+    /// the waist was last below half of it (first_large_tilt may be an earlier tilt that the
+    /// robot recovered from).
+    LargeTilt start;
     const char* direction = "";
     double waist_roll_deg = 0.0;
     double waist_pitch_deg = 0.0;

@@ -170,11 +170,11 @@ def wilson(k, n, z=1.96):
 
 
 def fall_mode(s):
-    """Where a fall started (the waist first past 3 deg, summary.json first_large_tilt) and the
-    way it went over (fall.direction): sideways falls in single support split into over the
-    stance foot's outer edge and toward the swinging foot."""
+    """Where the tilt that ended in a fall started (the waist past 3 deg, summary.json
+    fall.start) and the way it went over (fall.direction): sideways falls in single support split
+    into over the stance foot's outer edge and toward the swinging foot."""
     d = s["fall"]["direction"]
-    start = s["first_large_tilt"]["phase"] if s["first_large_tilt"] else "?"
+    start = s["fall"]["start"]["phase"] if s["fall"]["start"] else "?"
     if d in ("forward", "backward"):
         return d
     if start.startswith("single support"):
@@ -194,7 +194,7 @@ def print_fall_modes(falls, what):
         m[0] += 1
         m[1] += 1 if s["fall"]["after_last_step"] else 0
     print()
-    print("How %s went (summary.json `fall` and `first_large_tilt`):" % what)
+    print("How %s went (summary.json `fall`):" % what)
     print()
     print("| fall | count | of which after the last step |")
     print("|---|---|---|")

@@ -390,6 +390,9 @@ TEST(Reactive, LandingOnAnUnseenSlopeTurnsTheSoleNotTheBody) {
   // and goes over that way, one step after the right foot's last landing, with steps left.
   EXPECT_GT(lt.waist_roll_deg, 2.0);
   const WalkSummary::Fall& fall = no_gains.summary.fall;
+  EXPECT_GE(fall.start.t_s, lt.t_s);
+  EXPECT_LT(fall.start.t_s, no_gains.summary.fall_time_s);
+  EXPECT_GT(fall.start.waist_roll_deg, 2.0);
   EXPECT_STREQ(fall.direction, "right");
   EXPECT_GT(fall.waist_roll_deg, std::abs(fall.waist_pitch_deg));
   EXPECT_EQ(fall.steps_completed, no_gains.summary.steps_completed);
