@@ -269,7 +269,9 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
                    static_cast<int>(ctrl.footprints().size()) - 2);
       next_progress += 0.1;
     }
-    if (tilt > kFallTilt_deg || t.X_W_waist.translation().z() < kFallWaistHeight_m) {
+    if (!s.fell && (tilt > kFallTilt_deg || t.X_W_waist.translation().z() < kFallWaistHeight_m)) {
+      // The first tick that meets a fall criterion is the fall (a run that goes on after it,
+      // stop_on_fall false, keeps this record).
       s.fell = true;
       s.fall_time_s = t.time_s;
       const Eigen::Vector2d rp = controller::roll_pitch_of(t.X_W_waist.linear());
