@@ -838,7 +838,11 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
   if (sp.enabled && ph.type != WalkPhase::kSingleSupport && measured_zmp_valid_) {
     const double dref = tm.force_ref_n[kLeft] - tm.force_ref_n[kRight];
     const double dmeas = fz_[kLeft] - fz_[kRight];
-    force_difference_ += dt * ((dref - dmeas) / sp.force_difference_damping_ns_m -
+    // Softer with a foot on ground the plan did not expect (a phase-dependent gain).
+    const bool off_plan = rp.phase_gains && rp.off_plan_force_difference_damping_ns_m > 0.0 &&
+                          (landed_off_plan_[kLeft] || landed_off_plan_[kRight]);
+    const double d_z = off_plan ? rp.off_plan_force_difference_damping_ns_m : sp.force_difference_damping_ns_m;
+    force_difference_ += dt * ((dref - dmeas) / d_z -
                                force_difference_ / sp.force_difference_time_constant_s);
   } else {
     force_difference_ -= dt * force_difference_ / sp.force_difference_time_constant_s;

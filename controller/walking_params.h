@@ -91,6 +91,9 @@ struct StabilizerParams {
 ///  - after a landing off the planned ground, until that foot lifts off again: its foot damping
 ///    (eq. (18)) is softer (off_plan_damping_nms_rad), so the sole keeps turning onto the tilted
 ///    or warped ground it found while it carries the body; on the planned ground it stays stiff.
+///    In a double support with such a foot the force difference control is softer too
+///    (off_plan_force_difference_damping_ns_m): the feet's heights follow the load sharing the
+///    stabilizer asks for instead of where the plan put the ground.
 ///  - after a landing on the plan whose loaded sole then tilts (off_plan_tilt_rad): softer still
 ///    (tilted_damping_nms_rad) until its lift-off; no landing phase (the sole is loaded already).
 /// With phase_gains false the swing foot gets the stance gains (stiff, K_f = 0) too: nothing
@@ -235,6 +238,17 @@ struct ReactiveParams {
   /// with sensor noise. Measured in the README: random tile fields of tuning seeds 101-300, 116 of
   /// 200 walked against 39 without it.
   double off_plan_damping_nms_rad = 400.0;
+  /// Foot force difference damping D_z (StabilizerParams::force_difference_damping_ns_m) in a
+  /// double support while either foot's last landing was off the plan (as above); 0: the
+  /// stabilizer's value always (the behaviour before this key). A phase-dependent gain, so only
+  /// with phase_gains. At the stabilizer's 200000 N s/m the feet's heights move 2.5 mm/s for a
+  /// 500 N error of the force difference: a foot that came down on a tile rim or a step between
+  /// tiles does not take its share of the weight before the next lift-off, and the other foot
+  /// carries the body on its rim. With 50000 (10 mm/s) the random tile fields of seeds 301-500
+  /// (never looked at before this key) were walked 179 / 200 against 161 / 200, the tuning seeds
+  /// 101-300 188 / 200 against 173; on the planned floor the stiff value stays: 50000 in every
+  /// double support took the paper cases with sensor noise from 2 to 7 falls in 80 (100000).
+  double off_plan_force_difference_damping_ns_m = 50000.0;
   /// A landing within the tolerances above, on the plan, whose sole then tilts: within
   /// off_plan_tilt_window_s of its touch-down, while it carries more than
   /// StabilizerParams::ground_follow_min_load of the weight, the sole's roll or pitch (IMU +

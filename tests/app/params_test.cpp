@@ -91,6 +91,16 @@ TEST(AddMissingControllerDefaults, ALogFromBeforeTheOffPlanDampingGetsTheStanceV
   EXPECT_GT(now.reactive.off_plan_damping_nms_rad, 0.0);
 }
 
+// A log from before the softer force difference control off the plan replays with the
+// stabilizer's value in every double support.
+TEST(AddMissingControllerDefaults, ALogFromBeforeTheOffPlanForceDifferenceDampingGetsTheStabilizersValue) {
+  ParamSet old_log = without({"controller.reactive.off_plan_force_difference_damping_ns_m"});
+  EXPECT_EQ(add_missing_controller_defaults(old_log, "old.mcap").size(), 1u);
+  EXPECT_EQ(bind_controller_params(old_log).reactive.off_plan_force_difference_damping_ns_m, 0.0);
+  const controller::ControllerParams now = bind_controller_params(load_param_files(project_data_dir() + "/params"));
+  EXPECT_GT(now.reactive.off_plan_force_difference_damping_ns_m, 0.0);
+}
+
 // A log from before the retreat at the release deadline replays with the held foot waiting.
 TEST(AddMissingControllerDefaults, ALogFromBeforeTheRetreatAtTheReleaseDeadlineWaits) {
   ParamSet old_log = without({"controller.reactive.retreat_at_release_deadline"});

@@ -352,19 +352,22 @@ TEST(Reactive, AFootLeavingAHoleDoesNotWaitUntilItsLegIsOutOfReach) {
     sets.insert(sets.begin(), {"sim.sensor_noise=true", "seed=" + std::to_string(seed)});
     return walk("data/scenarios/late_contact.yaml", sets);
   };
+  // As found: the double support floor of then and the stiff force difference control in every
+  // double support (with the softer one after an off-plan landing every variant walks).
   const std::string floor_before = "controller.reactive.min_late_double_support_s=0.02";
-  const WalkRun both = noisy(25, {floor_before});
+  const std::string stiff_fd = "controller.reactive.off_plan_force_difference_damping_ns_m=0";
+  const WalkRun both = noisy(25, {floor_before, stiff_fd});
   expect_every_step(both.summary);
   const WalkRun neither =
-      noisy(25, {floor_before, "controller.reactive.rise_wait_max_extension=1", "controller.ik_clamp_to_limits=false"});
+      noisy(25, {floor_before, stiff_fd, "controller.reactive.rise_wait_max_extension=1", "controller.ik_clamp_to_limits=false"});
   EXPECT_TRUE(neither.summary.fell);
   EXPECT_GT(neither.summary.ik_failures, 5 * both.summary.ik_failures);
-  EXPECT_TRUE(noisy(25, {floor_before, "controller.reactive.rise_wait_max_extension=1"}).summary.fell);
-  EXPECT_TRUE(noisy(25, {floor_before, "controller.ik_clamp_to_limits=false"}).summary.fell);
+  EXPECT_TRUE(noisy(25, {floor_before, stiff_fd, "controller.reactive.rise_wait_max_extension=1"}).summary.fell);
+  EXPECT_TRUE(noisy(25, {floor_before, stiff_fd, "controller.ik_clamp_to_limits=false"}).summary.fell);
   const WalkRun now = noisy(25, {});
   expect_every_step(now.summary);
   EXPECT_EQ(now.summary.ik_failures, 0);
-  EXPECT_TRUE(noisy(29, {floor_before}).summary.fell);
+  EXPECT_TRUE(noisy(29, {floor_before, stiff_fd}).summary.fell);
   expect_every_step(noisy(29, {}).summary);
 }
 
@@ -470,10 +473,17 @@ TEST(Reactive, ASoleThatTiltsAfterAnOnPlanLandingTurnsOntoTheSlopeAndTheBodyStay
 // the landing height from the feet (the default) the foot comes down nearer its planned time and
 // the noise-free walk is completed without ground following too (tilt 2.1 against 1.3 deg), but
 // with sensor noise it falls without it 3 times in 5 (seeds 21-25; with it none): tested on 22.
+// All this with the stabilizer's stiff force difference control in every double support (as
+// when it was found): with the softer one after an off-plan landing (the default) the walk is
+// completed without ground following too, so the default is checked on its own.
 TEST(Reactive, GroundFollowingPutsASoleTippingOnAFoldDownOntoTheTile) {
   const std::string fold = "data/scenarios/folded_tile.yaml";
-  expect_upright_only_with_ground_following(fold, 4.0, {"controller.reactive.landing_height_from_feet=false"});
-  expect_upright_only_with_ground_following(fold, 4.0, {"sim.sensor_noise=true", "seed=22"});
+  const std::string stiff_fd = "controller.reactive.off_plan_force_difference_damping_ns_m=0";
+  expect_upright_only_with_ground_following(fold, 4.0, {stiff_fd, "controller.reactive.landing_height_from_feet=false"});
+  expect_upright_only_with_ground_following(fold, 4.0, {stiff_fd, "sim.sensor_noise=true", "seed=22"});
+  const WalkRun now = walk(fold, {"sim.sensor_noise=true", "seed=22"});
+  expect_every_step(now.summary);
+  EXPECT_LT(now.summary.max_tilt_deg, 4.0);
 }
 
 // An unseen 4.4 deg ramp rising forward under one landing: the sole comes down on its toe and,
@@ -490,9 +500,27 @@ TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
   EXPECT_FALSE(noisy.summary.fell) << "fell at " << noisy.summary.fall_time_s << " s";
   const WalkRun stiff = walk("data/scenarios/ramp_landing.yaml", {"controller.reactive.off_plan_damping_nms_rad=0"});
   expect_walked_onto_a_slope(stiff.summary, 3.0, 0.01);
+  // (With the stiff force difference control too: with the softer one after an off-plan landing
+  // the centre-turned variant is walked as well.)
   const WalkRun centre = walk("data/scenarios/ramp_landing.yaml", {"controller.reactive.off_plan_damping_nms_rad=0",
-                                                                    "controller.reactive.landing_edge_pivot=false"});
+                                                                    "controller.reactive.landing_edge_pivot=false",
+                                                                    "controller.reactive.off_plan_force_difference_damping_ns_m=0"});
   EXPECT_TRUE(centre.summary.fell);
+}
+
+// tile_rims.yaml: another random tile field (tuning seed 250). Every landing is off the plan;
+// in the double supports the feet's heights must follow the load sharing the stabilizer asks
+// for (the softer force difference control after an off-plan landing). With the stabilizer's
+// stiff value the feet barely move (2.5 mm/s for 500 N), the stance soles lie on pitched tiles,
+// the body leans forward with them and the robot falls forward once its last step has landed.
+TEST(Reactive, TileRimsAreWalkedWithTheSofterForceDifferenceControlOffThePlan) {
+  const WalkRun method = walk("data/scenarios/tile_rims.yaml", {});
+  expect_every_step(method.summary);
+  const WalkRun stiff =
+      walk("data/scenarios/tile_rims.yaml", {"controller.reactive.off_plan_force_difference_damping_ns_m=0"});
+  ASSERT_TRUE(stiff.summary.fell);
+  EXPECT_STREQ(stiff.summary.fall.direction, "forward");
+  EXPECT_TRUE(stiff.summary.fall.after_last_step);
 }
 
 // random_tiles.yaml: one of the random tile fields (tuning seed 135; every tile its own corners

@@ -34,6 +34,12 @@ TEST(WalkingParams, BadValuesNameTheirKeyAndRange) {
   c = ControllerParams{};
   c.lookahead_steps = 0;
   EXPECT_NE(error_of(c).find("controller.lookahead_steps"), std::string::npos);
+  c = ControllerParams{};
+  c.reactive.off_plan_force_difference_damping_ns_m = 5.0;  // 0 (off) or at least 10
+  EXPECT_NE(error_of(c).find("controller.reactive.off_plan_force_difference_damping_ns_m = 5"), std::string::npos)
+      << error_of(c);
+  c.reactive.off_plan_force_difference_damping_ns_m = 0.0;
+  EXPECT_EQ(error_of(c), "");
   WalkPlanParams w;
   w.single_support_s = 0.0;
   EXPECT_NE(error_of(w).find("walk.single_support_s"), std::string::npos);
