@@ -214,12 +214,16 @@ def main():
     ap.add_argument("--tuning-fields", type=int, default=0, metavar="N",
                     help="also walk the random tile fields of seeds 101..100+N (the tuning seeds, kept apart "
                          "from the issue's 1..20) with the method and with the stance damping for every foot")
+    ap.add_argument("--tuning-start", type=int, default=101, metavar="SEED",
+                    help="first seed of --tuning-fields (default 101; 301 walks fields never used for tuning)")
     ap.add_argument("--jobs", type=int, default=2, help="walks run at once (default 2)")
     ap.add_argument("--set", action="append", default=[], metavar="K=V",
                     help="a parameter setting for every walk (e.g. controller.reactive.release_capture_gain=0)")
     ap.add_argument("--out", default="runs/results")
     a = ap.parse_args()
     EXTRA_SETS.extend(a.set)
+    if a.tuning_start < 1:
+        sys.exit("reactive_results.py: --tuning-start %d: expected a seed of at least 1" % a.tuning_start)
     if a.jobs < 1:
         sys.exit("reactive_results.py: --jobs %d: expected at least 1" % a.jobs)
     JOBS[0] = a.jobs
@@ -270,7 +274,8 @@ def main():
         variants = [("method", []), ("stance damping for every foot", ["controller.reactive.off_plan_damping_nms_rad=0",
                                                          "controller.reactive.off_plan_tilt_rad=0"])]
         jobs, names = [], []
-        for seed in range(101, 101 + a.tuning_fields):
+        first = a.tuning_start
+        for seed in range(first, first + a.tuning_fields):
             path = os.path.join(a.out, "tuning_%d.yaml" % seed)
             random_field(seed, path)
             for name, sets in variants:
@@ -283,8 +288,8 @@ def main():
             if s["fell"] and name == "method":
                 falls.append(s)
         print()
-        print("Tuning fields (random tile fields of seeds 101-%d, drawn like the issue's), walks completed "
-              "without a fall:" % (100 + a.tuning_fields))
+        print("Tuning fields (random tile fields of seeds %d-%d, drawn like the issue's), walks completed "
+              "without a fall:" % (first, first + a.tuning_fields - 1))
         print()
         print("| variant | walked | per-field rate, 95 % Wilson interval |")
         print("|---|---|---|")
