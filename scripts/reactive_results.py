@@ -7,6 +7,7 @@ sideways slopes and hills with and without ground following.
 
 Usage: python3 scripts/reactive_results.py [--biped build/app/biped] [--fields 20] [--classes 8]
                                            [--noise-seeds 11-20] [--slopes] [--jobs 2]
+                                           [--tuning-fields N] [--tuning-start 101]
                                            [--set K=V ...] [--out runs/results]
 Prints Markdown tables. Each run is a real closed-loop `biped walk` (no plots, no log).
 """
