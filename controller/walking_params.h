@@ -246,8 +246,8 @@ struct ReactiveParams {
   /// tiles does not take its share of the weight before the next lift-off, and the other foot
   /// carries the body on its rim. With 50000 (10 mm/s) the random tile fields of seeds 301-500
   /// (never looked at before this key) were walked 179 / 200 against 161 / 200, the tuning seeds
-  /// 101-300 188 / 200 against 173; on the planned floor the stiff value stays: 50000 in every
-  /// double support took the paper cases with sensor noise from 2 to 7 falls in 80 (100000).
+  /// 101-300 188 / 200 against 173; on the planned floor the stiff value stays: 100000 in every
+  /// double support took the paper cases with sensor noise from 2 to 7 falls in 80.
   double off_plan_force_difference_damping_ns_m = 50000.0;
   /// A landing within the tolerances above, on the plan, whose sole then tilts: within
   /// off_plan_tilt_window_s of its touch-down, while it carries more than
