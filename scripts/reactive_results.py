@@ -289,8 +289,8 @@ def main():
             if s["fell"] and name == "method":
                 falls.append(s)
         print()
-        print("Tuning fields (random tile fields of seeds %d-%d, drawn like the issue's), walks completed "
-              "without a fall:" % (first, first + a.tuning_fields - 1))
+        print("%s (random tile fields of seeds %d-%d, drawn like the issue's), walks completed without a fall:"
+              % ("Tuning fields" if first == 101 else "Fields", first, first + a.tuning_fields - 1))
         print()
         print("| variant | walked | per-field rate, 95 % Wilson interval |")
         print("|---|---|---|")
