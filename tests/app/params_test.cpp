@@ -82,68 +82,66 @@ TEST(AddMissingControllerDefaults, ALogFromBeforeGroundFollowingGetsItOff) {
   EXPECT_TRUE(now.reactive.landing_settle_in_landing_phase);
 }
 
+// The parameters a log without `keys` replays with (each key gets its value from before it
+// existed, one warning each) and those of the current parameter files.
+struct ThenAndNow {
+  controller::ControllerParams then, now;
+};
+ThenAndNow replayed_without(const std::vector<std::string>& keys) {
+  ParamSet old_log = without(keys);
+  EXPECT_EQ(add_missing_controller_defaults(old_log, "old.mcap").size(), keys.size());
+  return {bind_controller_params(old_log), bind_controller_params(load_param_files(project_data_dir() + "/params"))};
+}
+
 // A log from before the softer damping of a foot that landed off the plan replays without it.
 TEST(AddMissingControllerDefaults, ALogFromBeforeTheOffPlanDampingGetsTheStanceValue) {
-  ParamSet old_log = without({"controller.reactive.off_plan_damping_nms_rad"});
-  EXPECT_EQ(add_missing_controller_defaults(old_log, "old.mcap").size(), 1u);
-  EXPECT_EQ(bind_controller_params(old_log).reactive.off_plan_damping_nms_rad, 0.0);
-  const controller::ControllerParams now = bind_controller_params(load_param_files(project_data_dir() + "/params"));
-  EXPECT_GT(now.reactive.off_plan_damping_nms_rad, 0.0);
+  const ThenAndNow c = replayed_without({"controller.reactive.off_plan_damping_nms_rad"});
+  EXPECT_EQ(c.then.reactive.off_plan_damping_nms_rad, 0.0);
+  EXPECT_GT(c.now.reactive.off_plan_damping_nms_rad, 0.0);
 }
 
 // A log from before the softer force difference control off the plan replays with the
 // stabilizer's value in every double support.
 TEST(AddMissingControllerDefaults, ALogFromBeforeTheOffPlanForceDifferenceDampingGetsTheStabilizersValue) {
-  ParamSet old_log = without({"controller.reactive.off_plan_force_difference_damping_ns_m"});
-  EXPECT_EQ(add_missing_controller_defaults(old_log, "old.mcap").size(), 1u);
-  EXPECT_EQ(bind_controller_params(old_log).reactive.off_plan_force_difference_damping_ns_m, 0.0);
-  const controller::ControllerParams now = bind_controller_params(load_param_files(project_data_dir() + "/params"));
-  EXPECT_GT(now.reactive.off_plan_force_difference_damping_ns_m, 0.0);
+  const ThenAndNow c = replayed_without({"controller.reactive.off_plan_force_difference_damping_ns_m"});
+  EXPECT_EQ(c.then.reactive.off_plan_force_difference_damping_ns_m, 0.0);
+  EXPECT_GT(c.now.reactive.off_plan_force_difference_damping_ns_m, 0.0);
 }
 
 // A log from before the retreat at the release deadline replays with the held foot waiting.
 TEST(AddMissingControllerDefaults, ALogFromBeforeTheRetreatAtTheReleaseDeadlineWaits) {
-  ParamSet old_log = without({"controller.reactive.retreat_at_release_deadline"});
-  EXPECT_EQ(add_missing_controller_defaults(old_log, "old.mcap").size(), 1u);
-  EXPECT_FALSE(bind_controller_params(old_log).reactive.retreat_at_release_deadline);
-  const controller::ControllerParams now = bind_controller_params(load_param_files(project_data_dir() + "/params"));
-  EXPECT_TRUE(now.reactive.retreat_at_release_deadline);
+  const ThenAndNow c = replayed_without({"controller.reactive.retreat_at_release_deadline"});
+  EXPECT_FALSE(c.then.reactive.retreat_at_release_deadline);
+  EXPECT_TRUE(c.now.reactive.retreat_at_release_deadline);
 }
 
 // A log from before the landing height from the feet and the tilted sole's softer damping
 // replays with the plan's landing height and without the tilt test.
 TEST(AddMissingControllerDefaults, ALogFromBeforeTheFeetHeightAndTheTiltTestGetsNeither) {
-  ParamSet old_log = without({"controller.reactive.landing_height_from_feet", "controller.reactive.off_plan_tilt_rad",
-                              "controller.reactive.off_plan_tilt_window_s", "controller.reactive.tilted_damping_nms_rad"});
-  EXPECT_EQ(add_missing_controller_defaults(old_log, "old.mcap").size(), 4u);
-  const controller::ControllerParams then = bind_controller_params(old_log);
-  EXPECT_FALSE(then.reactive.landing_height_from_feet);
-  EXPECT_EQ(then.reactive.off_plan_tilt_rad, 0.0);
-  const controller::ControllerParams now = bind_controller_params(load_param_files(project_data_dir() + "/params"));
-  EXPECT_TRUE(now.reactive.landing_height_from_feet);
-  EXPECT_GT(now.reactive.off_plan_tilt_rad, 0.0);
+  const ThenAndNow c = replayed_without({"controller.reactive.landing_height_from_feet", "controller.reactive.off_plan_tilt_rad",
+                                         "controller.reactive.off_plan_tilt_window_s", "controller.reactive.tilted_damping_nms_rad"});
+  EXPECT_FALSE(c.then.reactive.landing_height_from_feet);
+  EXPECT_EQ(c.then.reactive.off_plan_tilt_rad, 0.0);
+  EXPECT_TRUE(c.now.reactive.landing_height_from_feet);
+  EXPECT_GT(c.now.reactive.off_plan_tilt_rad, 0.0);
 }
 
 // A log from before the rise to the stance foot's height replays with the foot moving forward
 // from lift-off.
 TEST(AddMissingControllerDefaults, ALogFromBeforeTheRiseToTheStanceHeightMovesForwardAtOnce) {
-  ParamSet old_log = without({"controller.reactive.rise_to_stance_height", "controller.reactive.rise_to_stance_margin_m"});
-  EXPECT_EQ(add_missing_controller_defaults(old_log, "old.mcap").size(), 2u);
-  EXPECT_FALSE(bind_controller_params(old_log).reactive.rise_to_stance_height);
-  EXPECT_TRUE(bind_controller_params(load_param_files(project_data_dir() + "/params")).reactive.rise_to_stance_height);
+  const ThenAndNow c = replayed_without({"controller.reactive.rise_to_stance_height", "controller.reactive.rise_to_stance_margin_m"});
+  EXPECT_FALSE(c.then.reactive.rise_to_stance_height);
+  EXPECT_TRUE(c.now.reactive.rise_to_stance_height);
 }
 
 // A log from before the leg-stretch limit on that rise and the clamped inverse kinematics
 // replays with neither.
 TEST(AddMissingControllerDefaults, ALogFromBeforeTheStretchLimitAndTheClampedIkGetsNeither) {
-  ParamSet old_log = without({"controller.reactive.rise_wait_max_extension", "controller.ik_clamp_to_limits"});
-  EXPECT_EQ(add_missing_controller_defaults(old_log, "old.mcap").size(), 2u);
-  const controller::ControllerParams then = bind_controller_params(old_log);
-  EXPECT_EQ(then.reactive.rise_wait_max_extension, 1.0);
-  EXPECT_FALSE(then.ik_clamp_to_limits);
-  const controller::ControllerParams now = bind_controller_params(load_param_files(project_data_dir() + "/params"));
-  EXPECT_LT(now.reactive.rise_wait_max_extension, 1.0);
-  EXPECT_TRUE(now.ik_clamp_to_limits);
+  const ThenAndNow c = replayed_without({"controller.reactive.rise_wait_max_extension", "controller.ik_clamp_to_limits"});
+  EXPECT_EQ(c.then.reactive.rise_wait_max_extension, 1.0);
+  EXPECT_FALSE(c.then.ik_clamp_to_limits);
+  EXPECT_LT(c.now.reactive.rise_wait_max_extension, 1.0);
+  EXPECT_TRUE(c.now.ik_clamp_to_limits);
 }
 
 TEST(AddMissingControllerDefaults, ACompleteLogIsLeftAsItIs) {
