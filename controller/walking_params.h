@@ -66,7 +66,11 @@ struct StabilizerParams {
   double ground_follow_dead_band_rad = 0.003;
   double ground_follow_lead = 1.0;
   double ground_follow_min_load = 0.3;      ///< fraction of the robot's weight on the sole
-  double ground_follow_cop_fraction = 0.6;  ///< of the sole's half length and half width
+  /// Of the sole's half length and half width. 0.7 rather than 0.6: a sole flat on a tile that
+  /// falls away outward carries a body that leans with it and a centre of pressure between 60 and
+  /// 70 % out, and is followed now (measured on 600 random fields, seeds 101-700: 564 walked
+  /// against 552; 0.8: 561; 1.0 follows soles that tip on a rim, 14 of 23 walked).
+  double ground_follow_cop_fraction = 0.7;
 
   void validate() const;
 };

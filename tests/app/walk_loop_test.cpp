@@ -28,6 +28,11 @@ WalkRun walk(const std::string& scenario_file, const std::vector<std::string>& s
 }
 
 // No fall, and every planned step taken.
+// The ground following's centre-of-pressure fraction before it became 0.7: ablations found
+// with 0.6 pin it, as they pin the other settings of then (with 0.7 the ablated variant of
+// several of them walks too; the README's tuning fields measure the defaults).
+const std::string kFollowBefore = "controller.stabilizer.ground_follow_cop_fraction=0.6";
+
 void expect_every_step(const WalkSummary& s) {
   EXPECT_FALSE(s.fell) << "fell at " << s.fall_time_s << " s";
   EXPECT_TRUE(s.walk_completed);
@@ -352,22 +357,23 @@ TEST(Reactive, AFootLeavingAHoleDoesNotWaitUntilItsLegIsOutOfReach) {
     sets.insert(sets.begin(), {"sim.sensor_noise=true", "seed=" + std::to_string(seed)});
     return walk("data/scenarios/late_contact.yaml", sets);
   };
-  // As found: the double support floor of then and the stiff force difference control in every
-  // double support (with the softer one after an off-plan landing every variant walks).
+  // As found: the double support floor of then, the stiff force difference control in every
+  // double support (with the softer one after an off-plan landing every variant walks) and the
+  // ground following of then (kFollowBefore).
   const std::string floor_before = "controller.reactive.min_late_double_support_s=0.02";
   const std::string stiff_fd = "controller.reactive.off_plan_force_difference_damping_ns_m=0";
-  const WalkRun both = noisy(25, {floor_before, stiff_fd});
+  const WalkRun both = noisy(25, {floor_before, stiff_fd, kFollowBefore});
   expect_every_step(both.summary);
-  const WalkRun neither =
-      noisy(25, {floor_before, stiff_fd, "controller.reactive.rise_wait_max_extension=1", "controller.ik_clamp_to_limits=false"});
+  const WalkRun neither = noisy(25, {floor_before, stiff_fd, kFollowBefore, "controller.reactive.rise_wait_max_extension=1",
+                                     "controller.ik_clamp_to_limits=false"});
   EXPECT_TRUE(neither.summary.fell);
   EXPECT_GT(neither.summary.ik_failures, 5 * both.summary.ik_failures);
-  EXPECT_TRUE(noisy(25, {floor_before, stiff_fd, "controller.reactive.rise_wait_max_extension=1"}).summary.fell);
-  EXPECT_TRUE(noisy(25, {floor_before, stiff_fd, "controller.ik_clamp_to_limits=false"}).summary.fell);
+  EXPECT_TRUE(noisy(25, {floor_before, stiff_fd, kFollowBefore, "controller.reactive.rise_wait_max_extension=1"}).summary.fell);
+  EXPECT_TRUE(noisy(25, {floor_before, stiff_fd, kFollowBefore, "controller.ik_clamp_to_limits=false"}).summary.fell);
   const WalkRun now = noisy(25, {});
   expect_every_step(now.summary);
   EXPECT_EQ(now.summary.ik_failures, 0);
-  EXPECT_TRUE(noisy(29, {floor_before, stiff_fd}).summary.fell);
+  EXPECT_TRUE(noisy(29, {floor_before, stiff_fd, kFollowBefore}).summary.fell);
   expect_every_step(noisy(29, {}).summary);
 }
 
@@ -378,10 +384,12 @@ TEST(Reactive, LandingOnAnUnseenSlopeTurnsTheSoleNotTheBody) {
   const WalkRun method = walk("data/scenarios/slope_landing.yaml", {});
   expect_walked_onto_a_slope(method.summary, 2.0, 0.002);
   EXPECT_LT(method.summary.first_large_tilt.t_s, 0.0) << "the waist tilted past 3 deg";
-  const WalkRun no_gains = walk("data/scenarios/slope_landing.yaml", {"controller.reactive.phase_gains=false"});
-  EXPECT_TRUE(no_gains.summary.fell);
-  // Where that fall starts: in the next single support on the left foot, whose sole rests on its
+  EXPECT_TRUE(walk("data/scenarios/slope_landing.yaml", {"controller.reactive.phase_gains=false"}).summary.fell);
+  // Where that fall starts, with the ground following of then (kFollowBefore; with 0.7 the tilt
+  // starts one single support earlier, over the right sole's rim, and it falls forward): in the next single support on the left foot, whose sole rests on its
   // edge (a strip, not the 300 cm^2 of a flat sole), rolled by more than the 2.2 deg slope.
+  const WalkRun no_gains = walk("data/scenarios/slope_landing.yaml", {"controller.reactive.phase_gains=false", kFollowBefore});
+  ASSERT_TRUE(no_gains.summary.fell);
   const WalkSummary::LargeTilt& lt = no_gains.summary.first_large_tilt;
   ASSERT_GT(lt.t_s, 0.0);
   EXPECT_LT(lt.t_s, no_gains.summary.fall_time_s - 0.5);
@@ -500,11 +508,13 @@ TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
   EXPECT_FALSE(noisy.summary.fell) << "fell at " << noisy.summary.fall_time_s << " s";
   const WalkRun stiff = walk("data/scenarios/ramp_landing.yaml", {"controller.reactive.off_plan_damping_nms_rad=0"});
   expect_walked_onto_a_slope(stiff.summary, 3.0, 0.01);
-  // (With the stiff force difference control too: with the softer one after an off-plan landing
-  // the centre-turned variant is walked as well.)
+  // (With the stiff force difference control and the ground following of then too: with the
+  // softer force difference after an off-plan landing, or the ground following's 0.7, the
+  // centre-turned variant is walked as well.)
   const WalkRun centre = walk("data/scenarios/ramp_landing.yaml", {"controller.reactive.off_plan_damping_nms_rad=0",
                                                                     "controller.reactive.landing_edge_pivot=false",
-                                                                    "controller.reactive.off_plan_force_difference_damping_ns_m=0"});
+                                                                    "controller.reactive.off_plan_force_difference_damping_ns_m=0",
+                                                                    kFollowBefore});
   EXPECT_TRUE(centre.summary.fell);
 }
 
@@ -513,11 +523,13 @@ TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
 // for (the softer force difference control after an off-plan landing). With the stabilizer's
 // stiff value the feet barely move (2.5 mm/s for 500 N), the stance soles lie on pitched tiles,
 // the body leans forward with them and the robot falls forward once its last step has landed.
+// As found, with the ground following of then (kFollowBefore): with 0.7 the stiff variant walks
+// this field too.
 TEST(Reactive, TileRimsAreWalkedWithTheSofterForceDifferenceControlOffThePlan) {
   const WalkRun method = walk("data/scenarios/tile_rims.yaml", {});
   expect_every_step(method.summary);
   const WalkRun stiff =
-      walk("data/scenarios/tile_rims.yaml", {"controller.reactive.off_plan_force_difference_damping_ns_m=0"});
+      walk("data/scenarios/tile_rims.yaml", {"controller.reactive.off_plan_force_difference_damping_ns_m=0", kFollowBefore});
   ASSERT_TRUE(stiff.summary.fell);
   EXPECT_STREQ(stiff.summary.fall.direction, "forward");
   EXPECT_TRUE(stiff.summary.fall.after_last_step);
@@ -531,7 +543,8 @@ TEST(Reactive, TileRimsAreWalkedWithTheSofterForceDifferenceControlOffThePlan) {
 // (the stance damping for every foot: off_plan_damping_nms_rad 0 and no tilt test, whose softer
 // damping of an on-plan landing on a tilted tile walks this field by itself, 2.8 deg). So with
 // the swing's rise to the stance foot's height off; with it (the default) this field is walked
-// with the stance damping too (2.0 deg): the tuning fields in the README show the damping's
+// with the stance damping too (2.0 deg), and with the ground following's 0.7 as well (so that
+// one of then, kFollowBefore, is pinned): the tuning fields in the README show the damping's
 // worth there.
 TEST(Reactive, RandomTileFieldIsWalkedWithTheSofterDampingOffThePlan) {
   const WalkRun method = walk("data/scenarios/random_tiles.yaml", {});
@@ -541,7 +554,7 @@ TEST(Reactive, RandomTileFieldIsWalkedWithTheSofterDampingOffThePlan) {
   expect_every_step(no_rise.summary);
   const WalkRun stiff = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.rise_to_stance_height=false",
                                                                   "controller.reactive.off_plan_damping_nms_rad=0",
-                                                                  "controller.reactive.off_plan_tilt_rad=0"});
+                                                                  "controller.reactive.off_plan_tilt_rad=0", kFollowBefore});
   EXPECT_TRUE(stiff.summary.fell);
 }
 
@@ -656,6 +669,8 @@ TEST(Reactive, PaperThreeCentimetresIsNotReleasedAndTheFootLandsWhereItStopped) 
 // landing the foot retreats at once (retreat_at_release_deadline) and lands on the floor in front
 // of the block; waiting for the release instead, it comes down on the block's edge and the robot
 // falls (measured: 0.2 cm against 3.1 cm high; waiting, seeds 21-60 land on the edge 5 times).
+// The pair as found, with the ground following of then (kFollowBefore: with 0.7 the waiting foot
+// of seed 24 comes down in front of the block too); the method also at the defaults.
 TEST(Reactive, AHeldFootRetreatsAtTheReleaseDeadlineAndLandsInFrontOfTheBlock) {
   const std::vector<std::string> noise = {"sim.sensor_noise=true", "seed=24"};
   auto second_right_landing_z = [](const WalkSummary& s) {
@@ -665,7 +680,12 @@ TEST(Reactive, AHeldFootRetreatsAtTheReleaseDeadlineAndLandsInFrontOfTheBlock) {
   const WalkRun retreat = walk("data/scenarios/paper_3cm.yaml", noise);
   expect_every_step(retreat.summary);
   EXPECT_LT(second_right_landing_z(retreat.summary), 0.01);
-  std::vector<std::string> wait = noise;
+  std::vector<std::string> before = noise;
+  before.push_back(kFollowBefore);
+  const WalkRun retreat_before = walk("data/scenarios/paper_3cm.yaml", before);
+  expect_every_step(retreat_before.summary);
+  EXPECT_LT(second_right_landing_z(retreat_before.summary), 0.01);
+  std::vector<std::string> wait = before;
   wait.push_back("controller.reactive.retreat_at_release_deadline=false");
   const WalkRun waited = walk("data/scenarios/paper_3cm.yaml", wait);
   EXPECT_GT(second_right_landing_z(waited.summary), 0.025);
