@@ -778,9 +778,13 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
       // the held angle, the command also leads by the sole's own rotation since the last tick: a
       // sole tipping on a ridge or an edge is driven down onto the ground, where it stops.
       const Eigen::Vector2d c = cop_sole_[fi];
+      // Out to a wider centre of pressure on a foot that landed off the plan (a phase-dependent
+      // gain): its sole may lie flat on ground that falls away, with the body leaning over it.
+      const double frac = rp.phase_gains && landed_off_plan_[fi] && rp.off_plan_ground_follow_cop_fraction > 0.0
+                              ? rp.off_plan_ground_follow_cop_fraction
+                              : sp.ground_follow_cop_fraction;
       const bool follow = sp.ground_follow_gain_1_s > 0.0 && fz > sp.ground_follow_min_load * weight &&
-                          std::abs(c.x()) < sp.ground_follow_cop_fraction * sole_half_length_m_ &&
-                          std::abs(c.y()) < sp.ground_follow_cop_fraction * sole_half_width_m_;
+                          std::abs(c.x()) < frac * sole_half_length_m_ && std::abs(c.y()) < frac * sole_half_width_m_;
       if (follow) {
         const Eigen::Vector2d ground = sole_roll_pitch();
         const bool have_turn = follow_tick_[fi] + 1 == static_cast<std::int64_t>(tick_);

@@ -66,11 +66,9 @@ struct StabilizerParams {
   double ground_follow_dead_band_rad = 0.003;
   double ground_follow_lead = 1.0;
   double ground_follow_min_load = 0.3;      ///< fraction of the robot's weight on the sole
-  /// Of the sole's half length and half width. 0.7 rather than 0.6: a sole flat on a tile that
-  /// falls away outward carries a body that leans with it and a centre of pressure between 60 and
-  /// 70 % out, and is followed now (measured on 600 random fields, seeds 101-700: 564 walked
-  /// against 552; 0.8: 561; 1.0 follows soles that tip on a rim, 14 of 23 walked).
-  double ground_follow_cop_fraction = 0.7;
+  /// Of the sole's half length and half width; a foot that landed off the plan uses
+  /// ReactiveParams::off_plan_ground_follow_cop_fraction instead.
+  double ground_follow_cop_fraction = 0.6;
 
   void validate() const;
 };
@@ -97,7 +95,9 @@ struct StabilizerParams {
 ///    or warped ground it found while it carries the body; on the planned ground it stays stiff.
 ///    In a double support with such a foot the force difference control is softer too
 ///    (off_plan_force_difference_damping_ns_m): the feet's heights follow the load sharing the
-///    stabilizer asks for instead of where the plan put the ground.
+///    stabilizer asks for instead of where the plan put the ground. Its ground following takes
+///    the sole as resting on the ground out to a wider centre of pressure
+///    (off_plan_ground_follow_cop_fraction).
 ///  - after a landing on the plan whose loaded sole then tilts (off_plan_tilt_rad): softer still
 ///    (tilted_damping_nms_rad) until its lift-off; no landing phase (the sole is loaded already).
 /// With phase_gains false the swing foot gets the stance gains (stiff, K_f = 0) too: nothing
@@ -253,6 +253,16 @@ struct ReactiveParams {
   /// 101-300 188 / 200 against 173; on the planned floor the stiff value stays: 100000 in every
   /// double support took the paper cases with sensor noise from 2 to 7 falls in 80.
   double off_plan_force_difference_damping_ns_m = 50000.0;
+  /// The ground following's centre-of-pressure fraction (StabilizerParams::
+  /// ground_follow_cop_fraction, 0.6) for a foot that landed off the plan, until its lift-off;
+  /// 0: the stabilizer's. A sole flat on a tile that falls away outward carries a body that
+  /// leans with it and a centre of pressure 60-70 % out: with 0.7 it is followed and the body
+  /// turns upright. Measured: the random fields of seeds 101-300 191 / 200 against 188, the
+  /// issue's 1-20 18 / 20 against 17; 0.7 for every foot (0.7 as the stabilizer's) did as well
+  /// on the fields (192, 18) but took the paper cases with sensor noise (seeds 21-60) from 2 to
+  /// 9 falls in 80 (this key: 2); 0.8 for every foot 190 and 19, 1.0 follows soles that tip on
+  /// a rim (12 / 20 on 1-20).
+  double off_plan_ground_follow_cop_fraction = 0.7;
   /// A landing within the tolerances above, on the plan, whose sole then tilts: within
   /// off_plan_tilt_window_s of its touch-down, while it carries more than
   /// StabilizerParams::ground_follow_min_load of the weight, the sole's roll or pitch (IMU +

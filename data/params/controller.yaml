@@ -52,7 +52,7 @@ controller:
     ground_follow_dead_band_rad: 0.003  # ... on what lies beyond this from the held angle ...
     ground_follow_lead: 1.0          # ... and besides by this times the sole's own rotation per tick (a tipping sole is driven onto the ground) ...
     ground_follow_min_load: 0.3      # ... while it carries this fraction of the weight ...
-    ground_follow_cop_fraction: 0.7  # ... and its centre of pressure is inside this fraction of the sole
+    ground_follow_cop_fraction: 0.6  # ... and its centre of pressure is inside this fraction of the sole
   reactive:                          # the paper's reactive swing-foot control (Sections III-IV)
     phase_gains: true                # ablation switch: phase-dependent foot admittance
     swing_replan: true               # ablation switch: stop on collision, retarget on release
@@ -100,6 +100,7 @@ controller:
     landing_settle_delay_s: 0.03     # ... and has not touched for this long
     off_plan_damping_nms_rad: 400.0  # foot damping D_R of a foot that landed off the plan, until its lift-off (0: damping_nms_rad)
     off_plan_force_difference_damping_ns_m: 50000.0  # force difference D_z in a double support with such a foot (0: the stabilizer's)
+    off_plan_ground_follow_cop_fraction: 0.7  # such a foot's ground following out to this fraction of its sole (0: the stabilizer's)
     off_plan_tilt_rad: 0.015         # a foot landed on the plan whose loaded sole tilts beyond this ...
     off_plan_tilt_window_s: 0.3      # ... within this of its touch-down counts as off the plan ...
     tilted_damping_nms_rad: 200.0    # ... with this foot damping until its lift-off (0: off_plan_damping_nms_rad)

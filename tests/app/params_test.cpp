@@ -108,6 +108,14 @@ TEST(AddMissingControllerDefaults, ALogFromBeforeTheOffPlanForceDifferenceDampin
   EXPECT_GT(c.now.reactive.off_plan_force_difference_damping_ns_m, 0.0);
 }
 
+// A log from before the wider ground following off the plan replays with the stabilizer's
+// fraction for every foot.
+TEST(AddMissingControllerDefaults, ALogFromBeforeTheOffPlanGroundFollowingFractionGetsTheStabilizersFraction) {
+  const ThenAndNow c = replayed_without({"controller.reactive.off_plan_ground_follow_cop_fraction"});
+  EXPECT_EQ(c.then.reactive.off_plan_ground_follow_cop_fraction, 0.0);
+  EXPECT_GT(c.now.reactive.off_plan_ground_follow_cop_fraction, 0.0);
+}
+
 // A log from before the retreat at the release deadline replays with the held foot waiting.
 TEST(AddMissingControllerDefaults, ALogFromBeforeTheRetreatAtTheReleaseDeadlineWaits) {
   const ThenAndNow c = replayed_without({"controller.reactive.retreat_at_release_deadline"});

@@ -28,10 +28,11 @@ WalkRun walk(const std::string& scenario_file, const std::vector<std::string>& s
 }
 
 // No fall, and every planned step taken.
-// The ground following's centre-of-pressure fraction before it became 0.7: ablations found
-// with 0.6 pin it, as they pin the other settings of then (with 0.7 the ablated variant of
+// The ground following before a foot landed off the plan was followed out to 0.7 of its sole
+// (off_plan_ground_follow_cop_fraction; 0: the stabilizer's 0.6 for every foot): ablations found
+// before pin it, as they pin the other settings of then (with 0.7 the ablated variant of
 // several of them walks too; the README's tuning fields measure the defaults).
-const std::string kFollowBefore = "controller.stabilizer.ground_follow_cop_fraction=0.6";
+const std::string kFollowBefore = "controller.reactive.off_plan_ground_follow_cop_fraction=0";
 
 void expect_every_step(const WalkSummary& s) {
   EXPECT_FALSE(s.fell) << "fell at " << s.fall_time_s << " s";

@@ -40,6 +40,11 @@ TEST(WalkingParams, BadValuesNameTheirKeyAndRange) {
       << error_of(c);
   c.reactive.off_plan_force_difference_damping_ns_m = 0.0;
   EXPECT_EQ(error_of(c), "");
+  c.reactive.off_plan_ground_follow_cop_fraction = 1.5;  // a fraction of the sole
+  EXPECT_NE(error_of(c).find("controller.reactive.off_plan_ground_follow_cop_fraction = 1.5"), std::string::npos)
+      << error_of(c);
+  c.reactive.off_plan_ground_follow_cop_fraction = 0.0;
+  EXPECT_EQ(error_of(c), "");
   WalkPlanParams w;
   w.single_support_s = 0.0;
   EXPECT_NE(error_of(w).find("walk.single_support_s"), std::string::npos);
