@@ -256,8 +256,8 @@ struct ReactiveParams {
   /// The ground following's centre-of-pressure fraction (StabilizerParams::
   /// ground_follow_cop_fraction, 0.6) for a foot that landed off the plan, until its lift-off;
   /// 0: the stabilizer's. A sole flat on a tile that falls away outward carries a body that
-  /// leans with it and a centre of pressure 60-70 % out: with 0.7 it is followed and the body
-  /// turns upright. Measured: the random fields of seeds 101-300 191 / 200 against 188, the
+  /// leans with it and a centre of pressure 60-70 % out (tuning seeds 115 and 266 fell after
+  /// that): with 0.7 such a sole is followed. Measured: the random fields of seeds 101-300 191 / 200 against 188, the
   /// issue's 1-20 18 / 20 against 17; 0.7 for every foot (0.7 as the stabilizer's) did as well
   /// on the fields (192, 18) but took the paper cases with sensor noise (seeds 21-60) from 2 to
   /// 9 falls in 80 (this key: 2); 0.8 for every foot 190 and 19, 1.0 follows soles that tip on
