@@ -779,8 +779,9 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
       // sole tipping on a ridge or an edge is driven down onto the ground, where it stops.
       const Eigen::Vector2d c = cop_sole_[fi];
       // Out to a wider centre of pressure on a foot that landed off the plan (a phase-dependent
-      // gain): its sole may lie flat on ground that falls away, with the body leaning over it.
-      const double frac = rp.phase_gains && landed_off_plan_[fi] && rp.off_plan_ground_follow_cop_fraction > 0.0
+      // gain: landed_off_plan_ is only set with phase_gains): its sole may lie flat on ground that
+      // falls away, with the body leaning over it.
+      const double frac = landed_off_plan_[fi] && rp.off_plan_ground_follow_cop_fraction > 0.0
                               ? rp.off_plan_ground_follow_cop_fraction
                               : sp.ground_follow_cop_fraction;
       const bool follow = sp.ground_follow_gain_1_s > 0.0 && fz > sp.ground_follow_min_load * weight &&
@@ -843,8 +844,8 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
     const double dref = tm.force_ref_n[kLeft] - tm.force_ref_n[kRight];
     const double dmeas = fz_[kLeft] - fz_[kRight];
     // Softer with a foot on ground the plan did not expect (a phase-dependent gain).
-    const bool off_plan = rp.phase_gains && rp.off_plan_force_difference_damping_ns_m > 0.0 &&
-                          (landed_off_plan_[kLeft] || landed_off_plan_[kRight]);
+    const bool off_plan =
+        rp.off_plan_force_difference_damping_ns_m > 0.0 && (landed_off_plan_[kLeft] || landed_off_plan_[kRight]);
     const double d_z = off_plan ? rp.off_plan_force_difference_damping_ns_m : sp.force_difference_damping_ns_m;
     force_difference_ += dt * ((dref - dmeas) / d_z -
                                force_difference_ / sp.force_difference_time_constant_s);

@@ -97,9 +97,7 @@ void ReactiveParams::validate() const {
             (off_plan_force_difference_damping_ns_m >= 10.0 && off_plan_force_difference_damping_ns_m <= 1e7),
         p + "off_plan_force_difference_damping_ns_m", off_plan_force_difference_damping_ns_m,
         "0 (the stabilizer's force_difference_damping_ns_m) or in [10, 10000000]");
-  check(off_plan_ground_follow_cop_fraction >= 0.0 && off_plan_ground_follow_cop_fraction <= 1.0,
-        p + "off_plan_ground_follow_cop_fraction", off_plan_ground_follow_cop_fraction,
-        "0 (the stabilizer's ground_follow_cop_fraction) or in (0, 1]");
+  range(p + "off_plan_ground_follow_cop_fraction", off_plan_ground_follow_cop_fraction, 0.0, 1.0);
   check(off_plan_damping_nms_rad == 0.0 || (off_plan_damping_nms_rad >= 1.0 && off_plan_damping_nms_rad <= 1e5),
         p + "off_plan_damping_nms_rad", off_plan_damping_nms_rad, "0 (off) or in [1, 100000]");
   range(p + "rise_to_stance_margin_m", rise_to_stance_margin_m, 0.0, 0.1);

@@ -27,13 +27,14 @@ WalkRun walk(const std::string& scenario_file, const std::vector<std::string>& s
   return r;
 }
 
-// No fall, and every planned step taken.
-// The ground following before a foot landed off the plan was followed out to 0.7 of its sole
-// (off_plan_ground_follow_cop_fraction; 0: the stabilizer's 0.6 for every foot): ablations found
-// before pin it, as they pin the other settings of then (with 0.7 the ablated variant of
-// several of them walks too; the README's tuning fields measure the defaults).
+// The ground following before a foot that landed off the plan was followed out to 0.7 of its
+// sole (off_plan_ground_follow_cop_fraction; 0: the stabilizer's 0.6 for every foot): ablations
+// found before pin it, as they pin the other settings of then, where with 0.7 the ablated
+// variant walks too (measured: the hole's, the ramp's centre pivot, tile_rims' and
+// random_tiles'); the README's tuning fields measure the defaults.
 const std::string kFollowBefore = "controller.reactive.off_plan_ground_follow_cop_fraction=0";
 
+// No fall, and every planned step taken.
 void expect_every_step(const WalkSummary& s) {
   EXPECT_FALSE(s.fell) << "fell at " << s.fall_time_s << " s";
   EXPECT_TRUE(s.walk_completed);
@@ -385,12 +386,10 @@ TEST(Reactive, LandingOnAnUnseenSlopeTurnsTheSoleNotTheBody) {
   const WalkRun method = walk("data/scenarios/slope_landing.yaml", {});
   expect_walked_onto_a_slope(method.summary, 2.0, 0.002);
   EXPECT_LT(method.summary.first_large_tilt.t_s, 0.0) << "the waist tilted past 3 deg";
-  EXPECT_TRUE(walk("data/scenarios/slope_landing.yaml", {"controller.reactive.phase_gains=false"}).summary.fell);
-  // Where that fall starts, with the ground following of then (kFollowBefore; with 0.7 the tilt
-  // starts one single support earlier, over the right sole's rim, and it falls forward): in the next single support on the left foot, whose sole rests on its
+  const WalkRun no_gains = walk("data/scenarios/slope_landing.yaml", {"controller.reactive.phase_gains=false"});
+  EXPECT_TRUE(no_gains.summary.fell);
+  // Where that fall starts: in the next single support on the left foot, whose sole rests on its
   // edge (a strip, not the 300 cm^2 of a flat sole), rolled by more than the 2.2 deg slope.
-  const WalkRun no_gains = walk("data/scenarios/slope_landing.yaml", {"controller.reactive.phase_gains=false", kFollowBefore});
-  ASSERT_TRUE(no_gains.summary.fell);
   const WalkSummary::LargeTilt& lt = no_gains.summary.first_large_tilt;
   ASSERT_GT(lt.t_s, 0.0);
   EXPECT_LT(lt.t_s, no_gains.summary.fall_time_s - 0.5);
@@ -510,8 +509,8 @@ TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
   const WalkRun stiff = walk("data/scenarios/ramp_landing.yaml", {"controller.reactive.off_plan_damping_nms_rad=0"});
   expect_walked_onto_a_slope(stiff.summary, 3.0, 0.01);
   // (With the stiff force difference control and the ground following of then too: with the
-  // softer force difference after an off-plan landing, or the ground following's 0.7, the
-  // centre-turned variant is walked as well.)
+  // softer force difference after an off-plan landing, or the off-plan ground following's 0.7,
+  // the centre-turned variant is walked as well.)
   const WalkRun centre = walk("data/scenarios/ramp_landing.yaml", {"controller.reactive.off_plan_damping_nms_rad=0",
                                                                     "controller.reactive.landing_edge_pivot=false",
                                                                     "controller.reactive.off_plan_force_difference_damping_ns_m=0",
@@ -670,8 +669,6 @@ TEST(Reactive, PaperThreeCentimetresIsNotReleasedAndTheFootLandsWhereItStopped) 
 // landing the foot retreats at once (retreat_at_release_deadline) and lands on the floor in front
 // of the block; waiting for the release instead, it comes down on the block's edge and the robot
 // falls (measured: 0.2 cm against 3.1 cm high; waiting, seeds 21-60 land on the edge 5 times).
-// The pair as found, with the ground following of then (kFollowBefore: with 0.7 the waiting foot
-// of seed 24 comes down in front of the block too); the method also at the defaults.
 TEST(Reactive, AHeldFootRetreatsAtTheReleaseDeadlineAndLandsInFrontOfTheBlock) {
   const std::vector<std::string> noise = {"sim.sensor_noise=true", "seed=24"};
   auto second_right_landing_z = [](const WalkSummary& s) {
@@ -681,12 +678,7 @@ TEST(Reactive, AHeldFootRetreatsAtTheReleaseDeadlineAndLandsInFrontOfTheBlock) {
   const WalkRun retreat = walk("data/scenarios/paper_3cm.yaml", noise);
   expect_every_step(retreat.summary);
   EXPECT_LT(second_right_landing_z(retreat.summary), 0.01);
-  std::vector<std::string> before = noise;
-  before.push_back(kFollowBefore);
-  const WalkRun retreat_before = walk("data/scenarios/paper_3cm.yaml", before);
-  expect_every_step(retreat_before.summary);
-  EXPECT_LT(second_right_landing_z(retreat_before.summary), 0.01);
-  std::vector<std::string> wait = before;
+  std::vector<std::string> wait = noise;
   wait.push_back("controller.reactive.retreat_at_release_deadline=false");
   const WalkRun waited = walk("data/scenarios/paper_3cm.yaml", wait);
   EXPECT_GT(second_right_landing_z(waited.summary), 0.025);
