@@ -518,6 +518,19 @@ TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
   EXPECT_TRUE(centre.summary.fell);
 }
 
+// outward_tiles.yaml: another random tile field (tuning seed 293), one of those the wider ground
+// following off the plan was found on: a stance sole flat on a tile that falls away outward
+// carries a body leaning with it and a centre of pressure beyond 0.6 of the sole, where the
+// stabilizer's ground following does not engage. With 0.7 for a foot that landed off the plan
+// the field is walked; with 0.6 for every foot the robot falls after its last step.
+TEST(Reactive, OutwardTilesAreWalkedWithTheWiderGroundFollowingOffThePlan) {
+  const WalkRun method = walk("data/scenarios/outward_tiles.yaml", {});
+  expect_every_step(method.summary);
+  const WalkRun before = walk("data/scenarios/outward_tiles.yaml", {kFollowBefore});
+  ASSERT_TRUE(before.summary.fell);
+  EXPECT_TRUE(before.summary.fall.after_last_step);
+}
+
 // tile_rims.yaml: another random tile field (tuning seed 250). Every landing is off the plan;
 // in the double supports the feet's heights must follow the load sharing the stabilizer asks
 // for (the softer force difference control after an off-plan landing). With the stabilizer's
