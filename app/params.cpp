@@ -52,6 +52,7 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   c.measured_state_band_m = p.get_double("controller.measured_state_band_m", 0.0, 1.0);
   c.measured_state_band_m_s = p.get_double("controller.measured_state_band_m_s", 0.0, 10.0);
   c.zmp_forward_offset_m = p.get_double("controller.zmp_forward_offset_m", -0.1, 0.1);
+  c.zmp_inward_offset_m = p.get_double("controller.zmp_inward_offset_m", -0.05, 0.05);
   c.support_margin_m = p.get_double("controller.support_margin_m", 0.0, 0.05);
   c.pattern.feedback_fast_pole_per_s = p.get_double("controller.pattern.feedback_fast_pole_per_s", 0.1, 1000.0);
   c.swing.swing_height_m = p.get_double("controller.swing.swing_height_m", 0.0, 0.3);

@@ -100,7 +100,8 @@ bool WalkingController::walk_finished() const {
 
 Eigen::Vector2d WalkingController::zmp_point(int foot, const Eigen::Vector3d& sole_m) const {
   const Eigen::Vector3d& a = ankle_in_sole_[static_cast<std::size_t>(foot)];
-  return Eigen::Vector2d(sole_m.x() + a.x() + params_.zmp_forward_offset_m, sole_m.y() + a.y());
+  const double inward = foot == kRight ? params_.zmp_inward_offset_m : -params_.zmp_inward_offset_m;
+  return Eigen::Vector2d(sole_m.x() + a.x() + params_.zmp_forward_offset_m, sole_m.y() + a.y() + inward);
 }
 
 ConvexPolygon WalkingController::sole_polygon(const Eigen::Vector3d& sole_m, double margin_m) const {

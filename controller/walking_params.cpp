@@ -172,6 +172,7 @@ void ControllerParams::validate() const {
   check(lookahead_steps >= 1 && lookahead_steps <= 12, p + "lookahead_steps", lookahead_steps,
         "an integer in [1, 12]");
   range(p + "zmp_forward_offset_m", zmp_forward_offset_m, -0.1, 0.1);
+  range(p + "zmp_inward_offset_m", zmp_inward_offset_m, -0.05, 0.05);
   range(p + "support_margin_m", support_margin_m, 0.0, 0.05);
   pattern.validate();
   swing.validate();

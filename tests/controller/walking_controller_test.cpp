@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <new>
+#include <vector>
 
 #include "robot/urdf_loader.h"
 #include "sim/simulation.h"
@@ -97,6 +98,38 @@ TEST(WalkingController, TelemetryIsConsistentWhileWalking) {
   EXPECT_LE(singles, 4 * 143);
   EXPECT_TRUE(c.walk_finished());
   EXPECT_EQ(c.steps_completed(), 4);
+}
+
+TEST(WalkingController, InwardOffsetMovesThePlannedSingleSupportZmpTowardTheOtherFoot) {
+  // The planned (ideal) ZMP in the middle of each single support of a flat walk, with and
+  // without zmp_inward_offset_m: it moves by the offset toward the swing foot's side (the
+  // midline), and not forward.
+  auto mid_single_support_zmp = [](double inward_m) {
+    sim::Simulation sim(model(), setup());
+    ControllerParams p;
+    p.zmp_inward_offset_m = inward_m;
+    WalkingController c(model(), p, flat_walk(2));
+    std::vector<std::array<double, 3>> out;  // x, y, stance side (+1 left, -1 right)
+    int in_single = 0;
+    for (int k = 0; k < 1000; ++k) {
+      const ControllerOutput& o = c.step(sim.sensors());
+      const Telemetry& t = o.telemetry;
+      in_single = t.phase == static_cast<int>(WalkPhase::kSingleSupport) ? in_single + 1 : 0;
+      if (in_single == 70) out.push_back({t.ideal_zmp_m[0], t.ideal_zmp_m[1], t.swing_foot == kRight ? 1.0 : -1.0});
+      sim.step(o.command);
+    }
+    return out;
+  };
+  const auto base = mid_single_support_zmp(0.0);
+  const auto inward = mid_single_support_zmp(0.01);
+  ASSERT_EQ(base.size(), 3u);  // two steps and the closing step
+  ASSERT_EQ(inward.size(), base.size());
+  for (std::size_t i = 0; i < base.size(); ++i) {
+    // Toward the midline: down on the left stance foot, up on the right one (the landings on
+    // flat ground put the feet within a millimetre of the same places).
+    EXPECT_NEAR(inward[i][1] - base[i][1], -inward[i][2] * 0.01, 1e-3) << "single support " << i;
+    EXPECT_NEAR(inward[i][0], base[i][0], 1e-3) << "single support " << i;
+  }
 }
 
 TEST(WalkingController, NoHeapAllocationInsideATick) {
