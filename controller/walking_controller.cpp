@@ -38,6 +38,12 @@ void put2(std::array<double, 2>& a, const Eigen::Vector2d& v) { a = {v.x(), v.y(
 // The part of d beyond a dead band of +-band (0 inside it).
 double beyond(double d, double band) { return d > band ? d - band : (d < -band ? d + band : 0.0); }
 
+// A gain that differs for a foot that landed off the plan: its own value there, unless that is 0
+// (the parameters' "0: the stabilizer's"), otherwise the stabilizer's.
+double off_plan_or(bool off_plan, double off_plan_value, double stabilizer_value) {
+  return off_plan && off_plan_value > 0.0 ? off_plan_value : stabilizer_value;
+}
+
 }  // namespace
 
 WalkingController::WalkingController(const RobotModel& model, const ControllerParams& params,
@@ -767,8 +773,9 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
     } else if (touching && share[fi] > 0.0) {
       const Eigen::Vector2d err = cop_ref[fi] - foot_planned_[fi].head<2>() - cop_sole_[fi];
       // Softer on a foot that landed off the plan: its sole turns onto a ground it did not expect.
-      double D = landed_off_plan_[fi] && rp.off_plan_damping_nms_rad > 0.0 ? rp.off_plan_damping_nms_rad : sp.damping_nms_rad;
-      if (landed_tilted_[fi] && rp.tilted_damping_nms_rad > 0.0) D = rp.tilted_damping_nms_rad;
+      // Softer still on a sole that tilted after an on-plan landing.
+      const double D = off_plan_or(landed_tilted_[fi], rp.tilted_damping_nms_rad,
+                                   off_plan_or(landed_off_plan_[fi], rp.off_plan_damping_nms_rad, sp.damping_nms_rad));
       d[1] += dt * (err.x() * fz / D - (d[1] - hold[1]) / sp.damping_time_constant_s);   // pitch
       d[0] += dt * (-err.y() * fz / D - (d[0] - hold[0]) / sp.damping_time_constant_s);  // roll
       // Ground following: a loaded sole whose centre of pressure is well inside it rests on the
@@ -782,9 +789,8 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
       // Out to a wider centre of pressure on a foot that landed off the plan (a phase-dependent
       // gain: landed_off_plan_ is only set with phase_gains): its sole may lie flat on ground that
       // falls away, with the body leaning over it.
-      const double frac = landed_off_plan_[fi] && rp.off_plan_ground_follow_cop_fraction > 0.0
-                              ? rp.off_plan_ground_follow_cop_fraction
-                              : sp.ground_follow_cop_fraction;
+      const double frac =
+          off_plan_or(landed_off_plan_[fi], rp.off_plan_ground_follow_cop_fraction, sp.ground_follow_cop_fraction);
       const bool follow = sp.ground_follow_gain_1_s > 0.0 && fz > sp.ground_follow_min_load * weight &&
                           std::abs(c.x()) < frac * sole_half_length_m_ && std::abs(c.y()) < frac * sole_half_width_m_;
       if (follow) {
@@ -845,9 +851,8 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
     const double dref = tm.force_ref_n[kLeft] - tm.force_ref_n[kRight];
     const double dmeas = fz_[kLeft] - fz_[kRight];
     // Softer with a foot on ground the plan did not expect (a phase-dependent gain).
-    const bool off_plan =
-        rp.off_plan_force_difference_damping_ns_m > 0.0 && (landed_off_plan_[kLeft] || landed_off_plan_[kRight]);
-    const double d_z = off_plan ? rp.off_plan_force_difference_damping_ns_m : sp.force_difference_damping_ns_m;
+    const double d_z = off_plan_or(landed_off_plan_[kLeft] || landed_off_plan_[kRight],
+                                   rp.off_plan_force_difference_damping_ns_m, sp.force_difference_damping_ns_m);
     force_difference_ += dt * ((dref - dmeas) / d_z -
                                force_difference_ / sp.force_difference_time_constant_s);
   } else {
