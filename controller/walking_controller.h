@@ -166,7 +166,7 @@ class WalkingController {
   std::array<bool, 2> landed_off_plan_{false, false};
   /// Whether each foot's on-plan landing turned out to be on tilted ground (ReactiveParams::off_plan_tilt_rad).
   std::array<bool, 2> landed_tilted_{false, false};
-  double capture_shift_y_ = 0.0;  ///< this swing's release-capture shift of the landing, m (y)
+  double capture_shift_y_ = 0.0;  ///< this swing's release-capture shifts of the landing, summed, m (y)
   bool pending_state_reset_ = false;  ///< put the pattern's reference COG on the measured one
   std::array<int, 2> unsupported_ticks_{};  ///< ticks a supporting foot has not touched the ground  ///< the foot that landed last, until the other lands  ///< landing compliance ticks remaining, per foot
   double force_difference_ = 0.0;

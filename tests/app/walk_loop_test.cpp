@@ -243,12 +243,16 @@ TEST(Reactive, PaperTwoCentimetreBlockIsHitReleasedAndTheFootLandsNearThePlan) {
 // there; the steps after it keep their planned width. With release_capture_gain 0 the target
 // keeps its planned width.
 TEST(Reactive, ADelayedReleaseMovesTheLandingOutward) {
+  // The landing target of the last release before the landing that follows the first release
+  // (a foot that touches on both axes is released on each).
   auto release_and_landing_y = [](const WalkRun& r, double& release_y, double& landing_y) {
     const auto releases = events_of(r.summary, kRight, EventKind::kHorizontalRelease);
     ASSERT_FALSE(releases.empty());
-    release_y = releases.front().target_m[1];
     for (const auto& e : events_of(r.summary, kRight, EventKind::kLanding)) {
       if (e.t_s > releases.front().t_s) {
+        for (const auto& rel : releases) {
+          if (rel.t_s < e.t_s) release_y = rel.target_m[1];
+        }
         landing_y = e.position_m[1];
         return;
       }
