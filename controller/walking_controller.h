@@ -146,7 +146,7 @@ class WalkingController {
   /// followed, per foot, and that tick (its rotation per tick drives the lead; -2: never).
   std::array<Eigen::Vector2d, 2> follow_ground_rad_{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   std::array<std::int64_t, 2> follow_tick_{-2, -2};
-  std::array<int, 2> landing_ticks_left_{};
+  std::array<int, 2> landing_ticks_left_{};  ///< landing compliance ticks remaining, per foot
   // Landing edge damping about the rim point the sole rests on (ReactiveParams::landing_edge_pivot).
   std::array<bool, 2> edge_pivot_valid_{};
   std::array<Eigen::Vector3d, 2> edge_pivot_m_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< sole frame
@@ -168,7 +168,7 @@ class WalkingController {
   std::array<bool, 2> landed_tilted_{false, false};
   double capture_shift_y_ = 0.0;  ///< this swing's release-capture shifts of the landing, summed, m (y)
   bool pending_state_reset_ = false;  ///< put the pattern's reference COG on the measured one
-  std::array<int, 2> unsupported_ticks_{};  ///< ticks a supporting foot has not touched the ground  ///< the foot that landed last, until the other lands  ///< landing compliance ticks remaining, per foot
+  std::array<int, 2> unsupported_ticks_{};  ///< ticks a supporting foot has not touched the ground
   double force_difference_ = 0.0;
   std::array<double, 2> posture_{};
   bool pending_replan_ = false;
