@@ -204,6 +204,7 @@ const std::vector<std::pair<std::string, std::string>>& controller_keys_added_wi
       {"controller.ik_clamp_to_limits", "false"},
       {"controller.reactive.off_plan_force_difference_damping_ns_m", "0"},
       {"controller.reactive.off_plan_ground_follow_cop_fraction", "0"},
+      {"controller.zmp_inward_offset_m", "0"},
   };
   return keys;
 }

@@ -305,9 +305,8 @@ struct ControllerParams {
   /// Planned ZMP this far from the ankle toward the other foot (in single support and as each
   /// double support's end points): the lateral sway is that much smaller and the sole keeps that
   /// much more room outward, the side a divergence on a tilted tile goes. 0.005 walks more of the
-  /// random tile fields (README); 0 is the default while the closed-loop ablation tests, founded
-  /// at 0, are not re-founded (with 0.005 seven of them lose their contrast).
-  double zmp_inward_offset_m = 0.0;
+  /// random tile fields than 0 (README); logs recorded before the key existed replay with 0.
+  double zmp_inward_offset_m = 0.005;
   double support_margin_m = 0.01;           ///< support polygon shrunk by this from the sole edges
   /// The whole-body inverse kinematics keeps every leg joint within its limits
   /// (LegIkOptions::clamp_to_limits): an out-of-reach sole target gives a straight knee and the

@@ -12,7 +12,7 @@ controller:
   measured_state_band_m_s: 0.0    # ... and this one on the velocity
   lookahead_steps: 4             # single supports planned ahead; the COG comes to rest after them
   zmp_forward_offset_m: 0.01     # planned ZMP ahead of the ankle
-  zmp_inward_offset_m: 0.0       # ... and this far from it toward the other foot (0.005: fewer falls on the tile fields, README)
+  zmp_inward_offset_m: 0.005     # ... and this far from it toward the other foot (fewer falls on the tile fields, README)
   support_margin_m: 0.01         # support polygon shrunk by this from the sole edges
   ik_clamp_to_limits: true       # the inverse kinematics keeps the leg joints within their limits (a stretched leg: knee straight)
   pattern:

@@ -34,6 +34,12 @@ WalkRun walk(const std::string& scenario_file, const std::vector<std::string>& s
 // random_tiles'); the README's tuning fields measure the defaults.
 const std::string kFollowBefore = "controller.reactive.off_plan_ground_follow_cop_fraction=0";
 
+// The planned ZMP before it was moved 5 mm from the ankle toward the other foot
+// (zmp_inward_offset_m): ablations found with it under the ankle pin it where with 0.005 the
+// ablated variant walks too, and check the default on its own (measured: the hole's, the
+// sideways slope's, outward_tiles' and tile_rims').
+const std::string kZmpBefore = "controller.zmp_inward_offset_m=0";
+
 // No fall, and every planned step taken.
 void expect_every_step(const WalkSummary& s) {
   EXPECT_FALSE(s.fell) << "fell at " << s.fall_time_s << " s";
@@ -359,28 +365,35 @@ TEST(Reactive, LateContactExtendsTheSingleSupportAndTheWalkGoesOn) {
 // swing leaves the hole before the body is that far ahead: no failed solve at all, and seed 29,
 // which tipped forward over the toe in the hole and fell with 0.02 s, walks too.
 TEST(Reactive, AFootLeavingAHoleDoesNotWaitUntilItsLegIsOutOfReach) {
-  auto noisy = [](int seed, std::vector<std::string> sets) {
-    sets.insert(sets.begin(), {"sim.sensor_noise=true", "seed=" + std::to_string(seed)});
-    return walk("data/scenarios/late_contact.yaml", sets);
-  };
   // As found: the double support floor of then, the stiff force difference control in every
-  // double support (with the softer one after an off-plan landing every variant walks) and the
-  // ground following of then (kFollowBefore).
-  const std::string floor_before = "controller.reactive.min_late_double_support_s=0.02";
-  const std::string stiff_fd = "controller.reactive.off_plan_force_difference_damping_ns_m=0";
-  const WalkRun both = noisy(25, {floor_before, stiff_fd, kFollowBefore});
+  // double support (with the softer one after an off-plan landing every variant walks), the
+  // ground following of then (kFollowBefore) and the planned ZMP under the ankle (kZmpBefore);
+  // `sets` are added to those.
+  auto then = [](int seed, const std::vector<std::string>& sets) {
+    std::vector<std::string> all = {"sim.sensor_noise=true",
+                                    "seed=" + std::to_string(seed),
+                                    "controller.reactive.min_late_double_support_s=0.02",
+                                    "controller.reactive.off_plan_force_difference_damping_ns_m=0",
+                                    kFollowBefore,
+                                    kZmpBefore};
+    all.insert(all.end(), sets.begin(), sets.end());
+    return walk("data/scenarios/late_contact.yaml", all);
+  };
+  auto now = [](int seed) {
+    return walk("data/scenarios/late_contact.yaml", {"sim.sensor_noise=true", "seed=" + std::to_string(seed)});
+  };
+  const WalkRun both = then(25, {});
   expect_every_step(both.summary);
-  const WalkRun neither = noisy(25, {floor_before, stiff_fd, kFollowBefore, "controller.reactive.rise_wait_max_extension=1",
-                                     "controller.ik_clamp_to_limits=false"});
+  const WalkRun neither = then(25, {"controller.reactive.rise_wait_max_extension=1", "controller.ik_clamp_to_limits=false"});
   EXPECT_TRUE(neither.summary.fell);
   EXPECT_GT(neither.summary.ik_failures, 5 * both.summary.ik_failures);
-  EXPECT_TRUE(noisy(25, {floor_before, stiff_fd, kFollowBefore, "controller.reactive.rise_wait_max_extension=1"}).summary.fell);
-  EXPECT_TRUE(noisy(25, {floor_before, stiff_fd, kFollowBefore, "controller.ik_clamp_to_limits=false"}).summary.fell);
-  const WalkRun now = noisy(25, {});
-  expect_every_step(now.summary);
-  EXPECT_EQ(now.summary.ik_failures, 0);
-  EXPECT_TRUE(noisy(29, {floor_before, stiff_fd, kFollowBefore}).summary.fell);
-  expect_every_step(noisy(29, {}).summary);
+  EXPECT_TRUE(then(25, {"controller.reactive.rise_wait_max_extension=1"}).summary.fell);
+  EXPECT_TRUE(then(25, {"controller.ik_clamp_to_limits=false"}).summary.fell);
+  const WalkRun seed25 = now(25);
+  expect_every_step(seed25.summary);
+  EXPECT_EQ(seed25.summary.ik_failures, 0);
+  EXPECT_TRUE(then(29, {}).summary.fell);
+  expect_every_step(now(29).summary);
 }
 
 // An unseen 2.2 deg slope under one landing: in the landing phase the sole turns flat on the
@@ -440,10 +453,13 @@ void expect_upright_only_with_ground_following(const std::string& scenario, doub
 // measured with: ground following as first built (gain 2 1/s, no dead band, no lead, the landing
 // rules and the stance damping of that time): 0.9 deg, bound 2; ground following as it is with
 // the stance damping for every foot: 3.5 deg, bound 4; the default (with the tilted sole's
-// softer damping, see the next test): 2.3 deg, bound 3.
+// softer damping, see the next test): 2.3 deg, bound 3. The first two with the planned ZMP under
+// the ankle, as they were measured (kZmpBefore: with it 5 mm inward the stance damping for every
+// foot walks without ground following too).
 TEST(Reactive, GroundFollowingKeepsTheBodyUprightOnASustainedSidewaysSlope) {
   const std::string slope = "data/scenarios/side_slope.yaml";
-  const WalkRun first = walk(slope, {"controller.stabilizer.ground_follow_gain_1_s=2",
+  const WalkRun first = walk(slope, {kZmpBefore,
+                                     "controller.stabilizer.ground_follow_gain_1_s=2",
                                      "controller.stabilizer.ground_follow_dead_band_rad=0",
                                      "controller.stabilizer.ground_follow_lead=0",
                                      "controller.reactive.landing_edge_reference_at_sole_only=false",
@@ -451,7 +467,7 @@ TEST(Reactive, GroundFollowingKeepsTheBodyUprightOnASustainedSidewaysSlope) {
                                      "controller.reactive.off_plan_damping_nms_rad=0"});
   expect_every_step(first.summary);
   EXPECT_LT(first.summary.max_tilt_deg, 2.0);
-  expect_upright_only_with_ground_following(slope, 4.0, {"controller.reactive.off_plan_damping_nms_rad=0"});
+  expect_upright_only_with_ground_following(slope, 4.0, {kZmpBefore, "controller.reactive.off_plan_damping_nms_rad=0"});
   const WalkRun method = walk(slope, {});
   expect_every_step(method.summary);
   EXPECT_LT(method.summary.max_tilt_deg, 3.0);
@@ -526,11 +542,14 @@ TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
 // following off the plan was found on: a stance sole flat on a tile that falls away outward
 // carries a body leaning with it and a centre of pressure beyond 0.6 of the sole, where the
 // stabilizer's ground following does not engage. With 0.7 for a foot that landed off the plan
-// the field is walked; with 0.6 for every foot the robot falls after its last step.
+// the field is walked; with 0.6 for every foot the robot falls after its last step. As found,
+// with the planned ZMP under the ankle (kZmpBefore): with it 5 mm inward (the default) 0.6 walks
+// this field too.
 TEST(Reactive, OutwardTilesAreWalkedWithTheWiderGroundFollowingOffThePlan) {
-  const WalkRun method = walk("data/scenarios/outward_tiles.yaml", {});
+  expect_every_step(walk("data/scenarios/outward_tiles.yaml", {}).summary);
+  const WalkRun method = walk("data/scenarios/outward_tiles.yaml", {kZmpBefore});
   expect_every_step(method.summary);
-  const WalkRun before = walk("data/scenarios/outward_tiles.yaml", {kFollowBefore});
+  const WalkRun before = walk("data/scenarios/outward_tiles.yaml", {kZmpBefore, kFollowBefore});
   ASSERT_TRUE(before.summary.fell);
   EXPECT_TRUE(before.summary.fall.after_last_step);
 }
@@ -540,13 +559,14 @@ TEST(Reactive, OutwardTilesAreWalkedWithTheWiderGroundFollowingOffThePlan) {
 // for (the softer force difference control after an off-plan landing). With the stabilizer's
 // stiff value the feet barely move (2.5 mm/s for 500 N), the stance soles lie on pitched tiles,
 // the body leans forward with them and the robot falls forward once its last step has landed.
-// As found, with the ground following of then (kFollowBefore): with 0.7 the stiff variant walks
-// this field too.
+// As found, with the ground following of then (kFollowBefore) and the planned ZMP under the
+// ankle (kZmpBefore): with either of today's the stiff variant walks this field too.
 TEST(Reactive, TileRimsAreWalkedWithTheSofterForceDifferenceControlOffThePlan) {
-  const WalkRun method = walk("data/scenarios/tile_rims.yaml", {});
+  expect_every_step(walk("data/scenarios/tile_rims.yaml", {}).summary);
+  const WalkRun method = walk("data/scenarios/tile_rims.yaml", {kZmpBefore, kFollowBefore});
   expect_every_step(method.summary);
-  const WalkRun stiff =
-      walk("data/scenarios/tile_rims.yaml", {"controller.reactive.off_plan_force_difference_damping_ns_m=0", kFollowBefore});
+  const WalkRun stiff = walk("data/scenarios/tile_rims.yaml",
+                             {kZmpBefore, kFollowBefore, "controller.reactive.off_plan_force_difference_damping_ns_m=0"});
   ASSERT_TRUE(stiff.summary.fell);
   EXPECT_STREQ(stiff.summary.fall.direction, "forward");
   EXPECT_TRUE(stiff.summary.fall.after_last_step);
@@ -681,13 +701,14 @@ TEST(Reactive, PaperThreeCentimetresIsNotReleasedAndTheFootLandsWhereItStopped) 
   }
 }
 
-// paper_3cm with sensor noise (seed 24): the toe of the held foot scrapes along the block's top
+// paper_3cm with sensor noise (seed 26): the toe of the held foot scrapes along the block's top
 // edge and the block never lets go of it. From release_min_time_to_landing_s before the planned
 // landing the foot retreats at once (retreat_at_release_deadline) and lands on the floor in front
 // of the block; waiting for the release instead, it comes down on the block's edge and the robot
-// falls (measured: 0.2 cm against 3.1 cm high; waiting, seeds 21-60 land on the edge 5 times).
+// falls (measured: 0.2 cm against 3.1 cm high; of seeds 21-60, waiting lands on the edge 8 times
+// and falls 9 times, retreating 3 and 3).
 TEST(Reactive, AHeldFootRetreatsAtTheReleaseDeadlineAndLandsInFrontOfTheBlock) {
-  const std::vector<std::string> noise = {"sim.sensor_noise=true", "seed=24"};
+  const std::vector<std::string> noise = {"sim.sensor_noise=true", "seed=26"};
   auto second_right_landing_z = [](const WalkSummary& s) {
     const auto lands = events_of(s, kRight, EventKind::kLanding);
     return lands.size() > 1 ? lands[1].position_m[2] : -1.0;
@@ -707,17 +728,28 @@ TEST(Reactive, AHeldFootRetreatsAtTheReleaseDeadlineAndLandsInFrontOfTheBlock) {
 // nothing is detected (four times), without the replan at detection the COG runs past the
 // foot that lands short, and without clearance over the remembered block (obstacle_clearance_m
 // 0) a later step fails: each falls. Without the timing update the robot walks it (the foot is
-// held until the planned landing time, then lands where it stopped).
+// held until the planned landing time, then lands where it stopped). Without the replan at
+// detection the noise-free walk's held foot rises onto the block's top and is released there
+// (3.9 cm up) and takes its whole step: that walk survives, tilted 3.6 deg against the method's
+// 1.3; with sensor noise the foot is not released and the robot falls 18 times in 20 (seeds
+// 21-40) against once for the method: tested on seed 22.
 TEST(Reactive, AblationsOnPaperThreeCentimetres) {
   const WalkRun method = walk("data/scenarios/paper_3cm.yaml", {});
   EXPECT_FALSE(method.summary.fell);
+  const WalkRun late_replan = walk("data/scenarios/paper_3cm.yaml", {"controller.reactive.replan_on_contact=false"});
+  EXPECT_TRUE(late_replan.summary.fell || late_replan.summary.max_tilt_deg > 2.0 * method.summary.max_tilt_deg)
+      << "no replan at detection: tilt " << late_replan.summary.max_tilt_deg << " deg, method " << method.summary.max_tilt_deg;
+  const std::vector<std::string> noise = {"sim.sensor_noise=true", "seed=22"};
+  std::vector<std::string> noisy_late_replan = noise;
+  noisy_late_replan.push_back("controller.reactive.replan_on_contact=false");
+  EXPECT_FALSE(walk("data/scenarios/paper_3cm.yaml", noise).summary.fell);
+  EXPECT_TRUE(walk("data/scenarios/paper_3cm.yaml", noisy_late_replan).summary.fell);
   struct Ablation {
     const char* set;
     bool keeps_pushing;  // the foot pushes on against the block: more than twice the impulse
   };
   for (const Ablation& a : {Ablation{"controller.reactive.swing_replan=false", true},
                             Ablation{"controller.reactive.phase_gains=false", true},
-                            Ablation{"controller.reactive.replan_on_contact=false", false},
                             Ablation{"controller.reactive.obstacle_clearance_m=0", false}}) {
     const WalkRun r = walk("data/scenarios/paper_3cm.yaml", {a.set});
     EXPECT_TRUE(r.summary.fell) << a.set;
@@ -728,13 +760,14 @@ TEST(Reactive, AblationsOnPaperThreeCentimetres) {
 }
 
 // Ablations on paper_2cm, measured: without phase-dependent gains the swing foot is as stiff as
-// the stance foot, nothing is absorbed or detected and the foot keeps pushing (2.2 times the
+// the stance foot, nothing is absorbed or detected and the foot keeps pushing (2.0 times the
 // horizontal impulse of the method on the block); the paper's robot falls, ours (whose pattern
-// restarts from the measured COG at each landing) survives it here but tilts 2.3 times more
-// (3.9 vs 1.7 deg). Without the swing replanning the foot pushes on along its plan: survived,
-// with 1.8 times the impulse. Without the timing update the released foot lands at its planned
-// time, 0.14 s before the method's late landing: the noise-free walk survives that (since the
-// landing height from the feet; it fell with the plan's), but with sensor noise it falls 15
+// restarts from the measured COG at each landing) survives it here but tilts 3.4 times more
+// (4.0 vs 1.2 deg). Without the swing replanning the foot pushes on along its plan: survived,
+// with 1.6 times the impulse. Without the timing update the released foot lands at its planned
+// time, 0.21 s before the method, whose landing each release delays (here two: the foot is
+// released sideways, then forward): the noise-free walk survives that (since the
+// landing height from the feet; it fell with the plan's), but with sensor noise it falls 17
 // times in 20 (seeds 21-40) against none for the method: tested on seed 22.
 TEST(Reactive, AblationsOnPaperTwoCentimetresDifferFromTheMethod) {
   const WalkRun method = walk("data/scenarios/paper_2cm.yaml", {});
@@ -751,7 +784,16 @@ TEST(Reactive, AblationsOnPaperTwoCentimetresDifferFromTheMethod) {
   EXPECT_GT(no_replan.summary.swing_horizontal_impulse_ns, 1.5 * j)
       << "no swing_replan: " << no_replan.summary.swing_horizontal_impulse_ns << " N s, method " << j;
   EXPECT_TRUE(events_of(no_timing.summary, kRight, EventKind::kLateLanding).empty());
-  EXPECT_FALSE(events_of(method.summary, kRight, EventKind::kLateLanding).empty());
+  auto landing_after_the_block = [](const WalkSummary& s) {
+    const auto hits = events_of(s, kRight, EventKind::kHorizontalContact);
+    if (hits.empty()) return -1.0;
+    for (const auto& e : events_of(s, kRight, EventKind::kLanding)) {
+      if (e.t_s > hits.front().t_s) return e.t_s;
+    }
+    return -1.0;
+  };
+  ASSERT_GT(landing_after_the_block(no_timing.summary), 0.0);
+  EXPECT_GT(landing_after_the_block(method.summary), landing_after_the_block(no_timing.summary) + 0.1);
   const std::vector<std::string> noise = {"sim.sensor_noise=true", "seed=22"};
   std::vector<std::string> noisy_no_timing = noise;
   noisy_no_timing.push_back("controller.reactive.update_timing=false");
