@@ -121,7 +121,7 @@ struct ReactiveParams {
   /// (stopped, not released) does not wait for a release any more: it retreats at once,
   /// retreat_m behind where it touched, and comes down in front of the obstacle. Waiting, a foot
   /// whose toe scrapes along the obstacle's top edge is never released and lands on that edge
-  /// (paper_3cm with sensor noise, seeds 21-60: 7 falls in 40 waiting, 2 retreating). false: it
+  /// (paper_3cm with sensor noise, seeds 21-60: 9 falls in 40 waiting, 3 retreating). false: it
   /// waits (the behaviour before this key). Part of swing_replan.
   bool retreat_at_release_deadline = true;
   /// The height a swing comes down to (the end of its constant-velocity descent) is the mean of

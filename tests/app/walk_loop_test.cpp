@@ -500,7 +500,8 @@ TEST(Reactive, ASoleThatTiltsAfterAnOnPlanLandingTurnsOntoTheSlopeAndTheBodyStay
 // the sole carries the body over and the robot falls. So with the plan's landing height; with
 // the landing height from the feet (the default) the foot comes down nearer its planned time and
 // the noise-free walk is completed without ground following too (tilt 2.1 against 1.3 deg), but
-// with sensor noise it falls without it 3 times in 5 (seeds 21-25; with it none): tested on 22.
+// with sensor noise it falls without it 4 times in 5 (seeds 21-25; 3 with the planned ZMP under
+// the ankle; with it none): tested on 22.
 // All this with the stabilizer's stiff force difference control in every double support (as
 // when it was found): with the softer one after an off-plan landing (the default) the walk is
 // completed without ground following too, so the default is checked on its own.
@@ -764,9 +765,10 @@ TEST(Reactive, AblationsOnPaperThreeCentimetres) {
 // horizontal impulse of the method on the block); the paper's robot falls, ours (whose pattern
 // restarts from the measured COG at each landing) survives it here but tilts 3.4 times more
 // (4.0 vs 1.2 deg). Without the swing replanning the foot pushes on along its plan: survived,
-// with 1.6 times the impulse. Without the timing update the released foot lands at its planned
-// time, 0.21 s before the method, whose landing each release delays (here two: the foot is
-// released sideways, then forward): the noise-free walk survives that (since the
+// with 1.6 times the impulse. Without the timing update the foot is not released before its
+// planned landing time and lands there, short (0.55 m from its target), 0.21 s before the
+// method's foot, released sideways then forward, each release delaying its landing; the
+// noise-free walk survives that (since the
 // landing height from the feet; it fell with the plan's), but with sensor noise it falls 17
 // times in 20 (seeds 21-40) against none for the method: tested on seed 22.
 TEST(Reactive, AblationsOnPaperTwoCentimetresDifferFromTheMethod) {
