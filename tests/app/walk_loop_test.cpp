@@ -726,14 +726,14 @@ TEST(Reactive, AHeldFootRetreatsAtTheReleaseDeadlineAndLandsInFrontOfTheBlock) {
 
 // Ablations on paper_3cm, measured: without swing replanning the stopped foot pushes on along
 // its plan (three times the horizontal impulse), without phase-dependent gains it is stiff and
-// nothing is detected (four times), without the replan at detection the COG runs past the
-// foot that lands short, and without clearance over the remembered block (obstacle_clearance_m
-// 0) a later step fails: each falls. Without the timing update the robot walks it (the foot is
+// nothing is detected (four times), and without clearance over the remembered block
+// (obstacle_clearance_m 0) a later step fails: each falls. Without the timing update the robot walks it (the foot is
 // held until the planned landing time, then lands where it stopped). Without the replan at
 // detection the noise-free walk's held foot rises onto the block's top and is released there
 // (3.9 cm up) and takes its whole step: that walk survives, tilted 3.6 deg against the method's
-// 1.3; with sensor noise the foot is not released and the robot falls 18 times in 20 (seeds
-// 21-40) against once for the method: tested on seed 22.
+// 1.3; with sensor noise the foot is not released, the COG runs past the foot that lands short
+// and the robot falls 18 times in 20 (seeds 21-40) against once for the method: tested on seed
+// 22.
 TEST(Reactive, AblationsOnPaperThreeCentimetres) {
   const WalkRun method = walk("data/scenarios/paper_3cm.yaml", {});
   EXPECT_FALSE(method.summary.fell);
