@@ -198,6 +198,17 @@ std::vector<controller::Event> events_of(const WalkSummary& s, int foot, EventKi
   return out;
 }
 
+// With sensor noise at `seed`, the method walks `scenario` without a fall and the variant with
+// `ablation` falls.
+void expect_only_the_ablation_falls_with_noise(const std::string& scenario, int seed, const std::string& ablation) {
+  const std::vector<std::string> noise = {"sim.sensor_noise=true", "seed=" + std::to_string(seed)};
+  std::vector<std::string> ablated = noise;
+  ablated.push_back(ablation);
+  const WalkRun method = walk(scenario, noise);
+  EXPECT_FALSE(method.summary.fell) << "method, noise seed " << seed << ": fell at " << method.summary.fall_time_s << " s";
+  EXPECT_TRUE(walk(scenario, ablated).summary.fell) << ablation << ", noise seed " << seed;
+}
+
 // Walked over an unseen slope under the left foot's second landing: every step, the body kept
 // within max_tilt_deg, and the left foot's landing came early, at least min_height_m up (on the
 // slope, which the controller was never told about).
@@ -740,11 +751,7 @@ TEST(Reactive, AblationsOnPaperThreeCentimetres) {
   const WalkRun late_replan = walk("data/scenarios/paper_3cm.yaml", {"controller.reactive.replan_on_contact=false"});
   EXPECT_TRUE(late_replan.summary.fell || late_replan.summary.max_tilt_deg > 2.0 * method.summary.max_tilt_deg)
       << "no replan at detection: tilt " << late_replan.summary.max_tilt_deg << " deg, method " << method.summary.max_tilt_deg;
-  const std::vector<std::string> noise = {"sim.sensor_noise=true", "seed=22"};
-  std::vector<std::string> noisy_late_replan = noise;
-  noisy_late_replan.push_back("controller.reactive.replan_on_contact=false");
-  EXPECT_FALSE(walk("data/scenarios/paper_3cm.yaml", noise).summary.fell);
-  EXPECT_TRUE(walk("data/scenarios/paper_3cm.yaml", noisy_late_replan).summary.fell);
+  expect_only_the_ablation_falls_with_noise("data/scenarios/paper_3cm.yaml", 22, "controller.reactive.replan_on_contact=false");
   struct Ablation {
     const char* set;
     bool keeps_pushing;  // the foot pushes on against the block: more than twice the impulse
@@ -796,11 +803,7 @@ TEST(Reactive, AblationsOnPaperTwoCentimetresDifferFromTheMethod) {
   };
   ASSERT_GT(landing_after_the_block(no_timing.summary), 0.0);
   EXPECT_GT(landing_after_the_block(method.summary), landing_after_the_block(no_timing.summary) + 0.1);
-  const std::vector<std::string> noise = {"sim.sensor_noise=true", "seed=22"};
-  std::vector<std::string> noisy_no_timing = noise;
-  noisy_no_timing.push_back("controller.reactive.update_timing=false");
-  EXPECT_FALSE(walk("data/scenarios/paper_2cm.yaml", noise).summary.fell);
-  EXPECT_TRUE(walk("data/scenarios/paper_2cm.yaml", noisy_no_timing).summary.fell);
+  expect_only_the_ablation_falls_with_noise("data/scenarios/paper_2cm.yaml", 22, "controller.reactive.update_timing=false");
 }
 
 }  // namespace
