@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "app/params.h"
 #include "robot/urdf_loader.h"
@@ -198,6 +199,14 @@ std::vector<controller::Event> events_of(const WalkSummary& s, int foot, EventKi
   return out;
 }
 
+// The first landing of `foot` after t_s, if any.
+std::optional<controller::Event> landing_after(const WalkSummary& s, int foot, double t_s) {
+  for (const controller::Event& e : events_of(s, foot, EventKind::kLanding)) {
+    if (e.t_s > t_s) return e;
+  }
+  return std::nullopt;
+}
+
 // With sensor noise at `seed`, the method walks `scenario` without a fall and the variant with
 // `ablation` falls.
 void expect_only_the_ablation_falls_with_noise(const std::string& scenario, int seed, const std::string& ablation) {
@@ -240,15 +249,8 @@ TEST(Reactive, PaperTwoCentimetreBlockIsHitReleasedAndTheFootLandsNearThePlan) {
   EXPECT_EQ(contacts.front().axis, 0);
   EXPECT_GT(releases.front().t_s, contacts.front().t_s);
   // The landing of that swing, within 5 cm of the target planned at lift-off.
-  const auto landings = events_of(r.summary, kRight, EventKind::kLanding);
-  const controller::Event* land = nullptr;
-  for (const auto& e : landings) {
-    if (e.t_s > releases.front().t_s) {
-      land = &e;
-      break;
-    }
-  }
-  ASSERT_NE(land, nullptr);
+  const std::optional<controller::Event> land = landing_after(r.summary, kRight, releases.front().t_s);
+  ASSERT_TRUE(land.has_value());
   EXPECT_LT(releases.front().t_s, land->t_s);
   const double err = std::hypot(land->position_m[0] - second.target_m[0], land->position_m[1] - second.target_m[1]);
   EXPECT_LT(err, 0.05) << "landed " << err << " m from the plan";
@@ -265,16 +267,12 @@ TEST(Reactive, ADelayedReleaseMovesTheLandingOutward) {
   auto release_and_landing_y = [](const WalkRun& r, double& release_y, double& landing_y) {
     const auto releases = events_of(r.summary, kRight, EventKind::kHorizontalRelease);
     ASSERT_FALSE(releases.empty());
-    for (const auto& e : events_of(r.summary, kRight, EventKind::kLanding)) {
-      if (e.t_s > releases.front().t_s) {
-        for (const auto& rel : releases) {
-          if (rel.t_s < e.t_s) release_y = rel.target_m[1];
-        }
-        landing_y = e.position_m[1];
-        return;
-      }
+    const std::optional<controller::Event> land = landing_after(r.summary, kRight, releases.front().t_s);
+    ASSERT_TRUE(land.has_value()) << "no landing after the release";
+    for (const auto& rel : releases) {
+      if (rel.t_s < land->t_s) release_y = rel.target_m[1];
     }
-    FAIL() << "no landing after the release";
+    landing_y = land->position_m[1];
   };
   const WalkRun capture = walk("data/scenarios/paper_2cm.yaml", {});
   const WalkRun plain = walk("data/scenarios/paper_2cm.yaml", {"controller.reactive.release_capture_gain=0"});
@@ -796,10 +794,8 @@ TEST(Reactive, AblationsOnPaperTwoCentimetresDifferFromTheMethod) {
   auto landing_after_the_block = [](const WalkSummary& s) {
     const auto hits = events_of(s, kRight, EventKind::kHorizontalContact);
     if (hits.empty()) return -1.0;
-    for (const auto& e : events_of(s, kRight, EventKind::kLanding)) {
-      if (e.t_s > hits.front().t_s) return e.t_s;
-    }
-    return -1.0;
+    const std::optional<controller::Event> land = landing_after(s, kRight, hits.front().t_s);
+    return land ? land->t_s : -1.0;
   };
   ASSERT_GT(landing_after_the_block(no_timing.summary), 0.0);
   EXPECT_GT(landing_after_the_block(method.summary), landing_after_the_block(no_timing.summary) + 0.1);
