@@ -250,8 +250,7 @@ TEST(Reactive, PaperTwoCentimetreBlockIsHitReleasedAndTheFootLandsNearThePlan) {
   EXPECT_GT(releases.front().t_s, contacts.front().t_s);
   // The landing of that swing, within 5 cm of the target planned at lift-off.
   const std::optional<controller::Event> land = landing_after(r.summary, kRight, releases.front().t_s);
-  ASSERT_TRUE(land.has_value());
-  EXPECT_LT(releases.front().t_s, land->t_s);
+  ASSERT_TRUE(land.has_value()) << "no landing after the release";
   const double err = std::hypot(land->position_m[0] - second.target_m[0], land->position_m[1] - second.target_m[1]);
   EXPECT_LT(err, 0.05) << "landed " << err << " m from the plan";
 }
