@@ -614,13 +614,10 @@ TEST(Reactive, SwingsAimedAtTheFeetsHeightLandNearerThePlannedTime) {
     int n = 0;
     for (const auto& lift : s.events) {
       if (lift.kind != static_cast<int>(EventKind::kLiftOff)) continue;
-      for (const auto& land : s.events) {
-        if (land.kind == static_cast<int>(EventKind::kLanding) && land.foot == lift.foot && land.t_s > lift.t_s) {
-          sum += std::abs(land.t_s - (lift.t_s + 0.7));  // single support 0.7 s in the plan
-          ++n;
-          break;
-        }
-      }
+      const std::optional<controller::Event> land = landing_after(s, lift.foot, lift.t_s);
+      if (!land) continue;
+      sum += std::abs(land->t_s - (lift.t_s + 0.7));  // single support 0.7 s in the plan
+      ++n;
     }
     *early = static_cast<int>(events_of(s, kRight, EventKind::kEarlyLanding).size() + events_of(s, kLeft, EventKind::kEarlyLanding).size());
     return n > 0 ? sum / n : 0.0;
