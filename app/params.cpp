@@ -136,6 +136,7 @@ controller::ControllerParams bind_controller_params(const ParamSet& p) {
   r.off_plan_damping_nms_rad = p.get_double(q + "off_plan_damping_nms_rad", 0.0, 1e5);
   r.off_plan_force_difference_damping_ns_m = p.get_double(q + "off_plan_force_difference_damping_ns_m", 0.0, 1e7);
   r.off_plan_ground_follow_cop_fraction = p.get_double(q + "off_plan_ground_follow_cop_fraction", 0.0, 1.0);
+  r.off_plan_lead_at_rim = p.get_bool(q + "off_plan_lead_at_rim");
   r.rise_to_stance_height = p.get_bool(q + "rise_to_stance_height");
   r.rise_to_stance_margin_m = p.get_double(q + "rise_to_stance_margin_m", 0.0, 0.1);
   r.rise_wait_max_extension = p.get_double(q + "rise_wait_max_extension", 0.5, 1.0);
@@ -205,6 +206,7 @@ const std::vector<std::pair<std::string, std::string>>& controller_keys_added_wi
       {"controller.reactive.off_plan_force_difference_damping_ns_m", "0"},
       {"controller.reactive.off_plan_ground_follow_cop_fraction", "0"},
       {"controller.zmp_inward_offset_m", "0"},
+      {"controller.reactive.off_plan_lead_at_rim", "false"},
   };
   return keys;
 }

@@ -793,9 +793,18 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
       // falls away, with the body leaning over it.
       const double frac =
           off_plan_or(landed_off_plan_[fi], rp.off_plan_ground_follow_cop_fraction, sp.ground_follow_cop_fraction);
-      const bool follow = sp.ground_follow_gain_1_s > 0.0 && fz > sp.ground_follow_min_load * weight &&
-                          std::abs(c.x()) < frac * sole_half_length_m_ && std::abs(c.y()) < frac * sole_half_width_m_;
-      if (follow) {
+      const bool loaded = sp.ground_follow_gain_1_s > 0.0 && fz > sp.ground_follow_min_load * weight;
+      const bool follow =
+          loaded && std::abs(c.x()) < frac * sole_half_length_m_ && std::abs(c.y()) < frac * sole_half_width_m_;
+      // With its centre of pressure further out a sole that landed off the plan may pivot on its
+      // rim (or on a ridge or a corner of the ground under it): the lead alone then turns the
+      // ankle with it, so that the sole comes down onto the ground and the body does not turn
+      // with it (landed_off_plan_ is only set with phase_gains: a phase-dependent gain).
+      // (A centre of pressure measured beyond the sole's outline, 1 % off it for the sensor's error
+      // at the rim, is no sole resting on anything: no lead then.)
+      const bool on_sole = std::abs(c.x()) < 1.01 * sole_half_length_m_ && std::abs(c.y()) < 1.01 * sole_half_width_m_;
+      const bool lead_only = !follow && loaded && on_sole && rp.off_plan_lead_at_rim && landed_off_plan_[fi];
+      if (follow || lead_only) {
         const Eigen::Vector2d ground = sole_roll_pitch();
         const bool have_turn = follow_tick_[fi] + 1 == static_cast<std::int64_t>(tick_);
         const Eigen::Vector2d turn = have_turn ? Eigen::Vector2d(ground - follow_ground_rad_[fi]) : Eigen::Vector2d::Zero();
@@ -811,7 +820,7 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
             d[ki] += sp.ground_follow_lead * turn[k];
             hold[ki] += sp.ground_follow_lead * turn[k];
           }
-          const double step = dt * sp.ground_follow_gain_1_s * beyond(ground[k] - hold[ki], band);
+          const double step = lead_only ? 0.0 : dt * sp.ground_follow_gain_1_s * beyond(ground[k] - hold[ki], band);
           d[ki] += step;
           hold[ki] += step;
         }

@@ -263,6 +263,17 @@ struct ReactiveParams {
   /// 9 falls in 80 (this key: 2); 0.8 for every foot 190 and 19, 1.0 follows soles that tip on
   /// a rim (12 / 20 on 1-20).
   double off_plan_ground_follow_cop_fraction = 0.7;
+  /// A foot that landed off the plan, until its lift-off: the ground following's lead
+  /// (StabilizerParams::ground_follow_lead) also while its loaded sole's centre of pressure is
+  /// beyond the ground following's fraction (on or near the rim, where the rest of the ground
+  /// following does not engage). Such a sole pivots on its rim, or on a ridge or a corner of the
+  /// unseen ground under it: with the lead the ankle turns with it, the sole comes down onto the
+  /// ground and the body does not turn with it. False: the lead only where the ground following
+  /// engages (the behaviour before the key). On every foot it also changed the paper cases (the
+  /// stance sole on the floor, tipped by the held foot's push, then turns and paper_3cm's held
+  /// foot is released over the block), hence off the plan only, a phase-dependent gain. Measured
+  /// in the README (random tile fields).
+  bool off_plan_lead_at_rim = true;
   /// A landing within the tolerances above, on the plan, whose sole then tilts: within
   /// off_plan_tilt_window_s of its touch-down, while it carries more than
   /// StabilizerParams::ground_follow_min_load of the weight, the sole's roll or pitch (IMU +

@@ -102,6 +102,7 @@ controller:
     off_plan_damping_nms_rad: 400.0  # foot damping D_R of a foot that landed off the plan, until its lift-off (0: damping_nms_rad)
     off_plan_force_difference_damping_ns_m: 50000.0  # force difference D_z in a double support with such a foot (0: the stabilizer's)
     off_plan_ground_follow_cop_fraction: 0.7  # such a foot's ground following out to this fraction of its sole (0: the stabilizer's)
+    off_plan_lead_at_rim: true       # ... and its lead beyond that fraction too (a sole pivoting on its rim turns without the body)
     off_plan_tilt_rad: 0.015         # a foot landed on the plan whose loaded sole tilts beyond this ...
     off_plan_tilt_window_s: 0.3      # ... within this of its touch-down counts as off the plan ...
     tilted_damping_nms_rad: 200.0    # ... with this foot damping until its lift-off (0: off_plan_damping_nms_rad)

@@ -116,6 +116,14 @@ TEST(AddMissingControllerDefaults, ALogFromBeforeTheOffPlanGroundFollowingFracti
   EXPECT_GT(c.now.reactive.off_plan_ground_follow_cop_fraction, 0.0);
 }
 
+// A log from before the lead at the rim off the plan replays with the lead only where the ground
+// following engages.
+TEST(AddMissingControllerDefaults, ALogFromBeforeTheLeadAtTheRimLeadsOnlyWhereTheGroundFollowingEngages) {
+  const ThenAndNow c = replayed_without({"controller.reactive.off_plan_lead_at_rim"});
+  EXPECT_FALSE(c.then.reactive.off_plan_lead_at_rim);
+  EXPECT_TRUE(c.now.reactive.off_plan_lead_at_rim);
+}
+
 // A log from before the retreat at the release deadline replays with the held foot waiting.
 TEST(AddMissingControllerDefaults, ALogFromBeforeTheRetreatAtTheReleaseDeadlineWaits) {
   const ThenAndNow c = replayed_without({"controller.reactive.retreat_at_release_deadline"});

@@ -41,6 +41,13 @@ const std::string kFollowBefore = "controller.reactive.off_plan_ground_follow_co
 // sideways slope's, outward_tiles' and tile_rims').
 const std::string kZmpBefore = "controller.zmp_inward_offset_m=0";
 
+// The ground following's lead before it also turned a sole that landed off the plan with its
+// centre of pressure on the rim (off_plan_lead_at_rim): ablations found without it pin it where
+// with it the ablated variant walks too, and check the default on its own (measured: the
+// hole's, the sideways slope's tilt test, the ramp's centre pivot, outward_tiles', tile_rims'
+// and random_tiles').
+const std::string kLeadBefore = "controller.reactive.off_plan_lead_at_rim=false";
+
 // No fall, and every planned step taken.
 void expect_every_step(const WalkSummary& s) {
   EXPECT_FALSE(s.fell) << "fell at " << s.fall_time_s << " s";
@@ -375,15 +382,16 @@ TEST(Reactive, LateContactExtendsTheSingleSupportAndTheWalkGoesOn) {
 TEST(Reactive, AFootLeavingAHoleDoesNotWaitUntilItsLegIsOutOfReach) {
   // As found: the double support floor of then, the stiff force difference control in every
   // double support (with the softer one after an off-plan landing every variant walks), the
-  // ground following of then (kFollowBefore) and the planned ZMP under the ankle (kZmpBefore);
-  // `sets` are added to those.
+  // ground following of then (kFollowBefore), the planned ZMP under the ankle (kZmpBefore) and
+  // the lead of then (kLeadBefore); `sets` are added to those.
   auto then = [](int seed, const std::vector<std::string>& sets) {
     std::vector<std::string> all = {"sim.sensor_noise=true",
                                     "seed=" + std::to_string(seed),
                                     "controller.reactive.min_late_double_support_s=0.02",
                                     "controller.reactive.off_plan_force_difference_damping_ns_m=0",
                                     kFollowBefore,
-                                    kZmpBefore};
+                                    kZmpBefore,
+                                    kLeadBefore};
     all.insert(all.end(), sets.begin(), sets.end());
     return walk("data/scenarios/late_contact.yaml", all);
   };
@@ -493,6 +501,9 @@ TEST(Reactive, ASoleThatTiltsAfterAnOnPlanLandingTurnsOntoTheSlopeAndTheBodyStay
   for (const std::string seed : {"", "21", "24"}) {
     std::vector<std::string> sets;
     if (!seed.empty()) sets = {"sim.sensor_noise=true", "seed=" + seed};
+    expect_every_step(walk(slope, sets).summary);
+    // As found, with the lead of then (with today's the stiff variant walks too).
+    sets.push_back(kLeadBefore);
     const WalkRun tilted = walk(slope, sets);
     expect_every_step(tilted.summary);
     sets.push_back("controller.reactive.off_plan_tilt_rad=0");
@@ -537,13 +548,13 @@ TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
   EXPECT_FALSE(noisy.summary.fell) << "fell at " << noisy.summary.fall_time_s << " s";
   const WalkRun stiff = walk("data/scenarios/ramp_landing.yaml", {"controller.reactive.off_plan_damping_nms_rad=0"});
   expect_walked_onto_a_slope(stiff.summary, 3.0, 0.01);
-  // (With the stiff force difference control and the ground following of then too: with the
-  // softer force difference after an off-plan landing, or the off-plan ground following's 0.7,
-  // the centre-turned variant is walked as well.)
+  // (With the stiff force difference control, the ground following and the lead of then too:
+  // with the softer force difference after an off-plan landing, the off-plan ground following's
+  // 0.7 or the lead at the rim off the plan, the centre-turned variant is walked as well.)
   const WalkRun centre = walk("data/scenarios/ramp_landing.yaml", {"controller.reactive.off_plan_damping_nms_rad=0",
                                                                     "controller.reactive.landing_edge_pivot=false",
                                                                     "controller.reactive.off_plan_force_difference_damping_ns_m=0",
-                                                                    kFollowBefore});
+                                                                    kFollowBefore, kLeadBefore});
   EXPECT_TRUE(centre.summary.fell);
 }
 
@@ -552,13 +563,13 @@ TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
 // carries a body leaning with it and a centre of pressure beyond 0.6 of the sole, where the
 // stabilizer's ground following does not engage. With 0.7 for a foot that landed off the plan
 // the field is walked; with 0.6 for every foot the robot falls after its last step. As found,
-// with the planned ZMP under the ankle (kZmpBefore): with it 5 mm inward (the default) 0.6 walks
-// this field too.
+// with the planned ZMP under the ankle (kZmpBefore) and the lead of then (kLeadBefore): with
+// either of today's 0.6 walks this field too.
 TEST(Reactive, OutwardTilesAreWalkedWithTheWiderGroundFollowingOffThePlan) {
   expect_every_step(walk("data/scenarios/outward_tiles.yaml", {}).summary);
-  const WalkRun method = walk("data/scenarios/outward_tiles.yaml", {kZmpBefore});
+  const WalkRun method = walk("data/scenarios/outward_tiles.yaml", {kZmpBefore, kLeadBefore});
   expect_every_step(method.summary);
-  const WalkRun before = walk("data/scenarios/outward_tiles.yaml", {kZmpBefore, kFollowBefore});
+  const WalkRun before = walk("data/scenarios/outward_tiles.yaml", {kZmpBefore, kFollowBefore, kLeadBefore});
   ASSERT_TRUE(before.summary.fell);
   EXPECT_TRUE(before.summary.fall.after_last_step);
 }
@@ -568,14 +579,15 @@ TEST(Reactive, OutwardTilesAreWalkedWithTheWiderGroundFollowingOffThePlan) {
 // for (the softer force difference control after an off-plan landing). With the stabilizer's
 // stiff value the feet barely move (2.5 mm/s for 500 N), the stance soles lie on pitched tiles,
 // the body leans forward with them and the robot falls forward once its last step has landed.
-// As found, with the ground following of then (kFollowBefore) and the planned ZMP under the
-// ankle (kZmpBefore): with either of today's the stiff variant walks this field too.
+// As found, with the ground following of then (kFollowBefore), the planned ZMP under the ankle
+// (kZmpBefore) and the lead of then (kLeadBefore): with any of today's the stiff variant walks
+// this field too.
 TEST(Reactive, TileRimsAreWalkedWithTheSofterForceDifferenceControlOffThePlan) {
   expect_every_step(walk("data/scenarios/tile_rims.yaml", {}).summary);
-  const WalkRun method = walk("data/scenarios/tile_rims.yaml", {kZmpBefore, kFollowBefore});
+  const WalkRun method = walk("data/scenarios/tile_rims.yaml", {kZmpBefore, kFollowBefore, kLeadBefore});
   expect_every_step(method.summary);
-  const WalkRun stiff = walk("data/scenarios/tile_rims.yaml",
-                             {kZmpBefore, kFollowBefore, "controller.reactive.off_plan_force_difference_damping_ns_m=0"});
+  const WalkRun stiff = walk("data/scenarios/tile_rims.yaml", {kZmpBefore, kFollowBefore, kLeadBefore,
+                                                               "controller.reactive.off_plan_force_difference_damping_ns_m=0"});
   ASSERT_TRUE(stiff.summary.fell);
   EXPECT_STREQ(stiff.summary.fall.direction, "forward");
   EXPECT_TRUE(stiff.summary.fall.after_last_step);
@@ -590,8 +602,8 @@ TEST(Reactive, TileRimsAreWalkedWithTheSofterForceDifferenceControlOffThePlan) {
 // damping of an on-plan landing on a tilted tile walks this field by itself, 2.8 deg). So with
 // the swing's rise to the stance foot's height off; with it (the default) this field is walked
 // with the stance damping too (2.0 deg), and with the ground following's 0.7 as well (so that
-// one of then, kFollowBefore, is pinned): the tuning fields in the README show the damping's
-// worth there.
+// one of then, kFollowBefore, is pinned, and the lead of then, kLeadBefore, with which it walks
+// too): the tuning fields in the README show the damping's worth there.
 TEST(Reactive, RandomTileFieldIsWalkedWithTheSofterDampingOffThePlan) {
   const WalkRun method = walk("data/scenarios/random_tiles.yaml", {});
   expect_every_step(method.summary);
@@ -600,8 +612,23 @@ TEST(Reactive, RandomTileFieldIsWalkedWithTheSofterDampingOffThePlan) {
   expect_every_step(no_rise.summary);
   const WalkRun stiff = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.rise_to_stance_height=false",
                                                                   "controller.reactive.off_plan_damping_nms_rad=0",
-                                                                  "controller.reactive.off_plan_tilt_rad=0", kFollowBefore});
+                                                                  "controller.reactive.off_plan_tilt_rad=0", kFollowBefore,
+                                                                  kLeadBefore});
   EXPECT_TRUE(stiff.summary.fell);
+}
+
+// rim_pivot.yaml: a random tile field (fresh seed 1028). The right sole lands on a warped tile
+// and in its single support rests on its outer rim while the stabilizer asks for its centre of
+// pressure further in: the sole pivots there. With the ground following's lead on such a sole
+// too (off_plan_lead_at_rim, the default) the ankle turns with it and every step is taken (tilt
+// 1.4 deg, measured); with the lead only where the ground following engages, the body rolls
+// with the sole and the robot falls.
+TEST(Reactive, ASolePivotingOnItsRimTurnsWithTheLeadAndTheBodyStaysUpright) {
+  const WalkRun method = walk("data/scenarios/rim_pivot.yaml", {});
+  expect_every_step(method.summary);
+  EXPECT_LT(method.summary.max_tilt_deg, 3.0);
+  const WalkRun before = walk("data/scenarios/rim_pivot.yaml", {kLeadBefore});
+  EXPECT_TRUE(before.summary.fell);
 }
 
 // landing_height_from_feet (on by default): each swing comes down to the mean height of the
