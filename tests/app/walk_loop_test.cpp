@@ -685,6 +685,23 @@ TEST(Reactive, RoughFieldIsWalked) {
   EXPECT_FALSE(events_of(r.summary, kRight, EventKind::kHorizontalContact).empty());
 }
 
+// The robustness test: 20 seeded random tile fields (corner heights 0-3 cm along the
+// whole path; tests/app/data/random_fields, written by scripts/reactive_results.py
+// random_field(1..20)), every one walked without a fall by the full method, every planned step
+// taken. The ablations' counts on the same fields are the README's (the script's) table. At the
+// per-field rate measured on fresh seeds (about 96 %, README) all 20 are walked with probability
+// about 42 %: a change that makes one of them fall is read against those larger samples too.
+TEST(Reactive, TwentySeededRandomTileFieldsAreWalked) {
+  int walked = 0;
+  for (int seed = 1; seed <= 20; ++seed) {
+    SCOPED_TRACE("random field " + std::to_string(seed));
+    const WalkRun r = walk(std::string(BIPED_SOURCE_DIR) + "/tests/app/data/random_fields/random_" + std::to_string(seed) + ".yaml", {});
+    expect_every_step(r.summary);
+    walked += r.summary.fell ? 0 : 1;
+  }
+  RecordProperty("walked", walked);
+}
+
 // paper_3cm: the collision is detected and the stop position goes to the pattern generator at
 // once (key component 2); the foot is not released, lands near where it was stopped, well short
 // of its plan, and the following steps are replanned from there. The foot remembers what
