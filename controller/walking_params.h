@@ -97,7 +97,8 @@ struct StabilizerParams {
 ///    (off_plan_force_difference_damping_ns_m): the feet's heights follow the load sharing the
 ///    stabilizer asks for instead of where the plan put the ground. Its ground following takes
 ///    the sole as resting on the ground out to a wider centre of pressure
-///    (off_plan_ground_follow_cop_fraction).
+///    (off_plan_ground_follow_cop_fraction), and its lead turns the ankle with the sole beyond
+///    that too, out to the rim (off_plan_lead_at_rim).
 ///  - after a landing on the plan whose loaded sole then tilts (off_plan_tilt_rad): softer still
 ///    (tilted_damping_nms_rad) until its lift-off; no landing phase (the sole is loaded already).
 /// With phase_gains false the swing foot gets the stance gains (stiff, K_f = 0) too: nothing
@@ -271,8 +272,10 @@ struct ReactiveParams {
   /// ground and the body does not turn with it. False: the lead only where the ground following
   /// engages (the behaviour before the key). On every foot it also changed the paper cases (the
   /// stance sole on the floor, tipped by the held foot's push, then turns and paper_3cm's held
-  /// foot is released over the block), hence off the plan only, a phase-dependent gain. Measured
-  /// in the README (random tile fields).
+  /// foot is released over the block), hence off the plan only, a phase-dependent gain. Only the
+  /// lead: the whole ground following out to the rim (off_plan_ground_follow_cop_fraction 1.0)
+  /// takes a tipping sole's angle for the ground's (12 / 20 above). Measured in the README
+  /// (random tile fields).
   bool off_plan_lead_at_rim = true;
   /// A landing within the tolerances above, on the plan, whose sole then tilts: within
   /// off_plan_tilt_window_s of its touch-down, while it carries more than
