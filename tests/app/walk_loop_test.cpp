@@ -690,7 +690,7 @@ TEST(Reactive, RoughFieldIsWalked) {
 // random_field(1..20)), every one walked without a fall by the full method, every planned step
 // taken. The ablations' counts on the same fields are the README's (the script's) table. At the
 // per-field rate measured on fresh seeds (about 96 %, README) all 20 are walked with probability
-// about 42 %: a change that makes one of them fall is read against those larger samples too.
+// about 44 %: a change that makes one of them fall is read against those larger samples too.
 TEST(Reactive, TwentySeededRandomTileFieldsAreWalked) {
   int walked = 0;
   for (int seed = 1; seed <= 20; ++seed) {
