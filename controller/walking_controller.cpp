@@ -18,6 +18,9 @@ constexpr double kAirborneClearance_m = 0.005;
 constexpr double kObstacleRecall_m = 0.05;
 // A desired ZMP within this of a sole is "on" it (landing_edge_reference_at_sole_only).
 constexpr double kZmpOnSole_m = 0.005;
+// A measured centre of pressure within this fraction of the sole's half length and half width
+// is on the sole (1 % beyond its outline for the force sensor's error at the rim).
+constexpr double kCopOnSoleFraction = 1.01;
 // Toe-off only for a foot this far behind the other one (not from side-by-side feet).
 constexpr double kRollingMinStepBehind_m = 0.05;
 
@@ -793,17 +796,18 @@ void WalkingController::stabilize(const PatternGeneratorOutput& pg) {
       // falls away, with the body leaning over it.
       const double frac =
           off_plan_or(landed_off_plan_[fi], rp.off_plan_ground_follow_cop_fraction, sp.ground_follow_cop_fraction);
+      auto cop_within = [&](double fraction) {
+        return std::abs(c.x()) < fraction * sole_half_length_m_ && std::abs(c.y()) < fraction * sole_half_width_m_;
+      };
       const bool loaded = sp.ground_follow_gain_1_s > 0.0 && fz > sp.ground_follow_min_load * weight;
-      const bool follow =
-          loaded && std::abs(c.x()) < frac * sole_half_length_m_ && std::abs(c.y()) < frac * sole_half_width_m_;
+      const bool follow = loaded && cop_within(frac);
       // With its centre of pressure further out a sole that landed off the plan may pivot on its
       // rim (or on a ridge or a corner of the ground under it): the lead alone then turns the
       // ankle with it, so that the sole comes down onto the ground and the body does not turn
-      // with it (landed_off_plan_ is only set with phase_gains: a phase-dependent gain).
-      // (A centre of pressure measured beyond the sole's outline, 1 % off it for the sensor's error
-      // at the rim, is no sole resting on anything: no lead then.)
-      const bool on_sole = std::abs(c.x()) < 1.01 * sole_half_length_m_ && std::abs(c.y()) < 1.01 * sole_half_width_m_;
-      const bool lead_only = !follow && loaded && on_sole && rp.off_plan_lead_at_rim && landed_off_plan_[fi];
+      // with it (landed_off_plan_ is only set with phase_gains: a phase-dependent gain). A
+      // centre of pressure measured beyond the sole's outline is no sole resting on anything.
+      const bool lead_only = !follow && loaded && cop_within(kCopOnSoleFraction) && rp.off_plan_lead_at_rim &&
+                             landed_off_plan_[fi];
       if (follow || lead_only) {
         const Eigen::Vector2d ground = sole_roll_pitch();
         const bool have_turn = follow_tick_[fi] + 1 == static_cast<std::int64_t>(tick_);
