@@ -16,7 +16,7 @@ target_compile_definitions(biped_app PRIVATE BIPED_VERSION="${PROJECT_VERSION}"
                                              BIPED_GIT_REV="${BIPED_GIT_REV}")
 
 set(BIPED_CLI_SOURCES main.cpp)
-foreach(src cmd_log.cpp cmd_plot.cpp cmd_replay.cpp cmd_calib.cpp cmd_tune.cpp)
+foreach(src cmd_log.cpp cmd_plot.cpp cmd_replay.cpp cmd_calib.cpp cmd_sweep.cpp cmd_tune.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
     list(APPEND BIPED_CLI_SOURCES ${src})
   endif()
@@ -26,4 +26,5 @@ target_compile_options(biped PRIVATE ${BIPED_WARNINGS})
 target_link_libraries(biped PRIVATE biped::app CLI11::CLI11)
 # Libraries of later folders (replay, plot, calib): linked when they exist (resolved at generate time).
 target_link_libraries(biped PRIVATE $<TARGET_NAME_IF_EXISTS:biped_replay> $<TARGET_NAME_IF_EXISTS:biped_plot_figures>
-                                    $<TARGET_NAME_IF_EXISTS:biped_plot> $<TARGET_NAME_IF_EXISTS:biped_calib>)
+                                    $<TARGET_NAME_IF_EXISTS:biped_plot> $<TARGET_NAME_IF_EXISTS:biped_calib>
+                                    $<TARGET_NAME_IF_EXISTS:biped_sweep>)

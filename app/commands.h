@@ -19,6 +19,9 @@ void add_replay_command(CLI::App& cli, int& rc);
 /// Adds `biped calib` (cmd_calib.cpp).
 void add_calib_command(CLI::App& cli, int& rc);
 
+/// Adds `biped sweep` and its subcommands (cmd_sweep.cpp).
+void add_sweep_command(CLI::App& cli, int& rc);
+
 /// Adds `biped plot` (cmd_plot.cpp).
 void add_plot_command(CLI::App& cli, int& rc);
 

@@ -135,6 +135,7 @@ int main(int argc, char** argv) {
   walk->callback([&] { rc = run_walk_command(scenario, out_dir, sets, no_record, no_plots); });
 
   add_log_commands(cli, rc);
+  add_sweep_command(cli, rc);
 
   try {
     cli.parse(argc, argv);

@@ -87,6 +87,8 @@ std::uint64_t fnv(std::uint64_t h, const void* p, std::size_t n) {
   return h;
 }
 
+}  // namespace
+
 const char* phase_name(int phase, int swing) {
   if (phase == static_cast<int>(controller::WalkPhase::kSingleSupport)) {
     return swing == kRight ? "single support (right swings)" : "single support (left swings)";
@@ -94,7 +96,7 @@ const char* phase_name(int phase, int swing) {
   return phase == static_cast<int>(controller::WalkPhase::kDoubleSupport) ? "double support" : "standing";
 }
 
-}  // namespace
+std::string build_id() { return std::string(BIPED_VERSION) + "+" + BIPED_GIT_REV + " " + __DATE__ " " __TIME__; }
 
 WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const RobotModel& model,
                      const WalkOptions& options) {
@@ -138,7 +140,7 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
     log->add_metadata(MetadataNames::kBuild, {{"version", BIPED_VERSION},
                                               {"git_revision", BIPED_GIT_REV},
                                               {"compiler", __VERSION__},
-                                              {"build_id", std::string(BIPED_VERSION) + "+" + BIPED_GIT_REV + " " + __DATE__ " " __TIME__}});
+                                              {"build_id", build_id()}});
     log->add_metadata(MetadataNames::kRun, {{"seed", std::to_string(scenario.seed)},
                                             {"duration_s", format_double(scenario.duration_s)},
                                             {"upper_body", upper_body_name(scenario.robot.upper_body)},

@@ -121,6 +121,14 @@ constexpr double kFallWaistHeight_m = 0.40;
 /// forward) leans: the larger of the two names it, "forward", "backward", "left" or "right".
 const char* fall_direction(double roll_rad, double pitch_rad);
 
+/// The name of a walking phase in summaries: "single support (right swings)", "double support",
+/// "standing" (phase: controller::WalkPhase; swing: the swinging foot, -1 in double support).
+const char* phase_name(int phase, int swing);
+
+/// The build identity recorded in logs and results folders: version, git revision and the time
+/// this file was compiled.
+std::string build_id();
+
 /// Runs the scenario closed loop. Throws InputError on bad input (before the run starts).
 WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const RobotModel& model,
                      const WalkOptions& options);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -62,19 +63,14 @@ struct Font {
   int thickness = 1;
 };
 
-enum class HAlign { kLeft, kCenter, kRight };
-enum class VAlign { kTop, kCenter, kBaseline };
-
 /// Width and cap height of `s` in pixels.
 cv::Size text_size(const std::string& s, const Font& f) {
   int baseline = 0;
   return cv::getTextSize(s, cv::FONT_HERSHEY_SIMPLEX, f.scale, f.thickness, &baseline);
 }
 
-/// Draws `s` anchored at (x, y) (pixels of `img`).
-void put_text(cv::Mat& img, const std::string& s, double x, double y, HAlign ha, VAlign va,
-              const Font& f, const Color& color) {
-  if (s.empty()) return;
+/// Left end of the baseline of `s` anchored at (x, y) with the given alignment.
+cv::Point2d text_origin(const std::string& s, double x, double y, HAlign ha, VAlign va, const Font& f) {
   const cv::Size sz = text_size(s, f);
   double ox = x;
   if (ha == HAlign::kCenter) ox -= 0.5 * sz.width;
@@ -82,6 +78,15 @@ void put_text(cv::Mat& img, const std::string& s, double x, double y, HAlign ha,
   double oy = y;
   if (va == VAlign::kTop) oy += sz.height;
   if (va == VAlign::kCenter) oy += 0.5 * sz.height;
+  return {ox, oy};
+}
+
+/// Draws `s` anchored at (x, y) (pixels of `img`).
+void put_text(cv::Mat& img, const std::string& s, double x, double y, HAlign ha, VAlign va,
+              const Font& f, const Color& color) {
+  if (s.empty()) return;
+  const cv::Point2d o = text_origin(s, x, y, ha, va, f);
+  const double ox = o.x, oy = o.y;
   cv::putText(img, s, cv::Point(static_cast<int>(std::lround(ox)), static_cast<int>(std::lround(oy))),
               cv::FONT_HERSHEY_SIMPLEX, f.scale, bgr(color), f.thickness, cv::LINE_AA);
 }
@@ -340,6 +345,69 @@ void markers(cv::Mat& img, const std::vector<cv::Point2d>& pts, const SeriesStyl
   }
 }
 
+// ---------------------------------------------------------------------------------------------
+// Colour bars (of one Axes, or shared by a Figure).
+
+/// Fonts and sizes of a colour bar at font scale fs (the Axes' tick and label fonts).
+struct ColorbarLook {
+  double fs = 1.0;
+  Font tick_font() const { return {0.55 * fs, 1}; }
+  Font label_font() const { return {0.62 * fs, 1}; }
+  int tick_len() const { return static_cast<int>(std::lround(6 * fs)); }
+  int bar_width() const { return static_cast<int>(std::lround(18 * fs)); }
+
+  /// Width of the ticks and the label right of the bar, in pixels.
+  int annotation_width(const Range& values, const std::string& label) const {
+    const Ticks t = nice_ticks(values, 5);
+    int w = 0;
+    for (const auto& l : t.labels) w = std::max(w, text_size(l, tick_font()).width);
+    w += tick_len() + 4;
+    if (!label.empty()) w += 8 + text_size(label, label_font()).height + 6;
+    return w;
+  }
+
+  /// Draws the bar in columns [x0, x0 + bar_width()] and rows [y0, y0 + height]: `color_at(t)`
+  /// with t = 0 at the bottom and 1 at the top, ticks of `values` and the label (read bottom to
+  /// top) right of it.
+  void draw(cv::Mat& img, int x0, int y0, int height, const std::function<Color(double)>& color_at,
+            const Range& values, const std::string& label) const {
+    const int x1 = x0 + bar_width();
+    for (int r = 0; r <= height; ++r) {
+      const double t = 1.0 - static_cast<double>(r) / height;
+      cv::line(img, cv::Point(x0, y0 + r), cv::Point(x1, y0 + r), bgr(color_at(t)), 1, cv::LINE_8);
+    }
+    const Color ink{40, 40, 40};
+    cv::rectangle(img, cv::Point(x0, y0), cv::Point(x1, y0 + height), bgr(ink), 1, cv::LINE_8);
+    const Ticks t = nice_ticks(values, 5);
+    int w = 0;
+    for (std::size_t i = 0; i < t.values.size(); ++i) {
+      const double y = y0 + height - (t.values[i] - values.min) / values.span() * height;
+      segment(img, {x1 + 0.0, y}, {x1 + static_cast<double>(tick_len()), y}, ink, 1);
+      put_text(img, t.labels[i], x1 + tick_len() + 4, y, HAlign::kLeft, VAlign::kCenter, tick_font(), ink);
+      w = std::max(w, text_size(t.labels[i], tick_font()).width);
+    }
+    const int lh = text_size("Ag", label_font()).height;
+    put_text_vertical(img, label, x1 + tick_len() + 4 + w + 8 + 0.5 * lh + 2, y0 + 0.5 * height, label_font(),
+                      ink);
+  }
+};
+
+/// The fixed ticks `t` inside `r` (with a tolerance of 1e-9 of the span); step: the smallest
+/// distance between two of them (the span if fewer than two).
+Ticks fixed_ticks_in(const Ticks& t, const Range& r) {
+  Ticks out;
+  const double tol = 1e-9 * r.span();
+  for (std::size_t i = 0; i < t.values.size(); ++i) {
+    if (t.values[i] < r.min - tol || t.values[i] > r.max + tol) continue;
+    out.values.push_back(t.values[i]);
+    out.labels.push_back(t.labels[i]);
+  }
+  out.step = r.span();
+  for (std::size_t i = 1; i < out.values.size(); ++i)
+    out.step = std::min(out.step, out.values[i] - out.values[i - 1]);
+  return out;
+}
+
 /// Margins between a grid cell and its plotting box, in pixels.
 struct Margins {
   int left = 0, right = 0, top = 0, bottom = 0;
@@ -425,6 +493,15 @@ struct AxesRenderer {
     return t;
   }
 
+  /// x ticks of a range: the fixed ones, else about `target` nice ones.
+  Ticks x_ticks_for(const Range& r, int target) const {
+    return ax.xticks_ ? fixed_ticks_in(*ax.xticks_, r) : nice_ticks(r, target);
+  }
+  /// y ticks of a range: the fixed ones, else see y_ticks_for.
+  Ticks y_ticks_of(const Range& r, int target) const {
+    return ax.yticks_ ? fixed_ticks_in(*ax.yticks_, r) : y_ticks_for(r, target);
+  }
+
   /// Ranges and ticks for a given plotting box.
   void ranges_for_box(const PixelRect& box, Axes::Layout& L) const {
     int tx = std::clamp(static_cast<int>(box.width / (100.0 * fs())), 2, 10);
@@ -433,8 +510,9 @@ struct AxesRenderer {
       L.x = ax.xlim_ ? *ax.xlim_ : auto_range(0, tx);
       L.y = ax.ylim_ ? *ax.ylim_ : auto_range(1, ty);
       if (ax.equal_aspect_) equalise(L.x, L.y, box);
-      L.xt = nice_ticks(L.x, tx);
-      L.yt = y_ticks_for(L.y, ty);
+      L.xt = x_ticks_for(L.x, tx);
+      L.yt = y_ticks_of(L.y, ty);
+      if (ax.xticks_) break;  // the caller chose them
       // x labels must not touch: spacing in pixels larger than the widest label plus a gap.
       const double spacing = L.xt.step * box.width / L.x.span();
       if (tx <= 2 || spacing >= max_label_width(L.xt, tick_font()) + 16.0 * fs()) break;
@@ -443,10 +521,8 @@ struct AxesRenderer {
 
   int colorbar_extra() const {
     if (!ax.colorbar_) return 0;
-    const Ticks t = nice_ticks({ax.colorbar_->min, ax.colorbar_->max}, 5);
-    int w = cbar_gap() + cbar_width() + tick_len() + 4 + max_label_width(t, tick_font());
-    if (!ax.colorbar_label_.empty()) w += 8 + text_size(ax.colorbar_label_, label_font()).height + 6;
-    return w;
+    return cbar_gap() + cbar_width() +
+           ColorbarLook{fs()}.annotation_width({ax.colorbar_->min, ax.colorbar_->max}, ax.colorbar_label_);
   }
 
   int event_row_h() const {
@@ -621,7 +697,8 @@ struct AxesRenderer {
         s.line = LineStyle::kSolid;
         stroke(mask, {{0.0, y}, {static_cast<double>(b.width), y}}, s, clip);
       } else if (it.kind == Kind::kText && finite2(it.x[0], it.y[0])) {
-        const cv::Point2d p = px(it.x[0], it.y[0]) - o;
+        const cv::Point2d a = px(it.x[0], it.y[0]) - o;
+        const cv::Point2d p = text_origin(it.name, a.x, a.y, it.halign, it.valign, legend_font());
         const cv::Size sz = text_size(it.name, legend_font());
         fill_polygons(mask, {{{p.x, p.y - sz.height}, {p.x + sz.width, p.y - sz.height}, {p.x + sz.width, p.y + 3},
                               {p.x, p.y + 3}}},
@@ -747,9 +824,9 @@ struct AxesRenderer {
       L.y.max = L.y.min + L.y.span() * frac;
       if (ax.equal_aspect_) {
         equalise(L.x, L.y, b);
-        L.xt = nice_ticks(L.x, tx);
+        L.xt = x_ticks_for(L.x, tx);
       }
-      L.yt = y_ticks_for(L.y, ty);
+      L.yt = y_ticks_of(L.y, ty);
       occ = occupancy();
       best_of(2, cols);
     }
@@ -866,7 +943,7 @@ struct AxesRenderer {
       if (it.kind != Kind::kText || !finite2(it.x[0], it.y[0])) continue;
       const cv::Point2d p = px(it.x[0], it.y[0]) - o;
       if (std::abs(p.x) > 1e6 || std::abs(p.y) > 1e6) continue;  // far outside: nothing visible
-      put_text(roi, it.name, p.x, p.y, HAlign::kLeft, VAlign::kBaseline, legend_font(), it.color);
+      put_text(roi, it.name, p.x, p.y, it.halign, it.valign, legend_font(), it.color);
     }
 
     draw_frame_and_labels(img);
@@ -911,25 +988,9 @@ struct AxesRenderer {
     if (!ax.colorbar_) return;
     const ColorScale& cs = *ax.colorbar_;
     const PixelRect& b = ax.layout_.box;
-    const int x0 = b.x + b.width + cbar_gap();
-    const int x1 = x0 + cbar_width();
-    for (int r = 0; r <= b.height; ++r) {
-      const double t = 1.0 - static_cast<double>(r) / b.height;
-      cv::line(img, cv::Point(x0, b.y + r), cv::Point(x1, b.y + r), bgr(colormap_color(cs.map, t)), 1, cv::LINE_8);
-    }
-    const Color ink{40, 40, 40};
-    cv::rectangle(img, cv::Point(x0, b.y), cv::Point(x1, b.y + b.height), bgr(ink), 1, cv::LINE_8);
-    const Ticks t = nice_ticks({cs.min, cs.max}, 5);
-    int w = 0;
-    for (std::size_t i = 0; i < t.values.size(); ++i) {
-      const double y = b.y + b.height - (t.values[i] - cs.min) / (cs.max - cs.min) * b.height;
-      segment(img, {x1 + 0.0, y}, {x1 + static_cast<double>(tick_len()), y}, ink, 1);
-      put_text(img, t.labels[i], x1 + tick_len() + 4, y, HAlign::kLeft, VAlign::kCenter, tick_font(), ink);
-      w = std::max(w, text_size(t.labels[i], tick_font()).width);
-    }
-    const int lh = text_size("Ag", label_font()).height;
-    put_text_vertical(img, ax.colorbar_label_, x1 + tick_len() + 4 + w + 8 + 0.5 * lh + 2, b.y + 0.5 * b.height,
-                      label_font(), ink);
+    ColorbarLook{fs()}.draw(
+        img, b.x + b.width + cbar_gap(), b.y, b.height, [&](double t) { return colormap_color(cs.map, t); },
+        {cs.min, cs.max}, ax.colorbar_label_);
   }
 
   void draw_legend(cv::Mat& img) {
@@ -1098,14 +1159,44 @@ void Axes::rectangle(double x0, double y0, double x1, double y1, const std::stri
   polygon({x0, x1, x1, x0}, {y0, y0, y1, y1}, name, fill, alpha, edge);
 }
 
-void Axes::text(double x, double y, const std::string& text, const Color& color) {
+void Axes::text(double x, double y, const std::string& text, const Color& color, HAlign halign,
+                VAlign valign) {
   Item it;
   it.kind = Item::Kind::kText;
   it.name = text;
   it.x = {x};
   it.y = {y};
   it.color = color;
+  it.halign = halign;
+  it.valign = valign;
   items_.push_back(std::move(it));
+}
+
+namespace {
+Ticks checked_ticks(const char* what, const std::vector<double>& values,
+                    const std::vector<std::string>& labels) {
+  require_same_size((std::string(what) + " values and labels").c_str(), values.size(), labels.size());
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i]) || (i > 0 && !(values[i] > values[i - 1]))) {
+      std::ostringstream os;
+      os << "plot: " << what << ": value " << i << " = " << values[i]
+         << " must be finite and greater than the one before";
+      throw InputError(os.str());
+    }
+  }
+  Ticks t;
+  t.values = values;
+  t.labels = labels;
+  return t;
+}
+}  // namespace
+
+void Axes::set_xticks(const std::vector<double>& values, const std::vector<std::string>& labels) {
+  xticks_ = checked_ticks("set_xticks", values, labels);
+}
+
+void Axes::set_yticks(const std::vector<double>& values, const std::vector<std::string>& labels) {
+  yticks_ = checked_ticks("set_yticks", values, labels);
 }
 
 void Axes::colorbar(const ColorScale& scale, const std::string& label, const std::string& unit) {
@@ -1178,6 +1269,36 @@ Axes& Figure::axes(int r, int c) {
 
 void Figure::set_title(const std::string& title) { title_ = title; }
 
+void Figure::set_colorbar(const ColorRamp& ramp, const std::string& label, const std::string& unit) {
+  ramp.validate();
+  colorbar_ = ramp;
+  colorbar_label_ = with_unit(label, unit);
+}
+
+Color ColorRamp::at(double value) const {
+  if (std::isnan(value) || colors.empty()) return {128, 128, 128};
+  if (colors.size() == 1) return colors.front();
+  const double t = std::min(std::max((value - min) / (max - min), 0.0), 1.0);
+  const double x = t * static_cast<double>(colors.size() - 1);
+  const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(x), colors.size() - 2);
+  const double f = x - static_cast<double>(k);
+  const Color& a = colors[k];
+  const Color& b = colors[k + 1];
+  auto ch = [f](std::uint8_t u, std::uint8_t v) {
+    return static_cast<std::uint8_t>(std::lround(u + f * (v - u)));
+  };
+  return {ch(a.r, b.r), ch(a.g, b.g), ch(a.b, b.b)};
+}
+
+void ColorRamp::validate() const {
+  if (!(std::isfinite(min) && std::isfinite(max) && min < max) || colors.size() < 2) {
+    std::ostringstream os;
+    os << "plot: ColorRamp min = " << min << ", max = " << max << " with " << colors.size()
+       << " colours: needs finite min < max and at least 2 colours";
+    throw InputError(os.str());
+  }
+}
+
 namespace {
 int figure_title_height(const FigureOptions& o, const std::string& title) {
   if (title.empty()) return 0;
@@ -1189,7 +1310,14 @@ int figure_title_height(const FigureOptions& o, const std::string& title) {
 
 void Figure::layout() {
   const int top = figure_title_height(options_, title_);
-  const int W = options_.width_px;
+  // A shared colour bar takes a strip at the right edge; the grid gets the rest.
+  const ColorbarLook look{options_.font_scale};
+  int bar_strip = 0;
+  if (colorbar_) {
+    bar_strip = look.bar_width() + look.annotation_width({colorbar_->min, colorbar_->max}, colorbar_label_) +
+                static_cast<int>(std::lround(12 * options_.font_scale));
+  }
+  const int W = options_.width_px - bar_strip;
   const int H = options_.height_px - top;
   auto cell_of = [&](int r, int c) {
     PixelRect cell;
@@ -1223,6 +1351,15 @@ void Figure::layout() {
       AxesRenderer{options_, axes(r, c)}.layout(cell_of(r, c), min);
     }
   }
+  colorbar_box_ = {};
+  if (colorbar_) {
+    int y0 = options_.height_px, y1 = 0;
+    for (const Axes& a : axes_) {
+      y0 = std::min(y0, a.layout_.box.y);
+      y1 = std::max(y1, a.layout_.box.y + a.layout_.box.height);
+    }
+    colorbar_box_ = {W, y0, look.bar_width(), std::max(1, y1 - y0)};
+  }
 }
 
 Image Figure::render() {
@@ -1234,6 +1371,13 @@ Image Figure::render() {
              {20, 20, 20});
   }
   for (Axes& a : axes_) AxesRenderer{options_, a}.draw(img);
+  if (colorbar_) {
+    const ColorRamp& ramp = *colorbar_;
+    ColorbarLook{options_.font_scale}.draw(
+        img, colorbar_box_.x, colorbar_box_.y, colorbar_box_.height,
+        [&](double t) { return ramp.at(ramp.min + t * (ramp.max - ramp.min)); }, {ramp.min, ramp.max},
+        colorbar_label_);
+  }
   cv::Mat rgb;
   cv::cvtColor(img, rgb, cv::COLOR_BGR2RGB);
   Image out;

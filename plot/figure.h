@@ -54,6 +54,25 @@ struct Image {
 /// space is reserved in the layout, so it never covers data).
 enum class LegendLocation { kAuto, kUpperRight, kUpperLeft, kLowerLeft, kLowerRight, kNone, kBelow };
 
+/// Which part of a text sits on its anchor point horizontally: its left end, middle or right end.
+enum class HAlign { kLeft, kCenter, kRight };
+/// Which part of a text sits on its anchor point vertically: the top of its capitals, half their
+/// height (kCenter: the text is centred on the point), or its baseline.
+enum class VAlign { kTop, kCenter, kBaseline };
+
+/// A colour scale through explicit colours, for values whose ends mean something (e.g. red = all
+/// fell, green = all walked): colors.front() at min, colors.back() at max, the others evenly spaced
+/// in between, linear in sRGB between neighbours; values outside saturate, NaN gives mid grey.
+struct ColorRamp {
+  double min = 0.0;           ///< value at colors.front() (caller's unit)
+  double max = 1.0;           ///< value at colors.back(), > min
+  std::vector<Color> colors;  ///< at least 2
+  /// Colour of `value`.
+  Color at(double value) const;
+  /// Throws biped::InputError unless min < max, both finite, and there are at least 2 colours.
+  void validate() const;
+};
+
 /// Figure-wide settings.
 struct FigureOptions {
   int width_px = 1600;             ///< image width, [320, 10000]
@@ -89,6 +108,13 @@ class Axes {
   void set_grid(bool on);
   /// Legend placement (default kAuto). Only items with a non-empty name appear.
   void set_legend(LegendLocation where);
+  /// Fixed x ticks instead of automatic ones: a tick at each data value, labelled with the label
+  /// of the same index (categories, heat-map cell centres). Values finite and strictly
+  /// increasing, sizes equal (else biped::InputError); empty lists: no x ticks. Ticks outside the
+  /// limits are not drawn. ASCII labels (Hershey font).
+  void set_xticks(const std::vector<double>& values, const std::vector<std::string>& labels);
+  /// Fixed y ticks; see set_xticks. The left margin grows with the widest label.
+  void set_yticks(const std::vector<double>& values, const std::vector<std::string>& labels);
 
   /// A line through (x[i], y[i]); NaN in either leaves a gap. Sizes must match. The style is
   /// the next default style of this Axes unless given.
@@ -117,8 +143,10 @@ class Axes {
   /// An axis-aligned rectangle [x0, x1] x [y0, y1]; see polygon.
   void rectangle(double x0, double y0, double x1, double y1, const std::string& name,
                  const Color& fill, double alpha = 1.0, const std::optional<Color>& edge = std::nullopt);
-  /// Text whose left end of the baseline sits at data (x, y), clipped to the box.
-  void text(double x, double y, const std::string& text, const Color& color = {0, 0, 0});
+  /// Text anchored at data (x, y), clipped to the box; by default the left end of its baseline
+  /// sits on the point, (kCenter, kCenter) centres it there.
+  void text(double x, double y, const std::string& text, const Color& color = {0, 0, 0},
+            HAlign halign = HAlign::kLeft, VAlign valign = VAlign::kBaseline);
   /// A vertical colour bar right of the box for `scale`, labelled "label [unit]".
   void colorbar(const ColorScale& scale, const std::string& label, const std::string& unit = "");
 
@@ -154,6 +182,8 @@ class Axes {
     Color color;               ///< fills, spans, text, events
     double alpha = 1.0;        ///< fill opacity
     std::optional<Color> edge; ///< polygon outline
+    HAlign halign = HAlign::kLeft;        ///< kText: horizontal anchor
+    VAlign valign = VAlign::kBaseline;    ///< kText: vertical anchor
   };
   /// Result of the last layout.
   struct Layout {
@@ -176,6 +206,8 @@ class Axes {
   std::string ylabel_;
   std::optional<Range> xlim_;
   std::optional<Range> ylim_;
+  std::optional<Ticks> xticks_;  ///< fixed x ticks (step unused)
+  std::optional<Ticks> yticks_;  ///< fixed y ticks (step unused)
   bool equal_aspect_ = false;
   bool grid_ = true;
   LegendLocation legend_ = LegendLocation::kAuto;
@@ -195,6 +227,13 @@ class Figure {
   Axes& axes(int r, int c);
   /// Title centred above all subplots.
   void set_title(const std::string& title);
+  /// One colour bar for every subplot (e.g. heat maps side by side on one scale), right of the
+  /// grid: the grid narrows by the bar's width, so all subplot boxes keep the same size. It spans
+  /// the plotting boxes from the top of the first row to the bottom of the last and is labelled
+  /// "label [unit]". Throws biped::InputError for an invalid ramp.
+  void set_colorbar(const ColorRamp& ramp, const std::string& label, const std::string& unit = "");
+  /// The shared colour bar's gradient in pixels after layout (width 0 if none).
+  PixelRect colorbar_box() const { return colorbar_box_; }
   /// Computes limits, ticks and boxes of every Axes (render does this too).
   void layout();
   /// Lays out and draws the figure.
@@ -212,6 +251,9 @@ class Figure {
   FigureOptions options_;
   std::string title_;
   std::vector<Axes> axes_;
+  std::optional<ColorRamp> colorbar_;
+  std::string colorbar_label_;
+  PixelRect colorbar_box_;
 };
 
 /// PNG bytes of `image` at zlib level `compression` in [0, 9] (no time stamp: the same image

@@ -12,6 +12,7 @@ packages=(
   libeigen3-dev libode-dev liburdfdom-dev liburdfdom-tools libyaml-cpp-dev libcli11-dev
   nlohmann-json3-dev libzstd-dev libgtest-dev libgmock-dev libbenchmark-dev libopencv-dev
   libceres-dev liborocos-kdl-dev libkdl-parser-dev libtinyxml2-dev
+  slurm-wlm munge
 )
 # Node.js runs the reference MCAP reader. A node/npm already on the machine (e.g. NodeSource's
 # nodejs, which bundles npm) is kept: Debian's nodejs/npm would replace or conflict with it.

@@ -1,7 +1,7 @@
 # Tests of the app folder: configuration and scenario loading, and (once they exist) the
 # parameter binders, the walk loop and the run summary.
 if(TARGET biped::app)
-  foreach(t config_test scenario_test params_test log_input_test walk_loop_test summary_test main_test)
+  foreach(t config_test scenario_test params_test log_input_test walk_loop_test summary_test main_test cmd_sweep_test)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
       biped_test(${t} SOURCES ${t}.cpp LIBS biped::app)
     endif()
@@ -11,4 +11,7 @@ endif()
 # The command line is exercised through the real binary.
 if(TARGET main_test)
   add_dependencies(main_test biped)
+endif()
+if(TARGET cmd_sweep_test)
+  add_dependencies(cmd_sweep_test biped)
 endif()

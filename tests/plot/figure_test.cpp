@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -437,6 +438,134 @@ TEST(PlotFigure, NonFiniteItemsAreSkipped) {
   EXPECT_NO_THROW(fig.render());
   EXPECT_DOUBLE_EQ(ax.x_range().min, 0.0);
   EXPECT_DOUBLE_EQ(ax.x_range().max, 1.0);
+}
+
+TEST(PlotFigure, CentredTextIsCentredOnItsAnchor) {
+  Figure fig(1, 1);
+  Axes& ax = fig.axes(0, 0);
+  ax.set_grid(false);
+  ax.set_xlim(0.0, 10.0);
+  ax.set_ylim(0.0, 10.0);
+  ax.text(3.0, 6.0, "HHHHHH", kMagenta, HAlign::kCenter, VAlign::kCenter);
+  ax.text(7.0, 2.0, "HHHHHH", kGreen, HAlign::kRight, VAlign::kTop);
+  const Image im = fig.render();
+  // Bounding box of each text's pixels (H has no descender: the box is the cap height).
+  auto bounds = [&](bool magenta, double& x0, double& x1, double& y0, double& y1) {
+    x0 = y0 = 1e9;
+    x1 = y1 = -1e9;
+    for (int y = ax.box().y; y <= ax.box().y + ax.box().height; ++y)
+      for (int x = ax.box().x; x <= ax.box().x + ax.box().width; ++x) {
+        const Color c = im.at(x, y);
+        const bool hit = magenta ? c.g < 160 && c.r > 200 && c.b > 200 : c.g > c.r + 60 && c.g > c.b + 60;
+        if (!hit) continue;
+        x0 = std::min(x0, x + 0.0);
+        x1 = std::max(x1, x + 0.0);
+        y0 = std::min(y0, y + 0.0);
+        y1 = std::max(y1, y + 0.0);
+      }
+  };
+  double x0, x1, y0, y1;
+  bounds(true, x0, x1, y0, y1);
+  const PixelPoint c = ax.to_pixel(3.0, 6.0);
+  ASSERT_GT(x1 - x0, 40.0);
+  EXPECT_NEAR(0.5 * (x0 + x1), c.x, 2.0);
+  EXPECT_NEAR(0.5 * (y0 + y1), c.y, 2.0);
+  bounds(false, x0, x1, y0, y1);
+  const PixelPoint tr = ax.to_pixel(7.0, 2.0);
+  EXPECT_NEAR(x1, tr.x, 4.0) << "right end on the anchor (the last glyph's side bearing is blank)";
+  EXPECT_NEAR(y0, tr.y, 2.0) << "top on the anchor";
+}
+
+TEST(PlotFigure, FixedTicksReplaceTheAutomaticOnes) {
+  Figure fig(1, 1);
+  Axes& ax = fig.axes(0, 0);
+  ax.set_xlim(0.0, 10.0);
+  ax.set_ylim(0.0, 3.0);
+  ax.set_xticks({-1.0, 1.0, 2.5, 7.0, 12.0}, {"out", "one", "two and a half", "seven", "out too"});
+  ax.set_yticks({0.0, 1.0, 2.0}, {"a category", "another one", "a third, longer category name"});
+  ax.plot({0.0, 10.0}, {0.5, 2.5}, "");
+  const Image im = fig.render();
+  EXPECT_EQ(ax.x_ticks().values, (std::vector<double>{1.0, 2.5, 7.0})) << "ticks outside the limits dropped";
+  EXPECT_EQ(ax.x_ticks().labels, (std::vector<std::string>{"one", "two and a half", "seven"}));
+  EXPECT_EQ(ax.y_ticks().labels.size(), 3u);
+  const PixelRect b = ax.box();
+  // Tick marks below the frame, found in the image, at the columns to_pixel gives.
+  const auto cols = dark_run_centroids(im, false, b.y + b.height + 3, b.x - 2, b.x + b.width + 2);
+  ASSERT_EQ(cols.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(cols[i], ax.to_pixel(ax.x_ticks().values[i], 0.0).x, 1.0);
+  // The left margin holds the longest y label (about 28 glyphs of ~9 px).
+  EXPECT_GT(b.x, 28 * 8);
+  // Empty lists: no ticks at all.
+  Figure bare(1, 1);
+  bare.axes(0, 0).plot({0.0, 1.0}, {0.0, 1.0}, "");
+  bare.axes(0, 0).set_yticks({}, {});
+  bare.layout();
+  EXPECT_TRUE(bare.axes(0, 0).y_ticks().values.empty());
+  EXPECT_FALSE(bare.axes(0, 0).x_ticks().values.empty());
+  EXPECT_THROW(ax.set_xticks({1.0, 2.0}, {"a"}), InputError);
+  EXPECT_THROW(ax.set_xticks({2.0, 1.0}, {"a", "b"}), InputError);
+  EXPECT_THROW(ax.set_yticks({1.0, 1.0}, {"a", "b"}), InputError);
+  EXPECT_THROW(ax.set_yticks({std::nan("")}, {"a"}), InputError);
+}
+
+TEST(PlotFigure, ColorRampInterpolatesBetweenItsColours) {
+  ColorRamp r;
+  r.min = 0.0;
+  r.max = 100.0;
+  r.colors = {{200, 0, 0}, {250, 250, 100}, {0, 150, 50}};
+  EXPECT_EQ(r.at(0.0), (Color{200, 0, 0}));
+  EXPECT_EQ(r.at(50.0), (Color{250, 250, 100}));
+  EXPECT_EQ(r.at(100.0), (Color{0, 150, 50}));
+  EXPECT_EQ(r.at(25.0), (Color{225, 125, 50}));
+  EXPECT_EQ(r.at(-5.0), r.at(0.0)) << "saturates";
+  EXPECT_EQ(r.at(1e9), r.at(100.0)) << "saturates";
+  EXPECT_EQ(r.at(std::nan("")), (Color{128, 128, 128}));
+  EXPECT_NO_THROW(r.validate());
+  ColorRamp one = r;
+  one.colors.resize(1);
+  EXPECT_THROW(one.validate(), InputError);
+  ColorRamp flat = r;
+  flat.max = flat.min;
+  EXPECT_THROW(flat.validate(), InputError);
+  EXPECT_THROW(Figure(1, 1).set_colorbar(flat, "x"), InputError);
+}
+
+TEST(PlotFigure, SharedColourBarKeepsTheSubplotBoxesEqual) {
+  Figure fig(2, 3, FigureOptions{1500, 900});
+  ColorRamp r;
+  r.min = 0.0;
+  r.max = 100.0;
+  r.colors = {{200, 0, 0}, {0, 150, 50}};
+  fig.set_colorbar(r, "walked", "%");
+  for (int i = 0; i < 2; ++i)
+    for (int c = 0; c < 3; ++c) {
+      fig.axes(i, c).set_title("panel");
+      fig.axes(i, c).set_ylabel("height", "cm");
+      fig.axes(i, c).plot({0.0, 1.0}, {0.0, 1.0}, "");
+    }
+  const Image im = fig.render();
+  const PixelRect b0 = fig.axes(0, 0).box();
+  int right = 0;
+  for (int i = 0; i < 2; ++i)
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(fig.axes(i, c).box().width, b0.width, 1) << i << "," << c;
+      right = std::max(right, fig.axes(i, c).box().x + fig.axes(i, c).box().width);
+    }
+  const PixelRect bar = fig.colorbar_box();
+  ASSERT_GT(bar.width, 0);
+  EXPECT_GT(bar.x, right + 10);
+  EXPECT_LT(bar.x + bar.width + 60, im.width) << "room for its tick labels and label";
+  EXPECT_EQ(bar.y, b0.y) << "from the top of the first row";
+  EXPECT_EQ(bar.y + bar.height, fig.axes(1, 0).box().y + fig.axes(1, 0).box().height)
+      << "to the bottom of the last";
+  EXPECT_TRUE(near_color(im.at(bar.x + bar.width / 2, bar.y + bar.height - 1), r.colors.front(), 3));
+  EXPECT_TRUE(near_color(im.at(bar.x + bar.width / 2, bar.y + 1), r.colors.back(), 3));
+  // Without it the grid takes the whole width, as before.
+  Figure plain(1, 1, FigureOptions{1500, 900});
+  plain.axes(0, 0).plot({0.0, 1.0}, {0.0, 1.0}, "");
+  plain.layout();
+  EXPECT_EQ(plain.colorbar_box().width, 0);
+  EXPECT_GT(plain.axes(0, 0).box().width, 1500 - 200);
 }
 
 TEST(PlotFigure, SavingToAMissingDirectoryNamesThePath) {
