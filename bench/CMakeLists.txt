@@ -24,3 +24,7 @@ if(TARGET biped::app)
     target_compile_definitions(bench_replay PRIVATE BIPED_BENCH_HAVE_REPLAY=0)
   endif()
 endif()
+
+if(TARGET biped::sweep)
+  biped_bench(bench_sweep SOURCES bench_sweep.cpp LIBS biped::sweep)
+endif()

@@ -12,7 +12,7 @@ quick=0
 [[ "${1:-}" == "--quick" ]] && quick=1
 
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build_dir" -j2 --target bench_sim bench_controller bench_replay bench_memory
+cmake --build "$build_dir" -j2 --target bench_sim bench_controller bench_replay bench_memory bench_sweep
 
 out="$build_dir/bench-results.txt"
 : >"$out"
@@ -28,6 +28,7 @@ run() {  # run NAME ARGS...: runs one benchmark, shows its output, collects its 
 run bench_sim --seconds 10 --repeats 3
 run bench_controller --repeats 3
 run bench_replay --repeats 3
+run bench_sweep --suite data/suites/smoke.yaml --jobs 2
 ((quick)) || run bench_memory
 
 echo
@@ -40,6 +41,7 @@ awk -F'\t' 'BEGIN {
   title["walk_rtf"] = "flat walk closed loop, real-time factor"
   title["replay"] = "replay of a flat walk, sim s per wall s"
   title["memory"] = "recording a 10-min walk"
+  title["sweep_throughput"] = "sweep throughput, --jobs N against --jobs 1"
 }
 {
   cmd = substr($1, 5); n = split($2, w, " "); fig = w[1]; tags = ""; vals = ""

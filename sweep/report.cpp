@@ -157,7 +157,7 @@ std::string scenarios_section(const std::vector<json>& rs) {
     if (r.value("seed", -1) < 0) {
       std::string row = "| " + scenario_name(r) + " | " + r.value("variant", "") + " | ";
       if (!ran(r)) {
-        clean += row + "error: " + r.value("message", "") + " | | | | | | |\n";
+        clean += row + "error: " + r.value("message", "") + " | | | | | | | |\n";
         continue;
       }
       const json& c = r["collision"];
@@ -167,7 +167,9 @@ std::string scenarios_section(const std::vector<json>& rs) {
         row += fmt("%.3f", c["t_s"].get<double>()) + " (" + c.value("foot", "") + ") | " + (c.value("released", false) ? "yes" : "no") +
                " | " + (c["landing_error_m"].is_null() ? "-" : fmt("%.3f", c["landing_error_m"].get<double>())) + " | ";
       }
-      row += std::to_string(r.value("early_landings", 0)) + " / " + std::to_string(r.value("late_landings", 0)) + " | " +
+      const json& off = r.contains("first_off_plan_landing") ? r["first_off_plan_landing"] : json(nullptr);
+      row += (off.is_null() ? std::string("-") : off.value("kind", "") + " at " + fmt("%.3f", off["t_s"].get<double>()) + " s") + " | " +
+             std::to_string(r.value("early_landings", 0)) + " / " + std::to_string(r.value("late_landings", 0)) + " | " +
              fmt("%.1f", r.value("swing_horizontal_impulse_ns", 0.0)) + " | " + fmt("%.1f", r.value("max_tilt_deg", 0.0)) + " | " +
              (r.value("outcome", "") == "fell" ? "fell (" + fmt("%.2f", r["fall_time_s"].get<double>()) + " s)" : r.value("outcome", "")) +
              " |\n";
@@ -183,10 +185,11 @@ std::string scenarios_section(const std::vector<json>& rs) {
   std::string s;
   if (!clean.empty()) {
     s += "## Scenarios\n\nThe first horizontal collision (time, foot), whether it was released before the landing, the "
-         "distance of that landing from the target planned at lift-off, early / late landings, the swing feet's "
+         "distance of that landing from the target planned at lift-off, the first landing off the planned time "
+         "(early or late) and how many there were, the swing feet's "
          "horizontal impulse against what they hit (N s), the largest waist tilt and the outcome.\n\n"
-         "| scenario | variant | first horizontal contact (s) | released | landing error (m) | early / late landings | "
-         "impulse (N s) | max tilt (deg) | outcome |\n|---|---|---|---|---|---|---|---|---|\n" +
+         "| scenario | variant | first horizontal contact (s) | released | landing error (m) | first off-plan landing | "
+         "early / late landings | impulse (N s) | max tilt (deg) | outcome |\n|---|---|---|---|---|---|---|---|---|---|\n" +
          clean + "\n";
   }
   if (!keys.empty()) {

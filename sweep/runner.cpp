@@ -271,15 +271,20 @@ json result_line(const Case& c, const app::WalkSummary& s) {
   j["swing_horizontal_impulse_ns"] = s.swing_horizontal_impulse_ns;
   j["ik_failures"] = s.ik_failures;
   int early = 0, late = 0, contacts = 0;
+  json first_off_plan = nullptr;
   for (const auto& e : s.events) {
     const auto k = static_cast<controller::EventKind>(e.kind);
     early += k == controller::EventKind::kEarlyLanding;
     late += k == controller::EventKind::kLateLanding;
     contacts += k == controller::EventKind::kHorizontalContact;
+    if ((k == controller::EventKind::kEarlyLanding || k == controller::EventKind::kLateLanding) && first_off_plan.is_null()) {
+      first_off_plan = {{"kind", controller::event_kind_name(k)}, {"foot", foot_name(e.foot)}, {"t_s", e.t_s}};
+    }
   }
   j["horizontal_contacts"] = contacts;
   j["early_landings"] = early;
   j["late_landings"] = late;
+  j["first_off_plan_landing"] = first_off_plan;
   j["collision"] = collision(s);
   if (s.fell) {
     json f;

@@ -30,10 +30,13 @@ using app::detail::node_text;
 
 const std::vector<std::string> kTopKeys = {"name", "description", "seeds", "variants", "cases"};
 const std::vector<std::string> kVariantKeys = {"name", "set"};
-const std::vector<std::string> kGenerators = {"scenarios", "random_tiles", "phase_map"};
+const std::vector<std::string> kGenerators = {"scenarios", "random_tiles", "phase_map", "tile", "slope"};
 const std::vector<std::string> kScenariosKeys = {"generator", "name", "files", "noise_seeds"};
 const std::vector<std::string> kTilesKeys = {"generator", "name", "seeds", "layout", "height_range_m",
                                              "tile_size_m", "steps", "sensor_noise"};
+const std::vector<std::string> kTileKeys = {"generator", "name", "shapes", "rises_m", "positions", "size_m", "steps",
+                                            "duration_s"};
+const std::vector<std::string> kSlopeKeys = {"generator", "name", "kinds", "rises_m", "steps", "duration_s"};
 const std::vector<std::string> kPhaseKeys = {"generator", "name", "foot", "swing", "heights_m", "phases",
                                              "block_size_m", "steps", "noise_free", "noise_seeds"};
 
@@ -308,12 +311,12 @@ class Expander {
       const YAML::Node g = cases[i];
       const std::string where = "cases[" + std::to_string(i) + "]";
       if (!g.IsMap()) r_.fail(g, where, "a mapping with a generator key");
-      if (!g["generator"]) r_.fail_at(g, where + ".generator: missing; one of scenarios, random_tiles, phase_map");
+      if (!g["generator"]) r_.fail_at(g, where + ".generator: missing; one of scenarios, random_tiles, phase_map, tile, slope");
       const std::string gen = r_.string(g["generator"], where + ".generator");
       if (std::find(kGenerators.begin(), kGenerators.end(), gen) == kGenerators.end()) {
         const std::string near = app::closest_match(gen, kGenerators);
         r_.fail(g["generator"], where + ".generator",
-                "one of scenarios, random_tiles, phase_map" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+                "one of scenarios, random_tiles, phase_map, tile, slope" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
       }
       const std::string entry = g["name"] ? r_.name(g["name"], where + ".name") : gen;
       if (!entries.insert(entry).second) {
@@ -323,6 +326,8 @@ class Expander {
       if (gen == "scenarios") scenarios(g, where, entry, suite, bases);
       if (gen == "random_tiles") random_tiles(g, where, entry, suite, bases);
       if (gen == "phase_map") phase_map(g, where, entry, suite, bases);
+      if (gen == "tile") tile(g, where, entry, bases);
+      if (gen == "slope") slope(g, where, entry, bases);
     }
     expand(suite, bases, sets);
     return suite;
@@ -438,6 +443,103 @@ class Expander {
                "\n" + tiles_yaml(random_field(p, s)) + walk_yaml(steps);
       if (noise) b.sets = {noise_set(r_.file + " (" + where + ".sensor_noise)")};
       bases.push_back(b);
+    }
+  }
+
+  // Names from a closed list, in the order written.
+  template <class E>
+  std::vector<E> choices(const YAML::Node& n, const std::string& key, const std::vector<std::pair<std::string, E>>& names) {
+    std::string all;
+    for (const auto& [k, v] : names) all += (all.empty() ? "" : ", ") + k;
+    if (!n || !n.IsSequence() || n.size() == 0) {
+      if (!n) throw InputError(r_.file + ": " + key + ": missing; a list of " + all);
+      r_.fail(n, key, "a non-empty list of " + all);
+    }
+    std::vector<E> out;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string k = r_.string(n[i], key + "[" + std::to_string(i) + "]");
+      bool found = false;
+      for (const auto& [name, v] : names) {
+        if (name == k) {
+          out.push_back(v);
+          found = true;
+        }
+      }
+      if (!found) r_.fail(n[i], key + "[" + std::to_string(i) + "]", "one of " + all);
+    }
+    return out;
+  }
+
+  int steps_of(const YAML::Node& g, const std::string& where, int fallback) {
+    return g["steps"] ? static_cast<int>(r_.integer(g["steps"], where + ".steps", 1, 200)) : fallback;
+  }
+  double duration_of(const YAML::Node& g, const std::string& where, int steps) {
+    return g["duration_s"] ? r_.number(g["duration_s"], where + ".duration_s", 0.1, 3600, "a duration in (0, 3600] s")
+                           : walk_duration_s(steps);
+  }
+
+  BaseCase generated(const std::string& entry, const std::string& generator, const std::string& group, double duration_s,
+                     const std::vector<TerrainTile>& tiles, int steps) {
+    BaseCase b;
+    b.entry = entry;
+    b.generator = generator;
+    b.group = group;
+    b.source_name = r_.file;
+    b.yaml = "name: " + group + "\nduration_s: " + num(duration_s) + "\nseed: 1\n" + tiles_yaml(tiles) + walk_yaml(steps);
+    return b;
+  }
+
+  void tile(const YAML::Node& g, const std::string& where, const std::string& entry, std::vector<BaseCase>& bases) {
+    r_.check_map(g, where, kTileKeys);
+    const std::vector<TileShape> shapes = choices<TileShape>(
+        g["shapes"], where + ".shapes",
+        {{"rising_forward", TileShape::kRisingForward}, {"falling_forward", TileShape::kFallingForward},
+         {"rising_left", TileShape::kRisingLeft}, {"rising_right", TileShape::kRisingRight},
+         {"valley", TileShape::kValley}, {"ridge", TileShape::kRidge}});
+    if (!g["rises_m"]) r_.fail_at(g, where + ".rises_m: missing; a list of heights in m");
+    const std::vector<double> rises = r_.numbers(g["rises_m"], where + ".rises_m", 0.0, 0.2, "heights in [0, 0.2] m");
+    const YAML::Node pos = g["positions"];
+    if (!pos || !pos.IsMap() || pos.size() == 0) {
+      if (!pos) r_.fail_at(g, where + ".positions: missing; a mapping of names to tile centres [x, y] in m");
+      r_.fail(pos, where + ".positions", "a mapping of names to tile centres [x, y] in m");
+    }
+    std::vector<std::pair<std::string, std::vector<double>>> at;
+    for (const auto& kv : pos) {
+      const std::string name = r_.name(kv.first, where + ".positions");
+      const std::vector<double> xy = r_.numbers(kv.second, where + ".positions." + name, -100, 100, "coordinates in m");
+      if (xy.size() != 2) r_.fail(kv.second, where + ".positions." + name, "a tile centre [x, y] in m");
+      at.push_back({name, xy});
+    }
+    const double size = g["size_m"] ? r_.number(g["size_m"], where + ".size_m", 0.02, 2.0, "a side length in [0.02, 2] m") : 0.26;
+    const int steps = steps_of(g, where, 5);
+    const double duration = duration_of(g, where, steps);
+    for (const TileShape shape : shapes) {
+      for (double rise : rises) {
+        for (const auto& [name, xy] : at) {
+          TerrainTile t;
+          t.center_xy_m = {xy[0], xy[1]};
+          t.size_m = size;
+          t.corner_heights_m = tile_shape_corners(shape, rise);
+          bases.push_back(generated(entry, "tile", entry + "/" + tile_shape_name(shape) + "/r" + num(rise) + "/" + name, duration,
+                                    {t}, steps));
+        }
+      }
+    }
+  }
+
+  void slope(const YAML::Node& g, const std::string& where, const std::string& entry, std::vector<BaseCase>& bases) {
+    r_.check_map(g, where, kSlopeKeys);
+    const std::vector<SlopeKind> kinds =
+        choices<SlopeKind>(g["kinds"], where + ".kinds", {{"sideways", SlopeKind::kSideways}, {"hill", SlopeKind::kHill}});
+    if (!g["rises_m"]) r_.fail_at(g, where + ".rises_m: missing; a list of rises per 0.3 m tile in m");
+    const std::vector<double> rises = r_.numbers(g["rises_m"], where + ".rises_m", 0.0, 0.1, "rises per tile in [0, 0.1] m");
+    const int steps = steps_of(g, where, 12);
+    const double duration = duration_of(g, where, steps);
+    for (const SlopeKind k : kinds) {
+      for (double rise : rises) {
+        bases.push_back(generated(entry, "slope", entry + "/" + (k == SlopeKind::kSideways ? "sideways" : "hill") + "/r" + num(rise),
+                                  duration, sustained_slope(k, rise), steps));
+      }
     }
   }
 

@@ -31,6 +31,17 @@
 //       steps: 6
 //       noise_free: true           # one case without sensor noise per (foot, height, phase)
 //       noise_seeds: [1, 4]        # optional: one case with noise per seed
+//     - generator: tile            # one tile of a given shape at given places, the floor flat elsewhere
+//       shapes: [rising_forward, valley]   # rising_forward | falling_forward | rising_left | rising_right | valley | ridge
+//       rises_m: [0.01, 0.02]      # height of its high corners
+//       positions: {left: [0.525, 0.105]}  # name: tile centre [x, y] (e.g. under a landing)
+//       size_m: 0.26
+//       steps: 5
+//       duration_s: 9              # optional (tile and slope; default: the walk and 4 s more)
+//     - generator: slope           # a sustained slope under the whole walk, tiles sharing vertices
+//       kinds: [sideways, hill]    # sideways: falling to the right; hill: up six rows, then down
+//       rises_m: [0.005, 0.01]     # per 0.3 m tile
+//       steps: 12
 //
 // Every case has a stable id, "ENTRY/WHAT/VARIANT" (e.g. "fields/1501/method",
 // "paper/paper_2cm/noise7/method", "phase_map/right/h0.025/p0.3/clean/method"), and a complete
@@ -77,7 +88,7 @@ struct Case {
   std::string id;             ///< stable id: ENTRY/WHAT/VARIANT
   std::string group;          ///< the id without the variant: the same terrain and seed
   std::string entry;          ///< the generator entry's name
-  std::string generator;      ///< scenarios | random_tiles | phase_map
+  std::string generator;      ///< scenarios | random_tiles | phase_map | tile | slope
   std::string variant;
   std::string seed_set;       ///< name of the seed range the case's seed comes from ("" none or listed)
   std::int64_t seed = -1;     ///< the field or noise seed; -1: the scenario's own

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
+#include <vector>
 
 namespace biped::sweep {
 namespace {
@@ -117,6 +119,53 @@ std::vector<TerrainTile> random_field(const FieldParams& p, std::uint64_t seed) 
           break;
         }
       }
+      tiles.push_back(t);
+    }
+  }
+  return tiles;
+}
+
+const char* tile_shape_name(TileShape shape) {
+  switch (shape) {
+    case TileShape::kRisingForward: return "rising_forward";
+    case TileShape::kFallingForward: return "falling_forward";
+    case TileShape::kRisingLeft: return "rising_left";
+    case TileShape::kRisingRight: return "rising_right";
+    case TileShape::kValley: return "valley";
+    case TileShape::kRidge: return "ridge";
+  }
+  return "?";
+}
+
+std::array<double, 4> tile_shape_corners(TileShape shape, double rise_m) {
+  // Unit patterns at (-x,-y), (+x,-y), (+x,+y), (-x,+y).
+  std::array<double, 4> u{};
+  switch (shape) {
+    case TileShape::kRisingForward: u = {0, 1, 1, 0}; break;
+    case TileShape::kFallingForward: u = {1, 0, 0, 1}; break;
+    case TileShape::kRisingLeft: u = {0, 0, 1, 1}; break;
+    case TileShape::kRisingRight: u = {1, 1, 0, 0}; break;
+    case TileShape::kValley: u = {0, 1, 0, 1}; break;
+    case TileShape::kRidge: u = {1, 0, 1, 0}; break;
+  }
+  for (double& h : u) h *= rise_m;
+  return u;
+}
+
+std::vector<TerrainTile> sustained_slope(SlopeKind kind, double rise_m, int rows, double tile_size_m, double first_row_x_m) {
+  // Vertex (i along x, j = 0, 1, 2 from -y to +y).
+  auto v = [&](int i, int j) {
+    const double h = kind == SlopeKind::kSideways ? rise_m * j * std::min(i / 2.0, 1.0) : rise_m * std::min(i, rows - i);
+    return round_decimals(h, 4);
+  };
+  std::vector<TerrainTile> tiles;
+  for (int i = 0; i < rows; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      TerrainTile t;
+      t.size_m = tile_size_m;
+      t.center_xy_m = {round_decimals(first_row_x_m + tile_size_m * (i + 0.5), 4),
+                       round_decimals(tile_size_m * (j == 0 ? -0.5 : 0.5), 4)};
+      t.corner_heights_m = {v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j + 1)};
       tiles.push_back(t);
     }
   }

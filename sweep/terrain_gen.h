@@ -60,6 +60,26 @@ struct FieldParams {
 /// The tiles of the field of `seed`, in row order, right column (y < 0) first in each row.
 std::vector<TerrainTile> random_field(const FieldParams& params, std::uint64_t seed);
 
+/// Shapes of one tile (`tile` generator): a ramp rising in one direction, or a tile folded along
+/// its (-x,-y)-(+x,+y) diagonal (a valley: that diagonal low, the other two corners high; a ridge:
+/// the reverse), which no planar sole angle fits.
+enum class TileShape { kRisingForward, kFallingForward, kRisingLeft, kRisingRight, kValley, kRidge };
+
+/// "rising_forward", "falling_forward", "rising_left", "rising_right", "valley", "ridge".
+const char* tile_shape_name(TileShape shape);
+
+/// Corner heights of a tile of that shape whose high corners are `rise_m` up, in the order of
+/// TerrainTile::corner_heights_m.
+std::array<double, 4> tile_shape_corners(TileShape shape, double rise_m);
+
+/// A sustained slope under the whole walk (`slope` generator): rows of two tiles from
+/// first_row_x_m whose vertices are shared. kSideways: the ground falls rise_m per tile to the
+/// right (-y), faded in from the floor over the first two rows; kHill: it rises rise_m per row for
+/// half the rows, then falls back to the floor.
+enum class SlopeKind { kSideways, kHill };
+std::vector<TerrainTile> sustained_slope(SlopeKind kind, double rise_m, int rows = 12, double tile_size_m = 0.3,
+                                         double first_row_x_m = 0.4);
+
 /// Rows of `tile_size_m` from `first_row_x_m` needed to cover every footprint of a walk whose
 /// footprints reach `last_footprint_x_m` (sole centres), with the sole's toe on the field.
 int rows_to_cover(double first_row_x_m, double tile_size_m, double last_footprint_x_m);

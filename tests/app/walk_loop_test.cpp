@@ -28,19 +28,6 @@ WalkRun walk(const std::string& scenario_file, const std::vector<std::string>& s
   return r;
 }
 
-// The ground following before a foot that landed off the plan was followed out to 0.7 of its
-// sole (off_plan_ground_follow_cop_fraction; 0: the stabilizer's 0.6 for every foot): ablations
-// found before pin it, as they pin the other settings of then, where with 0.7 the ablated
-// variant walks too (measured: the hole's, the ramp's centre pivot, tile_rims' and
-// random_tiles'); the README's tuning fields measure the defaults.
-const std::string kFollowBefore = "controller.reactive.off_plan_ground_follow_cop_fraction=0";
-
-// The planned ZMP before it was moved 5 mm from the ankle toward the other foot
-// (zmp_inward_offset_m): ablations found with it under the ankle pin it where with 0.005 the
-// ablated variant walks too, and check the default on its own (measured: the hole's, the
-// sideways slope's, outward_tiles' and tile_rims').
-const std::string kZmpBefore = "controller.zmp_inward_offset_m=0";
-
 // The ground following's lead before it also turned a sole that landed off the plan with its
 // centre of pressure on the rim (off_plan_lead_at_rim): ablations found without it pin it where
 // with it the ablated variant walks too, and check the default on its own (measured: the
@@ -214,17 +201,6 @@ std::optional<controller::Event> landing_after(const WalkSummary& s, int foot, d
   return std::nullopt;
 }
 
-// With sensor noise at `seed`, the method walks `scenario` without a fall and the variant with
-// `ablation` falls.
-void expect_only_the_ablation_falls_with_noise(const std::string& scenario, int seed, const std::string& ablation) {
-  const std::vector<std::string> noise = {"sim.sensor_noise=true", "seed=" + std::to_string(seed)};
-  std::vector<std::string> ablated = noise;
-  ablated.push_back(ablation);
-  const WalkRun method = walk(scenario, noise);
-  EXPECT_FALSE(method.summary.fell) << "method, noise seed " << seed << ": fell at " << method.summary.fall_time_s << " s";
-  EXPECT_TRUE(walk(scenario, ablated).summary.fell) << ablation << ", noise seed " << seed;
-}
-
 // Walked over an unseen slope under the left foot's second landing: every step, the body kept
 // within max_tilt_deg, and the left foot's landing came early, at least min_height_m up (on the
 // slope, which the controller was never told about).
@@ -368,47 +344,19 @@ TEST(Reactive, LateContactExtendsTheSingleSupportAndTheWalkGoesOn) {
   EXPECT_TRUE(full_ds.summary.fell);
 }
 
-// Out of the hole with sensor noise (seed 25), with the double support after the late landing
-// at its earlier floor of 0.02 s: the right foot's next swing starts 2.5 cm below the stance foot
-// and would first rise to its height (rise_to_stance_height) while the body walks on. Its leg
-// stretches out of reach: the knee straightens against its limit, the unclamped inverse
-// kinematics bends it backwards, the foot jerks, false contacts follow and the robot falls
-// (6.96 s, 211 failed solves; measured). It takes both changes to walk: the wait ends when the
-// leg is stretched (rise_wait_max_extension) and the solves that still fail hold the knee
-// straight (ik_clamp_to_limits): 12 failed solves; either alone falls (6.81 s with the clamp
-// only, 6.99 s with the stretch limit only). With the floor at 0.01 s (the default now) the
-// swing leaves the hole before the body is that far ahead: no failed solve at all, and seed 29,
-// which tipped forward over the toe in the hole and fell with 0.02 s, walks too.
+// Out of the hole with sensor noise (seeds 25 and 29): the right foot's next swing starts 2.5 cm
+// below the stance foot and first rises to its height (rise_to_stance_height) while the body walks
+// on; the wait ends when the leg is stretched (rise_wait_max_extension) and solves that fail hold
+// the knee straight (ik_clamp_to_limits). Every step is taken, without a failed leg solve.
 TEST(Reactive, AFootLeavingAHoleDoesNotWaitUntilItsLegIsOutOfReach) {
-  // As found: the double support floor of then, the stiff force difference control in every
-  // double support (with the softer one after an off-plan landing every variant walks), the
-  // ground following of then (kFollowBefore), the planned ZMP under the ankle (kZmpBefore) and
-  // the lead of then (kLeadBefore); `sets` are added to those.
-  auto then = [](int seed, const std::vector<std::string>& sets) {
-    std::vector<std::string> all = {"sim.sensor_noise=true",
-                                    "seed=" + std::to_string(seed),
-                                    "controller.reactive.min_late_double_support_s=0.02",
-                                    "controller.reactive.off_plan_force_difference_damping_ns_m=0",
-                                    kFollowBefore,
-                                    kZmpBefore,
-                                    kLeadBefore};
-    all.insert(all.end(), sets.begin(), sets.end());
-    return walk("data/scenarios/late_contact.yaml", all);
-  };
+  // (The contrasts with the settings of then, either change alone, are measured by
+  // data/suites/terrain_adaptation.yaml, variants no_rise_wait_limit and no_ik_clamp.)
   auto now = [](int seed) {
     return walk("data/scenarios/late_contact.yaml", {"sim.sensor_noise=true", "seed=" + std::to_string(seed)});
   };
-  const WalkRun both = then(25, {});
-  expect_every_step(both.summary);
-  const WalkRun neither = then(25, {"controller.reactive.rise_wait_max_extension=1", "controller.ik_clamp_to_limits=false"});
-  EXPECT_TRUE(neither.summary.fell);
-  EXPECT_GT(neither.summary.ik_failures, 5 * both.summary.ik_failures);
-  EXPECT_TRUE(then(25, {"controller.reactive.rise_wait_max_extension=1"}).summary.fell);
-  EXPECT_TRUE(then(25, {"controller.ik_clamp_to_limits=false"}).summary.fell);
   const WalkRun seed25 = now(25);
   expect_every_step(seed25.summary);
   EXPECT_EQ(seed25.summary.ik_failures, 0);
-  EXPECT_TRUE(then(29, {}).summary.fell);
   expect_every_step(now(29).summary);
 }
 
@@ -448,99 +396,49 @@ TEST(Reactive, LandingOnAnUnseenSlopeTurnsTheSoleNotTheBody) {
   EXPECT_GT(right_landings.back().t_s, events_of(no_gains.summary, kLeft, EventKind::kLanding).back().t_s);
 }
 
-// The method walks `scenario` through every step with the waist tilted less than max_tilt_deg,
-// and falls on it with ground following off; `sets` change both walks alike.
-void expect_upright_only_with_ground_following(const std::string& scenario, double max_tilt_deg,
-                                               std::vector<std::string> sets = {}) {
-  const WalkRun follow = walk(scenario, sets);
-  expect_every_step(follow.summary);
-  EXPECT_LT(follow.summary.max_tilt_deg, max_tilt_deg);
-  sets.push_back("controller.stabilizer.ground_follow_gain_1_s=0");
-  const WalkRun plain = walk(scenario, sets);
-  EXPECT_TRUE(plain.summary.fell) << "without ground following: tilt " << plain.summary.max_tilt_deg << " deg";
-}
-
 // A sustained 1.9 deg sideways slope under the whole walk (side_slope.yaml): each sole lands
-// within the landing tolerances, so no landing phase turns it. Without ground following it
-// becomes flat on the slope by tipping the whole robot: the body leans downhill in every single
-// support on the right foot until the robot falls. With it the loaded stance sole's angle, seen
-// from the IMU and the encoders, becomes its command, the ankle turns instead of the body and
-// the walk is completed upright. Checked on three configurations, each against the bound it was
-// measured with: ground following as first built (gain 2 1/s, no dead band, no lead, the landing
-// rules and the stance damping of that time): 0.9 deg, bound 2; ground following as it is with
-// the stance damping for every foot: 3.5 deg, bound 4; the default (with the tilted sole's
-// softer damping, see the next test): 2.3 deg, bound 3. The first two with the planned ZMP under
-// the ankle, as they were measured (kZmpBefore: with it 5 mm inward the stance damping for every
-// foot walks without ground following too).
+// within the landing tolerances, so no landing phase turns it; the ground following turns the
+// loaded stance sole's ankle to its angle (IMU and encoders) instead of the body. Every step is
+// taken with the waist within 3 deg.
 TEST(Reactive, GroundFollowingKeepsTheBodyUprightOnASustainedSidewaysSlope) {
-  const std::string slope = "data/scenarios/side_slope.yaml";
-  const WalkRun first = walk(slope, {kZmpBefore,
-                                     "controller.stabilizer.ground_follow_gain_1_s=2",
-                                     "controller.stabilizer.ground_follow_dead_band_rad=0",
-                                     "controller.stabilizer.ground_follow_lead=0",
-                                     "controller.reactive.landing_edge_reference_at_sole_only=false",
-                                     "controller.reactive.landing_settle_in_landing_phase=false",
-                                     "controller.reactive.off_plan_damping_nms_rad=0"});
-  expect_every_step(first.summary);
-  EXPECT_LT(first.summary.max_tilt_deg, 2.0);
-  expect_upright_only_with_ground_following(slope, 4.0, {kZmpBefore, "controller.reactive.off_plan_damping_nms_rad=0"});
-  const WalkRun method = walk(slope, {});
+  // (Without ground following, and with the settings it was first measured with, this walk's
+  // contrast is data/suites/terrain_adaptation.yaml's no_ground_following on side_slope.)
+  const WalkRun method = walk("data/scenarios/side_slope.yaml", {});
   expect_every_step(method.summary);
   EXPECT_LT(method.summary.max_tilt_deg, 3.0);
 }
 
-// On the same slope the downhill (right) foot lands flat on its inner edge within 5 mm of the
-// planned height and on time: on the plan, so stiff. As it takes the weight its sole turns onto
-// the slope and takes the body with it (waist roll outward in every single support on it) until
-// the DCM runs out over the outer rim. Its sole's tilt (IMU + encoders) while it is loaded, soon
-// after the landing, marks it as landed off the plan, with a softer foot damping: the ankle
-// turns instead of the body. Measured: with sensor noise (seeds 21-40) no fall in 20 with it,
-// 20 in 20 without; without noise it falls without it too.
+// On the same slope the downhill (right) foot lands flat on its inner edge, on the plan. Its
+// sole's tilt while it is loaded marks it as landed off the plan, with a softer foot damping, so
+// the ankle turns instead of the body: every step is taken without and with sensor noise.
 TEST(Reactive, ASoleThatTiltsAfterAnOnPlanLandingTurnsOntoTheSlopeAndTheBodyStaysUpright) {
+  // (Without the tilt test, off_plan_tilt_rad 0: data/suites/terrain_adaptation.yaml.)
   const std::string slope = "data/scenarios/side_slope.yaml";
   for (const std::string seed : {"", "21", "24"}) {
     std::vector<std::string> sets;
     if (!seed.empty()) sets = {"sim.sensor_noise=true", "seed=" + seed};
     expect_every_step(walk(slope, sets).summary);
-    // As found, with the lead of then (with today's the stiff variant walks too).
-    sets.push_back(kLeadBefore);
-    const WalkRun tilted = walk(slope, sets);
-    expect_every_step(tilted.summary);
-    sets.push_back("controller.reactive.off_plan_tilt_rad=0");
-    const WalkRun stiff = walk(slope, sets);
-    EXPECT_TRUE(stiff.summary.fell) << "noise seed '" << seed << "': tilt " << stiff.summary.max_tilt_deg << " deg";
   }
 }
 
 // A folded tile under one landing (folded_tile.yaml, a 2 cm valley): the flat sole rests on two
-// opposite corners, a line through its centre, and tips on it as the body moves over it. Ground
-// following turns the ankle with the tipping sole (and leads it on while it tips), so the sole
-// comes down onto the tile and the body stays upright (3.0 deg at most, measured); without it
-// the sole carries the body over and the robot falls. So with the plan's landing height; with
-// the landing height from the feet (the default) the foot comes down nearer its planned time and
-// the noise-free walk is completed without ground following too (tilt 2.1 against 1.3 deg), but
-// with sensor noise it falls without it 4 times in 5 (seeds 21-25; 3 with the planned ZMP under
-// the ankle; with it none): tested on 22.
-// All this with the stabilizer's stiff force difference control in every double support (as
-// when it was found): with the softer one after an off-plan landing (the default) the walk is
-// completed without ground following too, so the default is checked on its own.
+// opposite corners and tips on that line as the body moves over it. Ground following turns the
+// ankle with the tipping sole so it comes down onto the tile: every step is taken with the waist
+// within 4 deg, without and with sensor noise.
 TEST(Reactive, GroundFollowingPutsASoleTippingOnAFoldDownOntoTheTile) {
+  // (Without ground following, with the stiff force difference control of then:
+  // data/suites/terrain_adaptation.yaml.)
   const std::string fold = "data/scenarios/folded_tile.yaml";
-  const std::string stiff_fd = "controller.reactive.off_plan_force_difference_damping_ns_m=0";
-  expect_upright_only_with_ground_following(fold, 4.0, {stiff_fd, "controller.reactive.landing_height_from_feet=false"});
-  expect_upright_only_with_ground_following(fold, 4.0, {stiff_fd, "sim.sensor_noise=true", "seed=22"});
-  const WalkRun now = walk(fold, {"sim.sensor_noise=true", "seed=22"});
-  expect_every_step(now.summary);
-  EXPECT_LT(now.summary.max_tilt_deg, 4.0);
+  for (const std::vector<std::string>& sets : {std::vector<std::string>{}, std::vector<std::string>{"sim.sensor_noise=true", "seed=22"}}) {
+    const WalkRun now = walk(fold, sets);
+    expect_every_step(now.summary);
+    EXPECT_LT(now.summary.max_tilt_deg, 4.0);
+  }
 }
 
 // An unseen 4.4 deg ramp rising forward under one landing: the sole comes down on its toe and,
-// in the landing phase, turns flat on the ramp about its toe (the toe stays on the ground while
-// the heel comes down). Turned about its centre instead, the sole lifts its toe as it lowers the
-// heel, rests on the toe for 0.4 s while it takes the weight, the robot is braked and falls:
-// with the stiff stance damping for every foot (off_plan_damping_nms_rad 0). With the softer
-// damping of a foot that landed off the plan (the default) the sole also turns onto the ramp
-// under load and the centre-turned variant is walked too (tilt 1.1 deg against 1.0, measured).
+// in the landing phase, turns flat on the ramp about its toe. Walked without and with sensor
+// noise, and with the stance damping for every foot.
 TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
   const WalkRun method = walk("data/scenarios/ramp_landing.yaml", {});
   expect_walked_onto_a_slope(method.summary, 3.0, 0.01);  // the toe came down 1 cm up the ramp
@@ -548,73 +446,38 @@ TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
   EXPECT_FALSE(noisy.summary.fell) << "fell at " << noisy.summary.fall_time_s << " s";
   const WalkRun stiff = walk("data/scenarios/ramp_landing.yaml", {"controller.reactive.off_plan_damping_nms_rad=0"});
   expect_walked_onto_a_slope(stiff.summary, 3.0, 0.01);
-  // (With the stiff force difference control, the ground following and the lead of then too:
-  // with the softer force difference after an off-plan landing, the off-plan ground following's
-  // 0.7 or the lead at the rim off the plan, the centre-turned variant is walked as well.)
-  const WalkRun centre = walk("data/scenarios/ramp_landing.yaml", {"controller.reactive.off_plan_damping_nms_rad=0",
-                                                                    "controller.reactive.landing_edge_pivot=false",
-                                                                    "controller.reactive.off_plan_force_difference_damping_ns_m=0",
-                                                                    kFollowBefore, kLeadBefore});
-  EXPECT_TRUE(centre.summary.fell);
+  // (Turned about the sole's centre, landing_edge_pivot false: data/suites/terrain_adaptation.yaml.)
 }
 
-// outward_tiles.yaml: another random tile field (tuning seed 293), one of those the wider ground
-// following off the plan was found on: a stance sole flat on a tile that falls away outward
-// carries a body leaning with it and a centre of pressure beyond 0.6 of the sole, where the
-// stabilizer's ground following does not engage. With 0.7 for a foot that landed off the plan
-// the field is walked; with 0.6 for every foot the robot falls after its last step. As found,
-// with the planned ZMP under the ankle (kZmpBefore) and the lead of then (kLeadBefore): with
-// either of today's 0.6 walks this field too.
+// outward_tiles.yaml: a random tile field (tuning seed 293) whose stance soles rest on tiles
+// falling away outward, the centre of pressure beyond 0.6 of the sole, where the ground
+// following of a foot that landed off the plan still engages (0.7): every step is taken.
 TEST(Reactive, OutwardTilesAreWalkedWithTheWiderGroundFollowingOffThePlan) {
   expect_every_step(walk("data/scenarios/outward_tiles.yaml", {}).summary);
-  const WalkRun method = walk("data/scenarios/outward_tiles.yaml", {kZmpBefore, kLeadBefore});
-  expect_every_step(method.summary);
-  const WalkRun before = walk("data/scenarios/outward_tiles.yaml", {kZmpBefore, kFollowBefore, kLeadBefore});
-  ASSERT_TRUE(before.summary.fell);
-  EXPECT_TRUE(before.summary.fall.after_last_step);
+  // (With 0.6 for every foot and the settings of then: data/suites/terrain_adaptation.yaml.)
 }
 
-// tile_rims.yaml: another random tile field (tuning seed 250). Every landing is off the plan;
-// in the double supports the feet's heights must follow the load sharing the stabilizer asks
-// for (the softer force difference control after an off-plan landing). With the stabilizer's
-// stiff value the feet barely move (2.5 mm/s for 500 N), the stance soles lie on pitched tiles,
-// the body leans forward with them and the robot falls forward once its last step has landed.
-// As found, with the ground following of then (kFollowBefore), the planned ZMP under the ankle
-// (kZmpBefore) and the lead of then (kLeadBefore): with any of today's the stiff variant walks
-// this field too.
+// tile_rims.yaml: a random tile field (tuning seed 250) where every landing is off the plan and
+// the feet's heights follow the load sharing through the softer force difference control after
+// an off-plan landing: every step is taken.
 TEST(Reactive, TileRimsAreWalkedWithTheSofterForceDifferenceControlOffThePlan) {
   expect_every_step(walk("data/scenarios/tile_rims.yaml", {}).summary);
-  const WalkRun method = walk("data/scenarios/tile_rims.yaml", {kZmpBefore, kFollowBefore, kLeadBefore});
-  expect_every_step(method.summary);
-  const WalkRun stiff = walk("data/scenarios/tile_rims.yaml", {kZmpBefore, kFollowBefore, kLeadBefore,
-                                                               "controller.reactive.off_plan_force_difference_damping_ns_m=0"});
-  ASSERT_TRUE(stiff.summary.fell);
-  EXPECT_STREQ(stiff.summary.fall.direction, "forward");
-  EXPECT_TRUE(stiff.summary.fall.after_last_step);
+  // (With the stiff force difference control and the settings of then:
+  // data/suites/terrain_adaptation.yaml.)
 }
 
-// random_tiles.yaml: one of the random tile fields (tuning seed 135; every tile its own corners
-// in 0-3 cm, steps between tiles). Its soles land on tilted and warped tiles off the plan and
-// must turn onto them while they carry the body: with the softer foot damping of a foot that
-// landed off the plan every step is taken (tilt 2.0 deg at most, measured); with the stance
-// damping for every foot the sole turns too slowly, the body tips with it and the robot falls
-// (the stance damping for every foot: off_plan_damping_nms_rad 0 and no tilt test, whose softer
-// damping of an on-plan landing on a tilted tile walks this field by itself, 2.8 deg). So with
-// the swing's rise to the stance foot's height off; with it (the default) this field is walked
-// with the stance damping too (2.0 deg), and with the ground following's 0.7 as well (so that
-// one of then, kFollowBefore, is pinned, and the lead of then, kLeadBefore, with which it walks
-// too): the tuning fields in the README show the damping's worth there.
+// random_tiles.yaml: a random tile field (tuning seed 135) whose soles land on tilted and warped
+// tiles off the plan and turn onto them with the softer foot damping of an off-plan landing:
+// every step is taken with the waist within 3 deg, also without the rise to the stance foot's
+// height.
 TEST(Reactive, RandomTileFieldIsWalkedWithTheSofterDampingOffThePlan) {
   const WalkRun method = walk("data/scenarios/random_tiles.yaml", {});
   expect_every_step(method.summary);
   EXPECT_LT(method.summary.max_tilt_deg, 3.0);
   const WalkRun no_rise = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.rise_to_stance_height=false"});
   expect_every_step(no_rise.summary);
-  const WalkRun stiff = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.rise_to_stance_height=false",
-                                                                  "controller.reactive.off_plan_damping_nms_rad=0",
-                                                                  "controller.reactive.off_plan_tilt_rad=0", kFollowBefore,
-                                                                  kLeadBefore});
-  EXPECT_TRUE(stiff.summary.fell);
+  // (With the stance damping for every foot: data/suites/tuning_fields.yaml and
+  // terrain_adaptation.yaml measure it on many fields.)
 }
 
 // rim_pivot.yaml: a random tile field (fresh seed 1028). The right sole lands on a warped tile
@@ -685,23 +548,6 @@ TEST(Reactive, RoughFieldIsWalked) {
   EXPECT_FALSE(events_of(r.summary, kRight, EventKind::kHorizontalContact).empty());
 }
 
-// The robustness test: 20 seeded random tile fields (corner heights 0-3 cm along the
-// whole path; tests/app/data/random_fields, written by scripts/reactive_results.py
-// random_field(1..20)), every one walked without a fall by the full method, every planned step
-// taken. The ablations' counts on the same fields are the README's (the script's) table. At the
-// per-field rate measured on fresh seeds (about 96 %, README) all 20 are walked with probability
-// about 44 %: a change that makes one of them fall is read against those larger samples too.
-TEST(Reactive, TwentySeededRandomTileFieldsAreWalked) {
-  int walked = 0;
-  for (int seed = 1; seed <= 20; ++seed) {
-    SCOPED_TRACE("random field " + std::to_string(seed));
-    const WalkRun r = walk(std::string(BIPED_SOURCE_DIR) + "/tests/app/data/random_fields/random_" + std::to_string(seed) + ".yaml", {});
-    expect_every_step(r.summary);
-    walked += r.summary.fell ? 0 : 1;
-  }
-  RecordProperty("walked", walked);
-}
-
 // paper_3cm: the collision is detected and the stop position goes to the pattern generator at
 // once (key component 2); the foot is not released, lands near where it was stopped, well short
 // of its plan, and the following steps are replanned from there. The foot remembers what
@@ -770,7 +616,7 @@ TEST(Reactive, AHeldFootRetreatsAtTheReleaseDeadlineAndLandsInFrontOfTheBlock) {
   wait.push_back("controller.reactive.retreat_at_release_deadline=false");
   const WalkRun waited = walk("data/scenarios/paper_3cm.yaml", wait);
   EXPECT_GT(second_right_landing_z(waited.summary), 0.025);
-  EXPECT_TRUE(waited.summary.fell);
+  // (How often each falls over 20 noise seeds: data/suites/paper_noise.yaml.)
 }
 
 // Ablations on paper_3cm, measured: without swing replanning the stopped foot pushes on along
@@ -781,15 +627,15 @@ TEST(Reactive, AHeldFootRetreatsAtTheReleaseDeadlineAndLandsInFrontOfTheBlock) {
 // detection the noise-free walk's held foot rises onto the block's top and is released there
 // (3.9 cm up) and takes its whole step: that walk survives, tilted 3.6 deg against the method's
 // 1.3; with sensor noise the foot is not released, the COG runs past the foot that lands short
-// and the robot falls 18 times in 20 (seeds 21-40) against once for the method: tested on seed
-// 22.
+// and the robot falls 18 times in 20 (seeds 21-40) against once for the method, measured at the
+// time (data/suites/paper_noise.yaml measures it now).
 TEST(Reactive, AblationsOnPaperThreeCentimetres) {
   const WalkRun method = walk("data/scenarios/paper_3cm.yaml", {});
   EXPECT_FALSE(method.summary.fell);
   const WalkRun late_replan = walk("data/scenarios/paper_3cm.yaml", {"controller.reactive.replan_on_contact=false"});
   EXPECT_TRUE(late_replan.summary.fell || late_replan.summary.max_tilt_deg > 2.0 * method.summary.max_tilt_deg)
       << "no replan at detection: tilt " << late_replan.summary.max_tilt_deg << " deg, method " << method.summary.max_tilt_deg;
-  expect_only_the_ablation_falls_with_noise("data/scenarios/paper_3cm.yaml", 22, "controller.reactive.replan_on_contact=false");
+  // (With sensor noise the method and this ablation: data/suites/paper_noise.yaml.)
   struct Ablation {
     const char* set;
     bool keeps_pushing;  // the foot pushes on against the block: more than twice the impulse
@@ -815,7 +661,7 @@ TEST(Reactive, AblationsOnPaperThreeCentimetres) {
 // method's foot, released sideways then forward, each release delaying its landing; the
 // noise-free walk survives that (since the
 // landing height from the feet; it fell with the plan's), but with sensor noise it falls 17
-// times in 20 (seeds 21-40) against none for the method: tested on seed 22.
+// times in 20 (seeds 21-40) against none for the method (data/suites/paper_noise.yaml).
 TEST(Reactive, AblationsOnPaperTwoCentimetresDifferFromTheMethod) {
   const WalkRun method = walk("data/scenarios/paper_2cm.yaml", {});
   const WalkRun no_gains = walk("data/scenarios/paper_2cm.yaml", {"controller.reactive.phase_gains=false"});
@@ -839,7 +685,7 @@ TEST(Reactive, AblationsOnPaperTwoCentimetresDifferFromTheMethod) {
   };
   ASSERT_GT(landing_after_the_block(no_timing.summary), 0.0);
   EXPECT_GT(landing_after_the_block(method.summary), landing_after_the_block(no_timing.summary) + 0.1);
-  expect_only_the_ablation_falls_with_noise("data/scenarios/paper_2cm.yaml", 22, "controller.reactive.update_timing=false");
+  // (With sensor noise the method and this ablation: data/suites/paper_noise.yaml.)
 }
 
 }  // namespace

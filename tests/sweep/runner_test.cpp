@@ -21,8 +21,10 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
+// A fresh folder of this test's own (ctest runs the tests of this file in parallel).
 std::string temp_dir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "sweep_runner_test/" + name;
+  const std::string d = ::testing::TempDir() + "sweep_runner_test/" +
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name() + "/" + name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -125,9 +125,29 @@ TEST(Suite, PhaseMapBlocksMoveForwardWithThePhaseAndCoverOnlyTheSwingFootsLane) 
   }
 }
 
+TEST(Suite, TileAndSlopeGenerators) {
+  const Suite s = load_suite(write_suite("ts", "cases:\n  - generator: tile\n    name: fold\n    shapes: [valley, ridge]\n"
+                                              "    rises_m: [0.01]\n    positions: {left: [0.525, 0.105], right: [0.775, -0.105]}\n"
+                                              "    duration_s: 9\n  - generator: slope\n    kinds: [hill]\n    rises_m: [0.005]\n"));
+  ASSERT_EQ(s.cases.size(), 5u);
+  EXPECT_EQ(s.cases[0].id, "fold/valley/r0.01/left/default");
+  EXPECT_EQ(s.cases[3].id, "fold/ridge/r0.01/right/default");
+  EXPECT_EQ(s.cases[4].id, "slope/hill/r0.005/default");
+  const app::Scenario fold = app::scenario_from_text(s.cases[3].scenario_yaml, "case");
+  ASSERT_EQ(fold.terrain.tiles.size(), 1u);
+  EXPECT_EQ(fold.terrain.tiles[0].center_xy_m, (std::array<double, 2>{0.775, -0.105}));
+  EXPECT_EQ(fold.terrain.tiles[0].size_m, 0.26);
+  EXPECT_EQ(fold.duration_s, 9.0);
+  EXPECT_EQ(fold.walk->steps, 5);
+  EXPECT_EQ(app::scenario_from_text(s.cases[4].scenario_yaml, "case").terrain.tiles.size(), 24u);
+  EXPECT_NE(error_of("cases:\n  - generator: tile\n    shapes: [bowl]\n    rises_m: [0.01]\n    positions: {a: [0, 0]}\n")
+                .find(":3: cases[0].shapes[0] = bowl: expected one of rising_forward"),
+            std::string::npos);
+}
+
 TEST(Suite, BadInputNamesFileLineKeyAndValue) {
   const std::string gen = error_of("cases:\n  - generator: random_tile\n    seeds: [1, 2]\n");
-  EXPECT_NE(gen.find("bad.yaml:2: cases[0].generator = random_tile: expected one of scenarios, random_tiles, phase_map (did you mean 'random_tiles'?)"), std::string::npos) << gen;
+  EXPECT_NE(gen.find("bad.yaml:2: cases[0].generator = random_tile: expected one of scenarios, random_tiles, phase_map, tile, slope (did you mean 'random_tiles'?)"), std::string::npos) << gen;
   const std::string range = error_of("cases:\n  - generator: random_tiles\n    seeds: [5, 2]\n");
   EXPECT_NE(range.find(":3: cases[0].seeds = [5, 2]: expected a seed range [first, last] with first <= last"), std::string::npos) << range;
   const std::string named = error_of("seeds:\n  tuning: [1, 2]\ncases:\n  - generator: random_tiles\n    seeds: fresh\n");

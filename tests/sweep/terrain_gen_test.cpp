@@ -59,6 +59,27 @@ TEST(RandomField, HeightMapTilesShareTheirCornersAndStepsAreFlat) {
   }
 }
 
+TEST(TileShapes, RampsAndFolds) {
+  using A = std::array<double, 4>;
+  EXPECT_EQ(tile_shape_corners(TileShape::kRisingForward, 0.02), (A{0, 0.02, 0.02, 0}));
+  EXPECT_EQ(tile_shape_corners(TileShape::kRisingLeft, 0.01), (A{0, 0, 0.01, 0.01}));
+  EXPECT_EQ(tile_shape_corners(TileShape::kValley, 0.03), (A{0, 0.03, 0, 0.03}));  // the (-x,-y)-(+x,+y) diagonal low
+  EXPECT_EQ(tile_shape_corners(TileShape::kRidge, 0.03), (A{0.03, 0, 0.03, 0}));
+}
+
+TEST(SustainedSlope, SidewaysFadesInAndHillGoesUpAndDown) {
+  using A = std::array<double, 4>;
+  const auto side = sustained_slope(SlopeKind::kSideways, 0.01);
+  ASSERT_EQ(side.size(), 24u);
+  EXPECT_EQ(side[0].corner_heights_m, (A{0, 0, 0.005, 0}));           // row 0, right: faded in
+  EXPECT_EQ(side[5].corner_heights_m, (A{0.01, 0.01, 0.02, 0.02}));   // row 2, left: full slope
+  EXPECT_EQ(side[4].corner_heights_m[3], side[5].corner_heights_m[0]);  // shared vertices
+  const auto hill = sustained_slope(SlopeKind::kHill, 0.01);
+  EXPECT_EQ(hill[0].corner_heights_m, (A{0, 0.01, 0.01, 0}));
+  EXPECT_EQ(hill[11].corner_heights_m, (A{0.05, 0.06, 0.06, 0.05}));  // row 5: the top
+  EXPECT_EQ(hill[23].corner_heights_m, (A{0.01, 0, 0, 0.01}));        // row 11: back to the floor
+}
+
 TEST(RandomField, RowsCoverTheLastFootprint) {
   EXPECT_EQ(rows_to_cover(0.4, 0.3, 3.5), 11);  // 12 steps of 0.25, 0.25, 0.3...: the script's 11 rows
   EXPECT_EQ(rows_to_cover(0.4, 0.3, 0.5), 1);

@@ -1,0 +1,40 @@
+# The additions beyond the paper that adapt the controller to unseen terrain, each switched off
+# alone at today's defaults, paired with the method on the same cases: the terrain scenarios they
+# were found on, with sensor noise, and tuning fields. (The closed-loop tests once pinned such
+# contrasts to single seeds and to the settings of the time they were found; they are measured
+# here instead.)
+#   biped sweep data/suites/terrain_adaptation.yaml --out runs/sweep/adaptation && biped sweep report runs/sweep/adaptation
+name: terrain_adaptation
+seeds:
+  noise: [21, 25]         # looked at while these additions were found
+  tuning: [101, 140]
+variants:
+  - name: method
+  - name: no_ground_following
+    set: {controller.stabilizer.ground_follow_gain_1_s: 0}
+  - name: no_off_plan_ground_follow       # the stabilizer's 0.6 of the sole for every foot
+    set: {controller.reactive.off_plan_ground_follow_cop_fraction: 0}
+  - name: zmp_under_ankle
+    set: {controller.zmp_inward_offset_m: 0}
+  - name: no_lead_at_rim
+    set: {controller.reactive.off_plan_lead_at_rim: false}
+  - name: stiff_force_difference          # the stabilizer's force difference control in every double support
+    set: {controller.reactive.off_plan_force_difference_damping_ns_m: 0}
+  - name: stance_damping_for_every_foot
+    set: {controller.reactive.off_plan_damping_nms_rad: 0, controller.reactive.off_plan_tilt_rad: 0}
+  - name: centre_pivot                    # a landing sole turned about its centre, not where it rests
+    set: {controller.reactive.landing_edge_pivot: false}
+  - name: no_rise_wait_limit
+    set: {controller.reactive.rise_wait_max_extension: 1}
+  - name: no_ik_clamp
+    set: {controller.ik_clamp_to_limits: false}
+cases:
+  - generator: scenarios
+    name: terrain
+    files: [../scenarios/late_contact.yaml, ../scenarios/side_slope.yaml, ../scenarios/folded_tile.yaml,
+            ../scenarios/ramp_landing.yaml, ../scenarios/outward_tiles.yaml, ../scenarios/tile_rims.yaml,
+            ../scenarios/random_tiles.yaml, ../scenarios/rim_pivot.yaml]
+    noise_seeds: noise
+  - generator: random_tiles
+    name: tuning_fields
+    seeds: tuning
