@@ -191,9 +191,11 @@ Figure phase_map_figure(const std::vector<PhaseMapPanel>& panels, const std::str
   const int panel_w =
       std::max({520, 100 + 64 * static_cast<int>(max_phases),
                 140 + static_cast<int>(12.5 * opt.font_scale * static_cast<double>(max_title))});
-  opt.width_px = std::clamp(n * panel_w + 160, 1200, 10000);
-  opt.height_px = std::clamp(230 + 44 * static_cast<int>(max_heights), 700, 10000);
-  Figure fig(1, n, opt);
+  // At most two panels side by side (three or four make a 2 x 2 grid that fits a page).
+  const int cols = std::min(n, 2), rows = (n + 1) / 2;
+  opt.width_px = std::clamp(cols * panel_w + 160, 1200, 10000);
+  opt.height_px = std::clamp(rows * (230 + 44 * static_cast<int>(max_heights)), 700, 10000);
+  Figure fig(rows, cols, opt);
   fig.set_title(title);
   const ColorRamp ramp = walked_ramp();
   fig.set_colorbar(ramp, "walked", "%");
@@ -204,7 +206,7 @@ Figure phase_map_figure(const std::vector<PhaseMapPanel>& panels, const std::str
       k.walked += c.walked;
       k.total += c.total;
     }
-    Axes& ax = fig.axes(0, static_cast<int>(p));
+    Axes& ax = fig.axes(static_cast<int>(p) / 2, static_cast<int>(p) % 2);
     ax.set_title(titles[p]);
     ax.set_xlabel("collision phase", "fraction of single support");
     ax.set_ylabel("block height", "cm");

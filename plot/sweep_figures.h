@@ -26,15 +26,15 @@ struct PhaseMapPanel {
 };
 
 /// Heat map(s) of the walked rate (walked / total) over block height (y, in cm on the axis) x
-/// collision phase (x, fraction of single support); one panel per entry side by side (at most 4),
+/// collision phase (x, fraction of single support); one panel per entry (at most 4, two per row),
 /// all on the same limits, a shared colour bar (0-100 % walked, red = falls, pale yellow = half,
 /// green = walked), each cell labelled "walked/total" and each panel title followed by the panel's
 /// walked/total. Cells are the rectangles between midpoints of the distinct phases / heights
 /// present in their panel (an outer cell as wide as its neighbour's spacing, phase edges clipped
 /// to [0, 1]; a single value gets 0.1 of phase or 1 cm); combinations of them not run are grey,
 /// labelled "none". Ticks sit at the distinct values (every k-th beyond 12 phases / 16 heights).
-/// Size: at least 1200 x 700 px; wider with more panels, phases or longer titles (panels of at
-/// least 520 px), taller beyond 10 heights.
+/// Size: at least 1200 x 700 px; wider with two panels, more phases or longer titles (panels of at
+/// least 520 px), taller with a second row of panels or beyond 10 heights.
 /// Throws biped::InputError for no panels, more than 4, an empty panel, total <= 0, walked outside
 /// [0, total], non-finite values or a phase outside [0, 1].
 Figure phase_map_figure(const std::vector<PhaseMapPanel>& panels, const std::string& title);

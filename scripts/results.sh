@@ -2,20 +2,29 @@
 # Walks every results suite of data/suites/ and writes their reports into docs/results/ (one
 # folder per suite: report.md and its PNGs) and docs/results.md (all of them, with the command
 # beside each). Resumable: a suite whose results folder is complete is only reported again.
-#   bash scripts/results.sh [SUITE_NAME ...]    # default: every suite below; about 25 minutes on 2 cores
+#   bash scripts/results.sh [--report-only] [SUITE_NAME ...]   # default: every suite below; about 20 minutes on 2 cores
+# --report-only reports the results folders as they are (e.g. after a rebuild, which cannot resume
+# another build's folder) without walking anything.
 # BIPED_BUILD_DIR selects the build (default build/); runs go to runs/sweep/<suite>/.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 biped=${BIPED_BUILD_DIR:-build}/app/biped
 [[ -x "$biped" ]] || { echo "results.sh: $biped: not built (bash scripts/build.sh)" >&2; exit 2; }
+report_only=0
+if [[ "${1:-}" == "--report-only" ]]; then
+  report_only=1
+  shift
+fi
 suites=("$@")
 ((${#suites[@]})) || suites=(results phase_map fields terrain_classes paper_noise)
 for s in "${suites[@]}"; do
   [[ -f "data/suites/$s.yaml" ]] || { echo "results.sh: data/suites/$s.yaml: no such suite" >&2; exit 2; }
 done
 for s in "${suites[@]}"; do
-  echo "== biped sweep data/suites/$s.yaml --out runs/sweep/$s --resume"
-  "$biped" sweep "data/suites/$s.yaml" --out "runs/sweep/$s" --resume
+  if ((!report_only)); then
+    echo "== biped sweep data/suites/$s.yaml --out runs/sweep/$s --resume"
+    "$biped" sweep "data/suites/$s.yaml" --out "runs/sweep/$s" --resume
+  fi
   "$biped" sweep report "runs/sweep/$s" --out "docs/results/$s" >/dev/null
 done
 {

@@ -300,6 +300,34 @@ std::string report_markdown(const ReportInput& a, const ReportInput* b, const st
       s += "| " + variants[i] + " | " + paired_row(p) + " |\n";
     }
     s += "\n";
+    // The same per generator entry (ablations differ by terrain).
+    std::map<std::string, std::string> entry_of;
+    std::vector<std::string> entry_order;
+    for (const json& r : rs) {
+      const std::string e = r.value("entry", "");
+      if (!entry_of.count(r.value("group", ""))) entry_of[r.value("group", "")] = e;
+      if (std::find(entry_order.begin(), entry_order.end(), e) == entry_order.end()) entry_order.push_back(e);
+    }
+    if (entry_order.size() > 1) {
+      s += "Per generator entry:\n\n| entry | variant | both | " + variants[0] + " only | variant only | neither | McNemar p |\n"
+           "|---|---|---|---|---|---|---|\n";
+      for (const std::string& e : entry_order) {
+        for (std::size_t i = 1; i < variants.size(); ++i) {
+          Paired p;
+          for (const auto& [g, m] : by_group) {
+            if (entry_of[g] != e) continue;
+            const auto x = m.find(variants[0]), y = m.find(variants[i]);
+            if (x == m.end() || y == m.end()) continue;
+            if (x->second && y->second) ++p.both;
+            else if (x->second) ++p.only_a;
+            else if (y->second) ++p.only_b;
+            else ++p.neither;
+          }
+          if (p.both + p.only_a + p.only_b + p.neither > 0) s += "| " + e + " | " + variants[i] + " | " + paired_row(p) + " |\n";
+        }
+      }
+      s += "\n";
+    }
   }
 
   // Per generator entry.

@@ -354,9 +354,6 @@ SweepRun run_sweep(const Suite& suite, const SweepOptions& o) {
     }
     todo.push_back(&c);
   }
-  for (const json& j : kept) {
-    (void)j;
-  }
 
   const std::string results_path = o.out_dir + "/" + kResults;
   const int fd = ::open(results_path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);

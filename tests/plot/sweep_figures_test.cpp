@@ -7,6 +7,7 @@
 
 #include <filesystem>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -79,7 +80,8 @@ TEST(SweepFigures, SizeIsAtLeast1200x700) {
     const Image im = phase_map_figure(sample_panels(n), "map").render();
     EXPECT_GE(im.width, 1200) << n;
     EXPECT_GE(im.height, 700) << n;
-    EXPECT_GE(im.width, 500 * n) << "each panel gets at least 500 px";
+    EXPECT_GE(im.width, 500 * std::min(n, 2)) << "each panel gets at least 500 px, two per row";
+    EXPECT_GE(im.height, 350 * ((n + 1) / 2)) << "a row of panels gets at least 350 px";
   }
   const Image im = rate_figure(sample_rates(30), "many").render();
   EXPECT_GE(im.width, 1200);
@@ -135,23 +137,22 @@ TEST(SweepFigures, CombinationsNotRunAreGrey) {
                              static_cast<int>(std::lround(ax.to_pixel(0.2, 1.5).y)))));
 }
 
-TEST(SweepFigures, PanelsHaveEqualBoxesAndShareOneColourBar) {
-  Figure fig = phase_map_figure(sample_panels(3), "three");
+TEST(SweepFigures, PanelsHaveEqualBoxesInAGridOfTwoColumnsAndShareOneColourBar) {
+  Figure fig = phase_map_figure(sample_panels(4), "four");
   const Image im = fig.render();
   const PixelRect b0 = fig.axes(0, 0).box();
-  for (int c = 1; c < 3; ++c) {
-    const PixelRect b = fig.axes(0, c).box();
-    EXPECT_NEAR(b.width, b0.width, 1) << c << ": the grid cells are whole pixels";
-    EXPECT_EQ(b.height, b0.height) << c;
-    EXPECT_EQ(b.y, b0.y) << c;
-    EXPECT_GT(b.x, fig.axes(0, c - 1).box().x + b0.width) << "panels overlap";
+  for (int p = 1; p < 4; ++p) {
+    const PixelRect b = fig.axes(p / 2, p % 2).box();
+    EXPECT_NEAR(b.width, b0.width, 1) << p << ": the grid cells are whole pixels";
+    EXPECT_NEAR(b.height, b0.height, 1) << p;
   }
+  EXPECT_GT(fig.axes(0, 1).box().x, b0.x + b0.width) << "panels overlap";
+  EXPECT_GT(fig.axes(1, 0).box().y, b0.y + b0.height) << "rows overlap";
+  EXPECT_EQ(fig.axes(1, 0).box().x, b0.x);
   const PixelRect bar = fig.colorbar_box();
-  const PixelRect last = fig.axes(0, 2).box();
+  const PixelRect right = fig.axes(0, 1).box();
   ASSERT_GT(bar.width, 0);
-  EXPECT_GT(bar.x, last.x + last.width);
-  EXPECT_EQ(bar.y, b0.y);
-  EXPECT_EQ(bar.height, b0.height);
+  EXPECT_GT(bar.x, right.x + right.width);
   EXPECT_TRUE(reddish(im.at(bar.x + bar.width / 2, bar.y + bar.height - 2))) << "0 % at the bottom";
   EXPECT_TRUE(greenish(im.at(bar.x + bar.width / 2, bar.y + 2))) << "100 % at the top";
 }

@@ -64,6 +64,17 @@ TEST(Report, RatesWithIntervalsAndThePairedTable) {
   EXPECT_NE(md.find("20 of 20 cases"), std::string::npos);
 }
 
+TEST(Report, PairedPerGeneratorEntry) {
+  ReportInput in = sample();
+  for (json& r : in.results) {
+    if (r["group"].get<std::string>() >= "fields/5") r["entry"] = "maps";
+  }
+  const std::string md = report_markdown(in, nullptr, {});
+  // fields 0-4: both 3 (1-3), A only 1 (4), B only 1 (0); fields 5-8: A only 4 (9 is B's error).
+  EXPECT_NE(md.find("| fields | B | 3 | 1 | 1 | 0 | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| maps | B | 0 | 4 | 0 | 0 | 0.125 |"), std::string::npos) << md;
+}
+
 TEST(Report, ComparedWithAnotherFolderOnTheIdsBothRan) {
   ReportInput a = sample(), b = sample();
   b.dir = "other";

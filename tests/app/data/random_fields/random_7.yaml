@@ -1,5 +1,6 @@
-# The issue's robustness field 7: written by scripts/reactive_results.py random_field(7) (every
-# tile its own four corner heights in 0-3 cm, 11 rows of two 0.3 m tiles, a 12-step walk).
+# Robustness field 7, as the retired results script wrote it (every tile its own four corner
+# heights in 0-3 cm, 11 rows of two 0.3 m tiles, a 12-step walk): the sweep's random_tiles
+# generator draws the same field for seed 7 (tests/sweep/terrain_gen_test.cpp checks it).
 name: random_7
 duration_s: 16.0
 seed: 7
