@@ -11,6 +11,8 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <map>
 #include <thread>
 
 #include "robot/input_error.h"
@@ -211,6 +213,46 @@ TEST(Runner, AResultsFolderOfAnotherSuiteIsRefusedAndLeftAsItWas) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("1 of 2 shards present"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace biped::sweep
+
+namespace biped::sweep {
+namespace {
+
+// The command streams of a fixed set of walks (data/suites/command_hashes.yaml) against the hashes
+// recorded in tests/sweep/data/command_hashes.tsv: a change meant to keep the controller's
+// behaviour keeps them bit for bit. A change that is not meant to updates the file in a commit of
+// its own, with the reason; on a mismatch this test prints the new file.
+TEST(Runner, TheReferenceWalksKeepTheirCommandStreams) {
+  const Suite s = load_suite(std::string(BIPED_SOURCE_DIR) + "/data/suites/command_hashes.yaml");
+  std::map<std::string, std::string> want;
+  std::ifstream in(std::string(BIPED_SOURCE_DIR) + "/tests/sweep/data/command_hashes.tsv");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t tab = line.find('\t');
+    ASSERT_NE(tab, std::string::npos) << line;
+    want[line.substr(0, tab)] = line.substr(tab + 1);
+  }
+  ASSERT_EQ(want.size(), s.cases.size()) << "the file and the suite list different walks";
+  SweepOptions o;
+  o.out_dir = temp_dir("hashes");
+  o.jobs = 2;
+  const SweepRun r = run_sweep(s, o);
+  EXPECT_EQ(r.error, 0);
+  std::string now;
+  int differ = 0;
+  for (const json& j : read_results(o.out_dir)) {
+    const std::string id = j["id"].get<std::string>(), hash = j.value("command_hash", std::string("none"));
+    now += id + "\t" + hash + "\n";
+    if (want[id] != hash) {
+      ++differ;
+      ADD_FAILURE() << id << ": command_hash " << hash << ", recorded " << want[id];
+    }
+  }
+  if (differ > 0) std::cout << "The walks' hashes now (tests/sweep/data/command_hashes.tsv):\n" << now;
 }
 
 }  // namespace
