@@ -1,11 +1,13 @@
-// Log subcommands that only need the recorder: info, diff, export, recover.
+// Log subcommands that only need the recorder: info, doctor, diff, export, recover.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <filesystem>
 
 #include "app/commands.h"
+#include "app/log_input.h"
 #include "recorder/log_tools.h"
+#include "recorder/mcap_doctor.h"
 #include "robot/input_error.h"
 
 namespace biped::app {
@@ -18,6 +20,21 @@ void add_log_commands(CLI::App& cli, int& rc) {
   info->callback([&rc] {
     std::fputs(recorder::format_info(recorder::info(log_a)).c_str(), stdout);
     rc = 0;
+  });
+
+  auto* doc = cli.add_subcommand(
+      "doctor",
+      "Check every record, CRC, index, the summary, time order and tick sequence of a log, and what replay needs "
+      "(exit 0 clean, 1 problems found, 2 unreadable)");
+  doc->add_option("LOG", log_a, "MCAP log")->required();
+  doc->callback([&rc] {
+    recorder::DoctorOptions o;
+    o.required_metadata = {MetadataNames::kParams, MetadataNames::kScenario};
+    o.required_attachments = {MetadataNames::kUrdfAttachment};
+    o.required_topics = {Topics::kSensors, Topics::kCommand, Topics::kController};
+    const recorder::DoctorReport r = recorder::doctor(log_a, o);
+    std::fputs(recorder::format_doctor(r).c_str(), stdout);
+    rc = r.clean() ? 0 : 1;
   });
 
   auto* diff = cli.add_subcommand("diff", "Per channel and field: largest absolute difference and first time two logs differ");
@@ -45,8 +62,21 @@ void add_log_commands(CLI::App& cli, int& rc) {
   rec->add_option("IN", rec_in, "truncated MCAP log")->required();
   rec->add_option("OUT", rec_out, "recovered MCAP log")->required();
   rec->callback([&rc] {
-    std::fputs(recorder::format_recover(recorder::recover(rec_in, rec_out)).c_str(), stdout);
-    rc = 0;
+    const recorder::RecoverReport r = recorder::recover(rec_in, rec_out);
+    std::fputs(recorder::format_recover(r).c_str(), stdout);
+    std::vector<std::string> missing;
+    if (r.messages > 0) {
+      recorder::McapReader reader;
+      reader.open(rec_out);
+      missing = missing_for_replay(reader);
+    }
+    if (!missing.empty()) {
+      std::string text;
+      for (const std::string& m : missing) text += (text.empty() ? "" : ", ") + m;
+      std::printf("error: %s cannot be replayed: it lacks %s\n", rec_out.c_str(), text.c_str());
+    }
+    // 0: a complete, replayable log; 1: written, but without messages or not replayable.
+    rc = r.messages == 0 || !missing.empty() ? 1 : 0;
   });
 
   add_replay_command(cli, rc);

@@ -45,4 +45,37 @@ RobotModel robot_model_from_log(recorder::McapReader& reader, const std::string&
                    "' attachment: the robot model cannot be rebuilt from this log");
 }
 
+std::vector<std::string> missing_for_replay(recorder::McapReader& reader) {
+  std::vector<std::string> missing;
+  try {
+    const std::vector<recorder::MetadataRecord> md = reader.metadata();
+    const recorder::MetadataRecord* p = find_metadata(md, MetadataNames::kParams);
+    if (p == nullptr || p->values.empty()) missing.push_back(std::string("metadata '") + MetadataNames::kParams + "'");
+    const recorder::MetadataRecord* s = find_metadata(md, MetadataNames::kScenario);
+    if (s == nullptr || s->values.count("effective_yaml") == 0) {
+      missing.push_back(std::string("metadata '") + MetadataNames::kScenario + "' with 'effective_yaml'");
+    }
+  } catch (const InputError& e) {
+    missing.push_back(std::string("readable metadata (") + e.what() + ")");
+  }
+  try {
+    bool urdf = false;
+    for (const recorder::AttachmentRecord& a : reader.attachments()) urdf = urdf || a.name == MetadataNames::kUrdfAttachment;
+    if (!urdf) missing.push_back(std::string("attachment '") + MetadataNames::kUrdfAttachment + "'");
+  } catch (const InputError& e) {
+    missing.push_back(std::string("readable attachments (") + e.what() + ")");
+  }
+  for (const char* topic : {Topics::kSensors, Topics::kCommand, Topics::kController}) {
+    const recorder::ChannelInfo* c = reader.find_channel(topic);
+    if (c == nullptr) {
+      missing.push_back(std::string("channel ") + topic);
+      continue;
+    }
+    const auto& counts = reader.statistics().channel_message_counts;
+    const auto it = counts.find(c->id);
+    if (it == counts.end() || it->second == 0) missing.push_back(std::string("messages on ") + topic);
+  }
+  return missing;
+}
+
 }  // namespace biped::app

@@ -56,4 +56,10 @@ const recorder::MetadataRecord* find_metadata(const std::vector<recorder::Metada
 /// attachment is missing or does not parse.
 RobotModel robot_model_from_log(recorder::McapReader& reader, const std::string& path);
 
+/// What a log lacks for `biped replay` (and calib) to rebuild the controller and re-feed it:
+/// each item names the record or channel, e.g. "metadata 'params'", "attachment 'robot.urdf'",
+/// "messages on /sensors". Empty when nothing is missing. Reads the metadata and attachments
+/// (their CRCs checked as `reader`'s options say); a damaged record is listed with why.
+std::vector<std::string> missing_for_replay(recorder::McapReader& reader);
+
 }  // namespace biped::app

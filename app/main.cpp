@@ -1,5 +1,5 @@
 // The `biped` command: one executable with subcommands (sim, walk, replay, diff, export, info,
-// recover, plot, calib). Bad input is an InputError caught here: message on stderr, exit code 2.
+// doctor, recover, plot, calib). Bad input is an InputError caught here: message on stderr, exit code 2.
 #include <CLI/CLI.hpp>
 
 #include <unistd.h>
@@ -27,6 +27,15 @@ std::vector<SetArg> parse_sets(const std::vector<std::string>& raw) {
   return sets;
 }
 
+// The names of `cli`'s subcommands, comma separated.
+std::string subcommand_list(const CLI::App& cli) {
+  std::string names;
+  for (const CLI::App* c : cli.get_subcommands([](const CLI::App*) { return true; })) {
+    names += (names.empty() ? "" : ", ") + c->get_name();
+  }
+  return names;
+}
+
 std::string default_scenario() {
   const std::string paper = project_data_dir() + "/scenarios/paper_2cm.yaml";
   if (std::filesystem::exists(paper)) return paper;
@@ -34,9 +43,22 @@ std::string default_scenario() {
 }
 
 // biped sim: stand the robot at its initial posture with the servos holding it.
-int run_sim(const std::string& scenario_path, double duration, const std::vector<std::string>& raw_sets) {
+// --duration S: a finite number of seconds in (0, 3600] (the scenario's duration_s range).
+double parse_duration_option(const std::string& text) {
+  char* end = nullptr;
+  const double d = std::strtod(text.c_str(), &end);
+  if (text.empty() || end == text.c_str() || *end != '\0' || !std::isfinite(d) || d <= 0.0 || d > 3600.0) {
+    throw InputError("--duration " + text + ": expected a number of simulated seconds in (0, 3600]");
+  }
+  return d;
+}
+
+// `duration_text` is --duration's text when it was given (checked here), nullptr otherwise.
+int run_sim(const std::string& scenario_path, const std::string* duration_text, const std::vector<std::string>& raw_sets) {
   std::vector<SetArg> sets = parse_sets(raw_sets);
-  if (duration > 0) sets.push_back(parse_set_argument("duration_s=" + format_double(duration)));
+  if (duration_text != nullptr) {
+    sets.push_back(parse_set_argument("duration_s=" + format_double(parse_duration_option(*duration_text))));
+  }
   const Scenario sc = load_scenario(scenario_path, sets);
   ParamSet params = load_params_for(sc);
   const sim::SimParams sp = bind_sim_params(params);
@@ -116,13 +138,13 @@ int main(int argc, char** argv) {
   int rc = 0;
 
   std::string scenario;
-  double duration = -1;
+  std::string duration;
   std::vector<std::string> sets;
   auto* sim = cli.add_subcommand("sim", "Stand the robot at its initial posture, servos holding it; print a summary");
   sim->add_option("--scenario", scenario, "scenario YAML")->required();
-  sim->add_option("--duration", duration, "simulated seconds (overrides duration_s)");
+  sim->add_option("--duration", duration, "simulated seconds in (0, 3600] (overrides duration_s)");
   sim->add_option("--set", sets, "override key=value (repeatable)");
-  sim->callback([&] { rc = run_sim(scenario, duration, sets); });
+  sim->callback([&] { rc = run_sim(scenario, sim->count("--duration") > 0 ? &duration : nullptr, sets); });
 
   std::string out_dir;
   bool no_record = false, no_plots = false;
@@ -137,6 +159,18 @@ int main(int argc, char** argv) {
   add_log_commands(cli, rc);
   add_sweep_command(cli, rc);
 
+  // An unknown first word is named, with the commands there are (CLI11 would only say that an
+  // argument was not expected).
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    bool known = false;
+    for (const CLI::App* c : cli.get_subcommands([](const CLI::App*) { return true; })) known = known || c->check_name(word);
+    if (!known) {
+      std::fprintf(stderr, "biped: error: unknown command '%s' (commands: %s; biped --help)\n", word.c_str(),
+                   subcommand_list(cli).c_str());
+      return 2;
+    }
+  }
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "robot/input_error.h"
+#include "robot/input_file.h"
 
 namespace biped::app {
 
@@ -602,7 +603,9 @@ std::optional<std::string> resolve_path(const std::string& path, const std::stri
 Scenario load_scenario(const std::string& path, const std::vector<SetArg>& sets) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
-    throw InputError(path + ": scenario file not found");
+    const std::string kind = non_regular_kind(path);
+    throw InputError(path + (kind.empty() ? ": scenario file not found"
+                                          : ": not a scenario file: it is " + kind + ", expected a regular file"));
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot read the scenario file");

@@ -96,6 +96,12 @@ const char* phase_name(int phase, int swing) {
   return phase == static_cast<int>(controller::WalkPhase::kDoubleSupport) ? "double support" : "standing";
 }
 
+std::string hash_hex(std::uint64_t hash) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return hex;
+}
+
 std::string build_id() { return std::string(BIPED_VERSION) + "+" + BIPED_GIT_REV + " " + __DATE__ " " __TIME__; }
 
 WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const RobotModel& model,
@@ -409,7 +415,7 @@ std::string summary_json(const WalkSummary& s) {
   }
   j["landings"] = la;
   j["ticks"] = s.ticks;
-  j["command_hash"] = s.command_hash;
+  j["command_hash"] = hash_hex(s.command_hash);
   j["wall_time_s"] = s.wall_time_s;
   j["realtime_factor"] = s.realtime_factor;
   return j.dump(2) + "\n";

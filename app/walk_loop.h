@@ -125,6 +125,10 @@ const char* fall_direction(double roll_rad, double pitch_rad);
 /// "standing" (phase: controller::WalkPhase; swing: the swinging foot, -1 in double support).
 const char* phase_name(int phase, int swing);
 
+/// A command hash as summary.json and sweep results write it: 16 hex digits (a 64-bit JSON
+/// integer is rounded by JavaScript and many JSON tools).
+std::string hash_hex(std::uint64_t hash);
+
 /// The build identity recorded in logs and results folders: version, git revision and the time
 /// this file was compiled.
 std::string build_id();

@@ -13,6 +13,7 @@
 #include "recorder/mcap_writer.h"
 #include "recorder/message.h"
 #include "robot/input_error.h"
+#include "robot/input_file.h"
 
 namespace biped::recorder {
 namespace {
@@ -35,7 +36,9 @@ std::string element_name(const DecodedField& f, std::size_t i) {
 }  // namespace
 
 LogInfo info(const std::string& path) {
-  McapReader r;
+  McapReaderOptions ro;
+  ro.require_data_crc = false;  // info shows a damaged log, and says it is damaged
+  McapReader r(ro);
   r.open(path);
   LogInfo out;
   out.path = path;
@@ -59,6 +62,18 @@ LogInfo info(const std::string& path) {
   out.start_ns = st.message_start_ns;
   out.end_ns = st.message_end_ns;
   out.duration_s = static_cast<double>(st.message_end_ns - st.message_start_ns) * 1e-9;
+  const DataCrcStatus crc = r.check_data_crc();
+  out.complete = r.indexed() && r.truncated_bytes() == 0 && crc != DataCrcStatus::kMismatch;
+  if (out.complete) {
+    out.completeness = std::string("complete (summary and footer intact") +
+                       (crc == DataCrcStatus::kOk ? ", data section CRC matches)" : "; no data section CRC)");
+  } else if (crc == DataCrcStatus::kMismatch) {
+    out.completeness = "DAMAGED: the data section CRC does not match; run `biped doctor " + path + "`";
+  } else {
+    out.completeness = "INCOMPLETE: " + r.scan_reason() +
+                       (r.truncated_bytes() ? ", " + std::to_string(r.truncated_bytes()) + " bytes of a partial record at the end" : "") +
+                       "; `biped recover " + path + " OUT` rewrites it complete";
+  }
   out.metadata = r.metadata();
   for (const AttachmentRecord& a : r.attachments()) {
     out.attachments.push_back(a.name + " (" + a.media_type + ", " + std::to_string(a.data.size()) +
@@ -79,6 +94,7 @@ LogInfo info(const std::string& path) {
 std::string format_info(const LogInfo& i) {
   std::ostringstream o;
   o << "file:        " << i.path << " (" << i.file_size_bytes << " bytes)\n";
+  o << "complete:    " << i.completeness << "\n";
   o << "index:       " << (i.indexed ? "summary" : "none, scanned (" + i.scan_reason + ")") << "\n";
   o << "messages:    " << i.message_count << "\n";
   o << "time:        " << ns_to_s(i.start_ns) << " s .. " << ns_to_s(i.end_ns) << " s (duration "
@@ -108,58 +124,104 @@ std::string format_info(const LogInfo& i) {
 }
 
 RecoverReport recover(const std::string& in, const std::string& out) {
+  namespace fs = std::filesystem;
+  {
+    std::error_code ec;
+    if (fs::exists(out, ec) && fs::equivalent(in, out, ec)) {
+      throw InputError("recover: OUT " + out + " is the input log " + in +
+                       " (the same file): recover never writes over its input; choose another path");
+    }
+  }
+  require_regular_output_file(out, "the recovered log");
   McapReaderOptions ro;
   ro.skip_bad_chunks = true;
+  ro.require_data_crc = false;
   McapReader r(ro);
   r.open(in);
   RecoverReport rep;
+  rep.in_path = in;
+  rep.out_path = out;
   rep.input_complete = r.indexed();
   rep.bytes_dropped = r.truncated_bytes();
+  if (r.indexed()) rep.input_messages = r.statistics().message_count;
+  rep.data_crc_mismatch = r.check_data_crc() == DataCrcStatus::kMismatch;
 
-  McapWriter w;
-  w.open(out);
-  std::map<std::uint16_t, std::uint16_t> schema_map, channel_map;
-  for (const auto& [id, s] : r.schemas()) schema_map[id] = w.add_schema(s.name, s.encoding, s.data);
-  for (const auto& [id, c] : r.channels()) {
-    const std::uint16_t sid = c.schema_id == 0 ? 0 : schema_map.at(c.schema_id);
-    channel_map[id] = w.add_channel(sid, c.topic, c.message_encoding, c.metadata);
-  }
+  // Written beside OUT, renamed over it once complete: a failure leaves OUT as it was.
+  const std::string tmp = out + ".recover-tmp";
+  std::vector<std::uint64_t> times;
   try {
-    for (const MetadataRecord& m : r.metadata()) {
-      w.add_metadata(m.name, m.values);
-      ++rep.metadata;
+    McapWriter w;
+    w.open(tmp);
+    std::map<std::uint16_t, std::uint16_t> schema_map, channel_map;
+    for (const auto& [id, s] : r.schemas()) schema_map[id] = w.add_schema(s.name, s.encoding, s.data);
+    for (const auto& [id, c] : r.channels()) {
+      const std::uint16_t sid = c.schema_id == 0 ? 0 : schema_map.at(c.schema_id);
+      channel_map[id] = w.add_channel(sid, c.topic, c.message_encoding, c.metadata);
     }
-  } catch (const InputError& e) {
-    rep.warnings.push_back(std::string("metadata: ") + e.what());
+    try {
+      for (const MetadataRecord& m : r.metadata()) {
+        w.add_metadata(m.name, m.values);
+        ++rep.metadata;
+      }
+    } catch (const InputError& e) {
+      rep.warnings.push_back(std::string("metadata: ") + e.what());
+    }
+    if (rep.data_crc_mismatch) {
+      // The new file gets a fresh data CRC: say in it that its metadata was not verified.
+      w.add_metadata("recover", {{"source_log", in},
+                                 {"metadata_verified", "no: the source's data section CRC did not match"}});
+    }
+    try {
+      for (const AttachmentRecord& a : r.attachments()) {
+        w.add_attachment(a.name, a.media_type, a.data, a.log_time_ns, a.create_time_ns);
+        ++rep.attachments;
+      }
+    } catch (const InputError& e) {
+      rep.warnings.push_back(std::string("attachments: ") + e.what());
+    }
+    r.read_messages([&](const MessageView& m) {
+      w.write(channel_map.at(m.channel_id), m.log_time_ns, m.publish_time_ns, m.data, m.size);
+      ++rep.messages;
+      times.push_back(m.log_time_ns);
+    });
+    w.close();
+    std::error_code ec;
+    fs::rename(tmp, out, ec);
+    if (ec) throw InputError("recover: cannot rename " + tmp + " to " + out + ": " + ec.message());
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
   }
-  try {
-    for (const AttachmentRecord& a : r.attachments()) {
-      w.add_attachment(a.name, a.media_type, a.data, a.log_time_ns, a.create_time_ns);
-      ++rep.attachments;
-    }
-  } catch (const InputError& e) {
-    rep.warnings.push_back(std::string("attachments: ") + e.what());
-  }
-  bool first = true;
-  r.read_messages([&](const MessageView& m) {
-    w.write(channel_map.at(m.channel_id), m.log_time_ns, m.publish_time_ns, m.data, m.size);
-    ++rep.messages;
-    if (first) {
-      rep.start_ns = rep.end_ns = m.log_time_ns;
-      first = false;
-    }
-    rep.start_ns = std::min(rep.start_ns, m.log_time_ns);
-    rep.end_ns = std::max(rep.end_ns, m.log_time_ns);
-  });
-  w.close();
-  std::uint32_t skipped_ordinals = 0;
   for (const std::string& s : r.warnings()) {
-    if (s.rfind("skipped:", 0) == 0) ++skipped_ordinals;
-    rep.warnings.push_back(s);
+    if (s.rfind("skipped:", 0) != 0) rep.warnings.push_back(s);
   }
-  rep.chunks_skipped = skipped_ordinals;
+  for (const BadChunk& b : r.bad_chunks()) {
+    rep.dropped_chunks.push_back({b.chunk.ordinal, b.chunk.offset, {b.chunk.start_ns, b.chunk.end_ns}, b.reason});
+  }
+  rep.chunks_skipped = static_cast<std::uint32_t>(rep.dropped_chunks.size());
   const std::uint32_t total = static_cast<std::uint32_t>(r.chunks().size());
-  rep.chunks_read = total >= skipped_ordinals ? total - skipped_ordinals : 0;
+  rep.chunks_read = total >= rep.chunks_skipped ? total - rep.chunks_skipped : 0;
+  // Kept time: split wherever a dropped chunk's time range falls between two kept messages.
+  if (!times.empty()) {
+    std::sort(times.begin(), times.end());
+    rep.start_ns = times.front();
+    rep.end_ns = times.back();
+    TimeRange cur{times.front(), times.front()};
+    for (std::size_t i = 1; i < times.size(); ++i) {
+      bool hole = false;
+      for (const DroppedChunk& d : rep.dropped_chunks) {
+        hole = hole || (d.time.end_ns > cur.end_ns && d.time.start_ns < times[i]);
+      }
+      if (hole) {
+        rep.kept_ranges.push_back(cur);
+        cur = {times[i], times[i]};
+      } else {
+        cur.end_ns = times[i];
+      }
+    }
+    rep.kept_ranges.push_back(cur);
+  }
   return rep;
 }
 
@@ -169,9 +231,28 @@ std::string format_recover(const RecoverReport& r) {
                          : "input had no valid summary; rebuilt from a scan\n");
   o << "recovered " << r.messages << " messages from " << r.chunks_read << " chunks, log time "
     << ns_to_s(r.start_ns) << " s .. " << ns_to_s(r.end_ns) << " s; " << r.metadata
-    << " metadata, " << r.attachments << " attachments\n";
-  if (r.chunks_skipped) o << "dropped " << r.chunks_skipped << " damaged chunks\n";
-  if (r.bytes_dropped) o << "dropped a truncated tail of " << r.bytes_dropped << " bytes\n";
+    << " metadata, " << r.attachments << " attachments -> " << r.out_path << "\n";
+  if (r.kept_ranges.size() > 1) {
+    o << "kept log time:";
+    for (const TimeRange& t : r.kept_ranges) o << " " << ns_to_s(t.start_ns) << "-" << ns_to_s(t.end_ns) << " s";
+    o << " (holes between them)\n";
+  }
+  if (r.input_messages > 0) {
+    o << "dropped " << (r.input_messages > r.messages ? r.input_messages - r.messages : 0) << " of "
+      << r.input_messages << " messages\n";
+  }
+  for (const DroppedChunk& d : r.dropped_chunks) {
+    o << "dropped chunk " << d.ordinal << " at offset " << d.offset << " (log time " << ns_to_s(d.time.start_ns)
+      << " s .. " << ns_to_s(d.time.end_ns) << " s, from its header): " << d.reason << "\n";
+  }
+  if (r.bytes_dropped) {
+    o << "dropped a truncated tail of " << r.bytes_dropped << " bytes (what was recorded after "
+      << ns_to_s(r.end_ns) << " s is lost)\n";
+  }
+  if (r.data_crc_mismatch) {
+    o << "warning: the input's data section CRC did not match: the metadata copied could not be verified\n";
+  }
+  if (r.messages == 0) o << "error: the recovered log has no messages\n";
   for (const std::string& w : r.warnings) o << "warning: " << w << "\n";
   return o.str();
 }

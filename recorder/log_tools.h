@@ -28,6 +28,10 @@ struct LogInfo {
   bool indexed = false;           ///< summary used (false: truncated/fallback scan)
   std::string scan_reason;        ///< why the scan was used
   std::vector<std::string> warnings;
+  /// The file is whole: a valid summary, nothing after the last record, the data section CRC
+  /// matching (or absent). `completeness` says it in one line (why not, and what to run).
+  bool complete = false;
+  std::string completeness;
   std::vector<ChannelSummary> channels;  ///< by channel id
   std::uint64_t message_count = 0;
   std::uint64_t start_ns = 0, end_ns = 0;  ///< log time of the first and last message
@@ -45,22 +49,45 @@ LogInfo info(const std::string& path);
 /// Human-readable text of `info` (one item a line).
 std::string format_info(const LogInfo& info);
 
+/// A log-time range, ns (inclusive).
+struct TimeRange {
+  std::uint64_t start_ns = 0, end_ns = 0;
+};
+
+/// A chunk `recover` could not read and left out.
+struct DroppedChunk {
+  std::uint32_t ordinal = 0;  ///< position of the chunk in the input
+  std::uint64_t offset = 0;   ///< its file offset in the input
+  TimeRange time;             ///< the log time its header claims
+  std::string reason;         ///< why it could not be read
+};
+
 /// What `biped recover` did.
 struct RecoverReport {
+  std::string in_path, out_path;
   bool input_complete = false;       ///< the input had a valid summary already
-  std::uint64_t messages = 0;        ///< messages copied
+  std::uint64_t messages = 0;        ///< messages copied (kept)
+  /// Messages the input's statistics claim (indexed input only; 0 when unknown).
+  std::uint64_t input_messages = 0;
   std::uint32_t chunks_read = 0;     ///< intact chunks copied
   std::uint32_t chunks_skipped = 0;  ///< damaged chunks dropped
+  std::vector<DroppedChunk> dropped_chunks;
   std::uint64_t metadata = 0, attachments = 0;
   std::uint64_t start_ns = 0, end_ns = 0;  ///< log-time range recovered
+  /// The log time kept, split where dropped chunks left a hole (one range without holes).
+  std::vector<TimeRange> kept_ranges;
   std::uint64_t bytes_dropped = 0;   ///< truncated tail that formed no complete record
+  bool data_crc_mismatch = false;    ///< the input's data section CRC did not match
   std::vector<std::string> warnings;
 };
 
 /// Rewrites `in` (possibly truncated, or with damaged chunks) as a complete log `out`: schemas,
-/// channels, all messages of intact chunks, metadata and attachments. Throws biped::InputError
-/// when `in` is missing or not MCAP, or `out` cannot be written.
+/// channels, all messages of intact chunks, metadata and attachments. The output is written to a
+/// temporary file next to `out` and renamed over it at the end, so a failure leaves `out` as it
+/// was. Throws biped::InputError when `in` is missing, not a regular file or not MCAP, when
+/// `out` is `in` (the same file, also through links or another path), or `out` cannot be written.
 RecoverReport recover(const std::string& in, const std::string& out);
+/// The report: kept and dropped messages, chunks and time ranges.
 std::string format_recover(const RecoverReport& report);
 
 /// What `biped export` wrote.

@@ -8,6 +8,7 @@
 
 #include "recorder/mcap_format.h"
 #include "robot/input_error.h"
+#include "robot/input_file.h"
 
 namespace biped::recorder {
 
@@ -135,8 +136,14 @@ void McapReader::open(const std::string& path) {
   loose_.clear();
   statistics_ = McapStatistics{};
   bad_chunk_.clear();
+  bad_chunks_.clear();
+  data_end_offset_ = 0;
+  data_crc_stored_ = data_crc_computed_ = 0;
+  data_crc_status_ = DataCrcStatus::kUnchecked;
   cursor_ready_ = false;
 
+  // A FIFO would block fopen until a writer appears, a directory fails with an unclear error.
+  require_regular_input_file(path, "MCAP log");
   file_ = std::fopen(path.c_str(), "rb");
   if (!file_) throw InputError("cannot open MCAP log " + path + ": " + std::strerror(errno));
   if (fseeko(file_, 0, SEEK_END) != 0) throw InputError(path + ": cannot seek");
@@ -253,7 +260,11 @@ bool McapReader::try_summary(std::uint64_t header_end) {
           break;
         }
         case Op::kMetadataIndex: {
-          Located l{r.u64(), r.u64()};
+          Located l;
+          l.offset = r.u64();
+          l.length = r.u64();
+          l.name = r.str();
+          l.indexed = true;
           if (l.offset < header_end || l.offset > summary_start ||
               l.length > summary_start - l.offset) {
             throw InputError(path_ + ": metadata index points outside the data section");
@@ -262,7 +273,9 @@ bool McapReader::try_summary(std::uint64_t header_end) {
           break;
         }
         case Op::kAttachmentIndex: {
-          Located l{r.u64(), r.u64()};
+          Located l;
+          l.offset = r.u64();
+          l.length = r.u64();
           if (l.offset < header_end || l.offset > summary_start ||
               l.length > summary_start - l.offset) {
             throw InputError(path_ + ": attachment index points outside the data section");
@@ -310,6 +323,16 @@ bool McapReader::try_summary(std::uint64_t header_end) {
     scan_reason_ = std::string("broken summary: ") + e.what();
     return false;
   }
+  // The Data End record sits just before the summary (the writer puts it there).
+  constexpr std::uint64_t kDataEndSize = mcap::kRecordPrefixSize + 4;
+  if (summary_start >= header_end + kDataEndSize) {
+    std::uint8_t de[kDataEndSize];
+    read_at(summary_start - kDataEndSize, sizeof(de), de);
+    if (de[0] == static_cast<std::uint8_t>(Op::kDataEnd) && le_at(de + 1, 8) == 4) {
+      data_end_offset_ = summary_start - kDataEndSize;
+      data_crc_stored_ = static_cast<std::uint32_t>(le_at(de + 9, 4));
+    }
+  }
   indexed_ = true;
   return true;
 }
@@ -341,6 +364,12 @@ void McapReader::scan(std::uint64_t header_end) {
     const std::uint64_t body = pos + mcap::kRecordPrefixSize;
     if (len > file_size_ - body) break;  // incomplete record: the truncated tail
     const std::uint64_t next = body + len;
+    if (op == static_cast<std::uint8_t>(Op::kDataEnd) && len >= 4) {
+      std::uint8_t c4[4];
+      read_at(body, 4, c4);
+      data_end_offset_ = pos;
+      data_crc_stored_ = static_cast<std::uint32_t>(le_at(c4, 4));
+    }
     if (op == static_cast<std::uint8_t>(Op::kDataEnd) ||
         op == static_cast<std::uint8_t>(Op::kFooter)) {
       pos = file_size_;
@@ -404,7 +433,7 @@ void McapReader::scan(std::uint64_t header_end) {
           });
         } catch (const InputError& e) {
           if (!options_.skip_bad_chunks) throw;
-          warnings_.push_back(std::string("skipped: ") + e.what());
+          skip_chunk(c, e.what());
           ok = false;
         }
         chunks_.push_back(c);
@@ -556,7 +585,68 @@ std::vector<std::uint8_t> McapReader::read_located(const Located& l, std::uint8_
   return b;
 }
 
+void McapReader::skip_chunk(const ChunkInfo& info, const std::string& reason) {
+  warnings_.push_back("skipped: " + reason);
+  bad_chunks_.push_back({info, reason});
+}
+
+DataCrcStatus McapReader::check_data_crc() {
+  if (data_crc_status_ != DataCrcStatus::kUnchecked) return data_crc_status_;
+  if (data_end_offset_ == 0 || data_crc_stored_ == 0) {
+    data_crc_status_ = DataCrcStatus::kAbsent;
+    return data_crc_status_;
+  }
+  std::vector<std::uint8_t> block(std::min<std::uint64_t>(data_end_offset_, 1ull << 20));
+  std::uint32_t crc = 0;
+  for (std::uint64_t at = 0; at < data_end_offset_;) {
+    const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(block.size(), data_end_offset_ - at));
+    read_at(at, n, block.data());
+    crc = mcap::crc32_update(crc, block.data(), n);
+    at += n;
+  }
+  data_crc_computed_ = crc;
+  data_crc_status_ = crc == data_crc_stored_ ? DataCrcStatus::kOk : DataCrcStatus::kMismatch;
+  if (data_crc_status_ == DataCrcStatus::kMismatch) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  ": data section CRC mismatch (Data End record at offset %llu says %08x, the bytes give %08x)",
+                  static_cast<unsigned long long>(data_end_offset_), data_crc_stored_, crc);
+    warnings_.push_back(path_ + buf);
+  }
+  return data_crc_status_;
+}
+
+void McapReader::require_data_crc() {
+  if (!options_.require_data_crc || check_data_crc() != DataCrcStatus::kMismatch) return;
+  // Say what the damage can be: a chunk or an attachment that fails its own CRC, else a record
+  // without a CRC of its own.
+  std::string found;
+  std::vector<std::uint8_t> records;
+  for (const ChunkInfo& c : chunks_) {
+    if (c.ordinal < bad_chunk_.size() && bad_chunk_[c.ordinal]) continue;
+    try {
+      load_chunk(c, &records, nullptr);
+    } catch (const InputError& e) {
+      found = std::string("; ") + e.what();
+      break;
+    }
+  }
+  std::string names;
+  for (const Located& l : metadata_at_) names += (names.empty() ? "" : ", ") + (l.name.empty() ? "?" : "'" + l.name + "'");
+  char buf[160];
+  std::snprintf(buf, sizeof buf, ": data section CRC mismatch (Data End record at offset %llu says %08x, the bytes give %08x)",
+                static_cast<unsigned long long>(data_end_offset_), data_crc_stored_, data_crc_computed_);
+  throw InputError(path_ + buf + (found.empty()
+                                      ? ": a record without a CRC of its own is damaged (header, schema, channel, "
+                                        "message index, or one of the metadata records " + names +
+                                            "), so the metadata cannot be trusted; refused (`biped doctor` locates "
+                                            "what it can)"
+                                      : found + " (the metadata " + names +
+                                            " cannot be verified either; `biped recover` rewrites the intact chunks)"));
+}
+
 std::vector<MetadataRecord> McapReader::metadata() {
+  require_data_crc();
   std::vector<MetadataRecord> out;
   for (const Located& l : metadata_at_) {
     std::string where;
@@ -565,12 +655,20 @@ std::vector<MetadataRecord> McapReader::metadata() {
     MetadataRecord m;
     m.name = r.str();
     m.values = r.str_map();
+    if (r.remaining() != 0) {
+      throw InputError(where + " (\"" + m.name + "\"): " + std::to_string(r.remaining()) +
+                       " bytes after its key/value map");
+    }
+    if (l.indexed && m.name != l.name) {
+      throw InputError(where + ": named \"" + m.name + "\" but the metadata index says \"" + l.name + "\"");
+    }
     out.push_back(std::move(m));
   }
   return out;
 }
 
 std::vector<AttachmentRecord> McapReader::attachments() {
+  require_data_crc();
   std::vector<AttachmentRecord> out;
   for (const Located& l : attachments_at_) {
     std::string where;
@@ -650,7 +748,7 @@ bool McapReader::next_batch_views(std::vector<MessageView>* batch) {
       load_chunk(c, &records, nullptr);
     } catch (const InputError& e) {
       if (!options_.skip_bad_chunks) throw;
-      warnings_.push_back(std::string("skipped: ") + e.what());
+      skip_chunk(c, e.what());
       continue;
     }
     parse_chunk_records(c, records, false, [&](const MessageView& m) { batch->push_back(m); });

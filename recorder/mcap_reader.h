@@ -97,9 +97,29 @@ struct McapReaderOptions {
   /// When true a chunk that fails (CRC, decompression, bad records) is skipped and reported in
   /// warnings() instead of raising an error (used by recover()).
   bool skip_bad_chunks = false;
+  /// When true (the default) metadata() and attachments() first check the data section's CRC
+  /// (the Data End record's, when present and non-zero) and throw biped::InputError when it
+  /// does not match, naming what the damage can be (a chunk failing its own CRC, or a record
+  /// without a CRC of its own: metadata, schema, channel, message index). When false the
+  /// mismatch is only reported by check_data_crc() and warnings() (info, doctor, recover).
+  bool require_data_crc = true;
 
   /// Throws biped::InputError naming the field, value and allowed range.
   void validate() const;
+};
+
+/// The data section's CRC (Data End record) against its bytes.
+enum class DataCrcStatus {
+  kUnchecked,  ///< not computed yet
+  kAbsent,     ///< no Data End record reached (truncated file) or its CRC is 0 (not written)
+  kOk,         ///< matches
+  kMismatch,   ///< differs: some byte of the data section changed
+};
+
+/// A chunk that could not be read (CRC, decompression, records), with why.
+struct BadChunk {
+  ChunkInfo chunk;      ///< where it is and the log time range its header claims
+  std::string reason;   ///< the reader's error message
 };
 
 /// Reads one MCAP file.
@@ -123,6 +143,15 @@ class McapReader {
   const std::vector<std::string>& warnings() const { return warnings_; }
   /// Bytes at the end of the file not covered by complete records (0 for a complete file).
   std::uint64_t truncated_bytes() const { return truncated_bytes_; }
+  /// Computes (once) the data section's CRC and compares it with the Data End record's.
+  DataCrcStatus check_data_crc();
+  /// File offset of the Data End record (0 when none was found).
+  std::uint64_t data_end_offset() const { return data_end_offset_; }
+  /// The Data End record's CRC and the one computed by check_data_crc().
+  std::uint32_t data_crc_stored() const { return data_crc_stored_; }
+  std::uint32_t data_crc_computed() const { return data_crc_computed_; }
+  /// Chunks skipped (skip_bad_chunks) so far: during the scan, or while reading messages.
+  const std::vector<BadChunk>& bad_chunks() const { return bad_chunks_; }
 
   const std::string& path() const { return path_; }
   std::uint64_t file_size() const { return file_size_; }
@@ -167,6 +196,8 @@ class McapReader {
   };
   struct Located {
     std::uint64_t offset, length;
+    std::string name;  ///< the metadata index's name (empty when scanned)
+    bool indexed = false;
   };
 
   void read_at(std::uint64_t offset, std::size_t size, std::uint8_t* out);
@@ -185,6 +216,9 @@ class McapReader {
   void add_schema(SchemaInfo s);
   void add_channel(ChannelInfo c);
   std::string chunk_name(const ChunkInfo& info) const;
+  /// Throws when require_data_crc and the data section's CRC does not match.
+  void require_data_crc();
+  void skip_chunk(const ChunkInfo& info, const std::string& reason);
 
   McapReaderOptions options_;
   std::string path_;
@@ -203,6 +237,10 @@ class McapReader {
   std::vector<LooseMessage> loose_;
   McapStatistics statistics_;
   std::vector<bool> bad_chunk_;  ///< chunks found bad during the scan (skipped)
+  std::vector<BadChunk> bad_chunks_;
+  std::uint64_t data_end_offset_ = 0;
+  std::uint32_t data_crc_stored_ = 0, data_crc_computed_ = 0;
+  DataCrcStatus data_crc_status_ = DataCrcStatus::kUnchecked;
   // next_batch() cursor.
   bool cursor_ready_ = false;
   std::vector<std::size_t> cursor_order_, loose_order_;

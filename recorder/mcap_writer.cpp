@@ -8,6 +8,7 @@
 
 #include "recorder/mcap_format.h"
 #include "robot/input_error.h"
+#include "robot/input_file.h"
 
 namespace biped::recorder {
 
@@ -44,7 +45,12 @@ McapWriter::~McapWriter() {
 }
 
 void McapWriter::fail(const std::string& what) {
-  const std::string msg = "MCAP writer " + path_ + ": " + what + " (" + std::strerror(errno) + ")";
+  const int e = errno;
+  std::string msg = "MCAP writer " + path_ + ": " + what + " (" + std::strerror(e) + ")";
+  if (e == ENOSPC || e == EFBIG || e == EDQUOT) {
+    msg += ": the disk is full or a file-size limit was reached; the log is cut there, and `biped recover " + path_ +
+           " OUT` keeps everything up to its last complete chunk";
+  }
   if (file_) std::fclose(file_);
   file_ = nullptr;
   throw InputError(msg);
@@ -57,6 +63,7 @@ void McapWriter::require_open(const char* what) const {
 void McapWriter::open(const std::string& path) {
   if (file_) throw std::logic_error("McapWriter::open: already open (" + path_ + ")");
   path_ = path;
+  require_regular_output_file(path, "MCAP log");  // a FIFO would block fopen
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) {
     throw InputError("cannot open MCAP log " + path + " for writing: " + std::strerror(errno));

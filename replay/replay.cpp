@@ -249,6 +249,21 @@ ReplayResult replay_log(const ReplayOptions& options) {
     throw InputError(path + ": no '" + std::string(app::MetadataNames::kScenario) +
                      "' metadata record with 'effective_yaml': the walk plan cannot be rebuilt from this log");
   }
+  if (const recorder::MetadataRecord* rec = find_metadata(metadata, "recover")) {
+    const std::string v = value_or(rec->values, "metadata_verified", "");
+    if (v.rfind("no", 0) == 0) {
+      res.warnings.push_back("`biped recover` copied this log's metadata from a damaged log without verifying it (" + v +
+                             "): the parameters replayed may not be those of the walk");
+    }
+  }
+  if (const recorder::MetadataRecord* run = find_metadata(metadata, app::MetadataNames::kRun)) {
+    const auto it = run->values.find("control_period_ns");
+    if (it != run->values.end() && it->second != std::to_string(kControlPeriod_ns)) {
+      throw InputError(path + ": metadata '" + std::string(app::MetadataNames::kRun) + "' control_period_ns = '" +
+                       it->second + "': expected " + std::to_string(kControlPeriod_ns) +
+                       " (this controller's period); the log is damaged or not from this controller");
+    }
+  }
   const RobotModel model = app::robot_model_from_log(reader, path);
 
   // Split the sets: scenario keys change the scenario (the walk plan), the others are parameters.
@@ -315,6 +330,17 @@ ReplayResult replay_log(const ReplayOptions& options) {
     const auto& counts = reader.statistics().channel_message_counts;
     const auto it = counts.find(in_sensors.id);
     res.log_ticks = it == counts.end() ? 0 : it->second;
+    if (res.log_ticks == 0) {
+      throw InputError(path + ": no " + std::string(app::Topics::kSensors) +
+                       " messages: nothing to replay (an empty or damaged log; `biped doctor " + path + "`)");
+    }
+  }
+  if (!reader.indexed() && reader.data_end_offset() == 0) {
+    res.truncated = true;  // no Data End record: the recording stopped before close()
+    res.truncation_note = "the log is truncated (" + reader.scan_reason() + ")";
+  } else if (!reader.indexed()) {
+    res.warnings.push_back("the log's summary is unusable (" + reader.scan_reason() +
+                           "): read by a scan of its data section, which is complete");
   }
 
   // ---- the new log -------------------------------------------------------------------------
@@ -451,6 +477,7 @@ ReplayResult replay_log(const ReplayOptions& options) {
 
   std::vector<recorder::MessageView> batch;
   std::uint64_t index = 0;
+  std::uint64_t last_sensor_ns = 0;
   const auto wall0 = std::chrono::steady_clock::now();
   while (!stop && reader.next_batch_views(&batch)) {
     for (const recorder::MessageView& m : batch) {
@@ -459,6 +486,19 @@ ReplayResult replay_log(const ReplayOptions& options) {
       if (m.channel_id == in_sensors.id) {
         finish_tick(false);
         if (stop) break;
+        if (index > 0 && m.log_time_ns != last_sensor_ns + kControlPeriod_ns) {
+          // Missing or repeated frames: replay up to them, and say so.
+          Gap& g = res.gap;
+          g.found = true;
+          g.duplicate = m.log_time_ns <= last_sensor_ns;
+          g.first_tick = g.duplicate ? m.log_time_ns / kControlPeriod_ns : last_sensor_ns / kControlPeriod_ns + 1;
+          g.last_tick = g.duplicate ? g.first_tick : m.log_time_ns / kControlPeriod_ns - 1;
+          g.first_s = static_cast<double>(g.first_tick) * kControlPeriod_s;
+          g.last_s = static_cast<double>(g.last_tick) * kControlPeriod_s;
+          stop = true;
+          break;
+        }
+        last_sensor_ns = m.log_time_ns;
         decode_message_into(in_sensors, m, app::visit_sensors, path, frame);
         const controller::ControllerOutput& out = ctrl.step(frame);
         tick.active = true;
@@ -518,6 +558,7 @@ ReplayResult replay_log(const ReplayOptions& options) {
     }
   }
   if (!stop) finish_tick(true);
+  if (res.gap.found) finish_tick(false);  // the tick before the gap is complete
   res.ticks = index - (dropped_last ? 1 : 0);
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   res.simulated_s = static_cast<double>(res.ticks) * kControlPeriod_s;
@@ -580,11 +621,39 @@ ReplayResult replay_log(const ReplayOptions& options) {
   return res;
 }
 
+int replay_exit_code(const ReplayResult& r) {
+  if (!r.what_if && !r.identical) return 4;
+  if (r.gap.found || r.truncated) return 5;
+  return 0;
+}
+
 std::string format_replay(const ReplayResult& r) {
   std::ostringstream o;
   char buf[512];
+  if (r.gap.found) {
+    const Gap& g = r.gap;
+    if (g.duplicate) {
+      std::snprintf(buf, sizeof buf, "INCOMPLETE LOG: tick %llu (%.3f s) repeated or out of order in /sensors: replayed up to it\n",
+                    static_cast<unsigned long long>(g.first_tick), g.first_s);
+    } else {
+      std::snprintf(buf, sizeof buf, "INCOMPLETE LOG: ticks %llu-%llu missing, %.3f-%.3f s: replayed up to the gap\n",
+                    static_cast<unsigned long long>(g.first_tick), static_cast<unsigned long long>(g.last_tick),
+                    g.first_s, g.last_s);
+    }
+    o << buf;
+  }
+  if (r.truncated) {
+    std::snprintf(buf, sizeof buf, "INCOMPLETE LOG: %s: it holds %llu ticks, up to t = %.3f s; replayed those\n",
+                  r.truncation_note.c_str(), static_cast<unsigned long long>(r.ticks),
+                  r.ticks > 0 ? static_cast<double>(r.ticks - 1) * kControlPeriod_s : 0.0);
+    o << buf;
+  }
   if (!r.what_if) {
-    if (r.identical) {
+    if (r.identical && (r.gap.found || r.truncated)) {
+      std::snprintf(buf, sizeof buf, "bit-identical over the %llu ticks replayed (%.3f s simulated), of a damaged log\n",
+                    static_cast<unsigned long long>(r.ticks), r.simulated_s);
+      o << buf;
+    } else if (r.identical) {
       std::snprintf(buf, sizeof buf, "bit-identical over %llu ticks (%.3f s simulated)\n",
                     static_cast<unsigned long long>(r.ticks), r.simulated_s);
       o << buf;

@@ -46,6 +46,17 @@ struct Divergence {
   std::string replayed;     ///< replayed value, same format
 };
 
+/// Damage in the log's /sensors tick sequence (tick k is at k x 5 ms): the replay stops there,
+/// since a controller re-fed across missing frames diverges for that reason alone.
+struct Gap {
+  bool found = false;
+  bool duplicate = false;        ///< a frame at or before the previous one's time (else missing frames)
+  std::uint64_t first_tick = 0;  ///< first missing tick (duplicate: the repeated tick)
+  std::uint64_t last_tick = 0;   ///< last missing tick
+  double first_s = 0.0;          ///< log time of first_tick, s
+  double last_s = 0.0;           ///< log time of last_tick, s
+};
+
 /// A matched event whose time changed (events are matched per (kind, foot) in order).
 struct EventShift {
   int kind = 0;             ///< controller::EventKind
@@ -82,6 +93,12 @@ struct ReplayResult {
   std::uint64_t log_ticks = 0;     ///< /sensors frames in the log (from its statistics)
   bool identical = true;           ///< every compared output matched bit for bit
   Divergence first_divergence;
+  /// The first gap (or repeated frame) of /sensors; the replay stopped before it.
+  Gap gap;
+  /// The log has no valid summary (a killed recording): it was read by a scan, and it holds the
+  /// walk only up to its last complete chunk.
+  bool truncated = false;
+  std::string truncation_note;     ///< why (the reader's scan reason) and how far it got
   std::uint64_t divergent_ticks = 0;  ///< ticks with at least one differing output
   /// Build identity: true when the log's "build" metadata (version, git revision, compiler)
   /// equals this binary's, so bit-exact replay is expected.
@@ -105,13 +122,18 @@ struct ReplayResult {
 };
 
 /// Replays a log. Throws biped::InputError naming the file for a missing or non-MCAP file, a
-/// log without the "params" or "scenario" metadata or the URDF attachment, a channel missing,
-/// a message that does not decode, or a bad --set.
+/// log without the "params" or "scenario" metadata or the URDF attachment, damaged metadata or
+/// attachments (data section CRC), a channel missing, a log without /sensors messages, a
+/// message that does not decode, or a bad --set.
 ReplayResult replay_log(const ReplayOptions& options);
 
 /// The text `biped replay` prints: "bit-identical over N ticks" or the first divergence, the
-/// build note, the what-if summary and the replay speed.
+/// gap or truncation, the build note, the what-if summary and the replay speed.
 std::string format_replay(const ReplayResult& result);
+
+/// Exit code of `biped replay`: 4 diverged (plain replay), 5 the log is incomplete (a gap or a
+/// repeated frame in /sensors, or a truncated log) and matched up to where it stops, else 0.
+int replay_exit_code(const ReplayResult& result);
 
 /// This binary's build identity as written in logs' "build" metadata (version, git_revision,
 /// compiler).

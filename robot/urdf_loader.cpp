@@ -2,6 +2,7 @@
 
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
+#include <console_bridge/console.h>
 
 #include <cmath>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <sstream>
 
 #include "robot/input_error.h"
+#include "robot/input_file.h"
 
 namespace biped {
 namespace {
@@ -51,11 +53,40 @@ Geometry to_geometry(const urdf::Collision& c, const std::string& where) {
   return g;
 }
 
+// Collects what urdfdom logs (through console_bridge) while it parses, instead of letting it
+// print to the console before biped's own message; restores the previous handler on exit.
+class CapturedConsole : public console_bridge::OutputHandler {
+ public:
+  CapturedConsole() { console_bridge::useOutputHandler(this); }
+  ~CapturedConsole() override { console_bridge::restorePreviousOutputHandler(); }
+  CapturedConsole(const CapturedConsole&) = delete;
+  CapturedConsole& operator=(const CapturedConsole&) = delete;
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_WARN) return;
+    std::string t = text;
+    while (!t.empty() && (t.back() == '\n' || t.back() == ' ')) t.pop_back();
+    if (!t.empty()) text_ += (text_.empty() ? "" : "; ") + t;
+  }
+  const std::string& text() const { return text_; }
+
+ private:
+  std::string text_;
+};
+
 }  // namespace
 
 RobotModel parse_urdf(const std::string& xml, const std::string& source_name) {
-  urdf::ModelInterfaceSharedPtr m = urdf::parseURDF(xml);
-  if (!m) throw InputError(source_name + ": not a parsable URDF (urdfdom rejected it)");
+  urdf::ModelInterfaceSharedPtr m;
+  std::string urdfdom_says;
+  {
+    CapturedConsole console;
+    m = urdf::parseURDF(xml);
+    urdfdom_says = console.text();
+  }
+  if (!m) {
+    throw InputError(source_name + ": not a parsable URDF (urdfdom rejected it" +
+                     (urdfdom_says.empty() ? "" : ": " + urdfdom_says) + ")");
+  }
   urdf::LinkConstSharedPtr root = m->getRoot();
   if (!root) throw InputError(source_name + ": URDF has no root link");
 
@@ -172,6 +203,7 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source_name) {
 }
 
 RobotModel load_urdf_file(const std::string& path) {
+  require_regular_input_file(path, "URDF file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open URDF file");
   std::ostringstream ss;

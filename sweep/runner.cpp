@@ -103,12 +103,6 @@ json collision(const app::WalkSummary& s) {
   return j;
 }
 
-std::string hex64(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
-
 json case_head(const Case& c) {
   json j;
   j["id"] = c.id;
@@ -297,7 +291,7 @@ json result_line(const Case& c, const app::WalkSummary& s) {
   } else {
     j["fall"] = nullptr;
   }
-  j["command_hash"] = hex64(s.command_hash);
+  j["command_hash"] = app::hash_hex(s.command_hash);
   j["solver_messages"] = 0;
   return j;
 }

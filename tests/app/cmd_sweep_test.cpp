@@ -1,6 +1,8 @@
 // `biped sweep` run as a user would: the smoke suite end to end (sweep, report, expand and walk
 // a case alone to the same command stream, dry-run submission), and bad input with exit 2.
 #include <gtest/gtest.h>
+
+#include "tests/support/run_biped.h"
 #include <sys/wait.h>
 
 #include <array>
@@ -15,22 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string output;
-};
+using Result = biped::test_support::CommandResult;
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(BIPED_BINARY_DIR) + "/app/biped " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), static_cast<int>(buf.size()), p) != nullptr) r.output += buf.data();
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+Result run(const std::string& args) { return biped::test_support::run_biped(args); }
 
 std::string temp(const std::string& name) {
   const std::string d = std::string(BIPED_BINARY_DIR) + "/cmd_sweep_test/" + name;
@@ -63,8 +52,10 @@ TEST(SweepCommand, SmokeSuiteReportAndACaseWalkedAlone) {
   ASSERT_TRUE(w.code == 0 || w.code == 3) << w.output;
   std::ifstream sj(out + "/alone/summary.json");
   const auto summary = nlohmann::json::parse(sj);
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(summary["command_hash"].get<std::uint64_t>()));
+  // summary.json writes command_hash as the 16-hex-digit string sweep results use.
+  ASSERT_TRUE(summary["command_hash"].is_string()) << summary["command_hash"];
+  const std::string hex = summary["command_hash"].get<std::string>();
+  EXPECT_EQ(hex.size(), 16u) << hex;
   std::ifstream rs(out + "/results.jsonl");
   std::string line;
   bool found = false;

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 
@@ -259,6 +261,109 @@ TEST(LogTools, BadInputNamesThePath) {
     names([&] { diff(p, good); });
     names([&] { diff(good, p); });
   }
+}
+
+std::vector<std::uint8_t> file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+TEST(LogTools, RecoverRefusesToWriteOverItsInput) {
+  // Before the fix `recover X X` truncated X to a 6.5 kB file without messages and exited 0.
+  const std::string dir = test::scratch_dir("tools_recover_same");
+  const std::string in = dir + "/log.mcap";
+  test::write_sample_log(in);
+  const std::vector<std::uint8_t> before = file_bytes(in);
+  std::filesystem::create_symlink(in, dir + "/link.mcap");
+  std::filesystem::create_hard_link(in, dir + "/hard.mcap");
+  for (const std::string& out : {in, dir + "/link.mcap", dir + "/hard.mcap", dir + "/./log.mcap",
+                                 dir + "/../tools_recover_same/log.mcap"}) {
+    try {
+      recover(in, out);
+      ADD_FAILURE() << "recover wrote over its input through " << out;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("the same file"), std::string::npos) << e.what();
+    }
+    ASSERT_EQ(file_bytes(in), before) << "input changed through " << out;
+  }
+  EXPECT_THROW(recover(dir + "/link.mcap", in), InputError);
+}
+
+TEST(LogTools, RecoverWritesATemporaryFileAndRenames) {
+  const std::string dir = test::scratch_dir("tools_recover_tmp");
+  const std::string in = dir + "/log.mcap", out = dir + "/out.mcap", bad = dir + "/bad.mcap";
+  test::write_sample_log(in);
+  std::ofstream(out) << "the previous contents of OUT";
+  std::ofstream(bad) << "not an MCAP log, long enough to have a header record";
+  EXPECT_THROW(recover(bad, out), InputError);
+  std::ifstream keep(out);
+  std::string kept((std::istreambuf_iterator<char>(keep)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(kept, "the previous contents of OUT");  // a failed recover leaves OUT as it was
+  const RecoverReport r = recover(in, out);
+  EXPECT_EQ(r.messages, 1260u);
+  EXPECT_FALSE(std::filesystem::exists(out + ".recover-tmp"));
+  McapReader check;
+  check.open(out);
+  EXPECT_TRUE(check.indexed());
+  EXPECT_EQ(check.statistics().message_count, 1260u);
+  // OUT a directory: refused.
+  EXPECT_THROW(recover(in, dir), InputError);
+}
+
+TEST(LogTools, RecoverReportsDroppedChunksAndKeptTimeRanges) {
+  const std::string dir = test::scratch_dir("tools_recover_gap");
+  const std::string in = dir + "/log.mcap", bad = dir + "/bad.mcap", out = dir + "/out.mcap";
+  const std::uint64_t total = test::write_sample_log(in);
+  McapReader r;
+  r.open(in);
+  const ChunkInfo c = r.chunks().at(3);
+  std::vector<std::uint8_t> b = file_bytes(in);
+  b[c.offset + c.length - 20] ^= 0x11;  // inside chunk 3's compressed records
+  std::ofstream(bad, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+  const RecoverReport rep = recover(bad, out);
+  ASSERT_EQ(rep.dropped_chunks.size(), 1u);
+  EXPECT_EQ(rep.dropped_chunks[0].ordinal, 3u);
+  EXPECT_EQ(rep.dropped_chunks[0].offset, c.offset);
+  EXPECT_EQ(rep.dropped_chunks[0].time.start_ns, 1500000000u);
+  EXPECT_EQ(rep.input_messages, total);
+  EXPECT_LT(rep.messages, total);
+  ASSERT_EQ(rep.kept_ranges.size(), 2u);
+  EXPECT_EQ(rep.kept_ranges[0].end_ns, 1495000000u);
+  EXPECT_EQ(rep.kept_ranges[1].start_ns, 2000000000u);
+  EXPECT_TRUE(rep.data_crc_mismatch);
+  const std::string text = format_recover(rep);
+  EXPECT_NE(text.find("dropped chunk 3 at offset " + std::to_string(c.offset)), std::string::npos) << text;
+  EXPECT_NE(text.find("dropped " + std::to_string(total - rep.messages) + " of " + std::to_string(total)),
+            std::string::npos) << text;
+  EXPECT_NE(text.find("0.000000000-1.495000000 s 2.000000000-4.995000000 s"), std::string::npos) << text;
+  // The output says its metadata was copied unverified.
+  McapReader o;
+  o.open(out);
+  bool noted = false;
+  for (const MetadataRecord& m : o.metadata()) noted = noted || m.name == "recover";
+  EXPECT_TRUE(noted);
+}
+
+TEST(LogTools, InfoSaysWhetherTheLogIsComplete) {
+  const std::string dir = test::scratch_dir("tools_info_complete");
+  const std::string in = dir + "/log.mcap", cut = dir + "/cut.mcap", bad = dir + "/bad.mcap";
+  test::write_sample_log(in);
+  const LogInfo whole = info(in);
+  EXPECT_TRUE(whole.complete);
+  EXPECT_NE(format_info(whole).find("complete:    complete"), std::string::npos) << format_info(whole);
+  std::vector<std::uint8_t> b = file_bytes(in);
+  std::ofstream(cut, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size() / 2));
+  const LogInfo half = info(cut);
+  EXPECT_FALSE(half.complete);
+  EXPECT_NE(format_info(half).find("complete:    INCOMPLETE"), std::string::npos) << format_info(half);
+  const std::string needle = "flat";
+  const auto it = std::search(b.begin(), b.end(), needle.begin(), needle.end());
+  ASSERT_NE(it, b.end());
+  *it = 'f' ^ 0x20;
+  std::ofstream(bad, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+  const LogInfo damaged = info(bad);
+  EXPECT_FALSE(damaged.complete);
+  EXPECT_NE(format_info(damaged).find("complete:    DAMAGED"), std::string::npos) << format_info(damaged);
 }
 
 }  // namespace

@@ -5,9 +5,15 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <random>
 
+#include "recorder/mcap_writer.h"
 #include "robot/input_error.h"
 #include "sample_log.h"
 
@@ -150,6 +156,141 @@ TEST_F(McapReaderDamage, HugeDeclaredChunkSizeIsRejectedBeforeAllocating) {
   McapReader r;
   r.open(path);
   EXPECT_THROW(r.read_all_messages(), InputError);
+}
+
+// Byte ranges of the records of `bytes` outside chunks, by opcode (data section and summary).
+struct RecordSpan {
+  std::uint8_t op;
+  std::size_t begin, end;
+};
+std::vector<RecordSpan> record_spans(const std::vector<std::uint8_t>& b) {
+  std::vector<RecordSpan> out;
+  std::size_t pos = 8;
+  while (pos + 9 <= b.size() - 8) {
+    std::uint64_t len = 0;
+    for (int i = 0; i < 8; ++i) len |= static_cast<std::uint64_t>(b[pos + 1 + i]) << (8 * i);
+    out.push_back({b[pos], pos, static_cast<std::size_t>(pos + 9 + len)});
+    pos += 9 + len;
+  }
+  return out;
+}
+
+TEST_F(McapReaderDamage, DataSectionCrcProtectsMetadata) {
+  // One changed byte inside a metadata value: no record of its own says so, the Data End's
+  // CRC does; the metadata are refused, never returned with the changed value.
+  std::vector<std::uint8_t> copy = bytes_;
+  const std::string needle = "flat";
+  const auto it = std::search(copy.begin(), copy.end(), needle.begin(), needle.end());
+  ASSERT_NE(it, copy.end());
+  *it = 'F';
+  const std::string path = dir_ + "/meta.mcap";
+  spit(path, copy, copy.size());
+  McapReader r;
+  r.open(path);
+  try {
+    r.metadata();
+    FAIL() << "changed metadata read without error";
+  } catch (const InputError& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("data section CRC mismatch"), std::string::npos) << w;
+    EXPECT_NE(w.find("'scenario'"), std::string::npos) << w;
+  }
+  EXPECT_THROW(r.attachments(), InputError);
+  // Tolerant readers (info, doctor, recover) see it and say so.
+  McapReaderOptions o;
+  o.require_data_crc = false;
+  McapReader t(o);
+  t.open(path);
+  EXPECT_EQ(t.check_data_crc(), DataCrcStatus::kMismatch);
+  EXPECT_EQ(t.metadata().size(), 2u);
+  // The original checks out.
+  McapReader good;
+  good.open(original_);
+  EXPECT_EQ(good.check_data_crc(), DataCrcStatus::kOk);
+  EXPECT_EQ(good.metadata().size(), 2u);
+}
+
+TEST_F(McapReaderDamage, MutatedRecordsOutsideChunksAreRefusedOrReadIntact) {
+  // Seeded mutations of the metadata, attachment, message index, summary and footer records: each
+  // either raises InputError (exit 2 at the command) or reads exactly the original's metadata,
+  // attachments and messages; never "fine" with changed data.
+  McapReader ref;
+  ref.open(original_);
+  const std::vector<MetadataRecord> md0 = ref.metadata();
+  const std::vector<AttachmentRecord> at0 = ref.attachments();
+  const std::vector<MessageRecord> msg0 = ref.read_all_messages();
+  const std::vector<RecordSpan> spans = record_spans(bytes_);
+  std::vector<RecordSpan> targets;
+  for (const RecordSpan& s : spans) {
+    if (s.op == 0x0C || s.op == 0x09 || s.op == 0x07 || s.op == 0x08 || s.op == 0x0A || s.op == 0x0B ||
+        s.op == 0x0D || s.op == 0x0E || s.op == 0x02 || s.op == 0x03 || s.op == 0x04 || s.op == 0x0F) {
+      targets.push_back(s);
+    }
+  }
+  targets.push_back({0xFF, bytes_.size() - 8, bytes_.size()});  // closing magic
+  ASSERT_GT(targets.size(), 10u);
+  std::mt19937_64 rng(31);
+  const std::string path = dir_ + "/mutated.mcap";
+  int refused = 0, intact = 0;
+  std::map<int, int> per_op;
+  for (int trial = 0; trial < 600; ++trial) {
+    const RecordSpan& s = targets[rng() % targets.size()];
+    std::vector<std::uint8_t> copy = bytes_;
+    const std::size_t at = s.begin + rng() % (s.end - s.begin);
+    copy[at] ^= static_cast<std::uint8_t>(1u + rng() % 255u);
+    ++per_op[s.op];
+    spit(path, copy, copy.size());
+    try {
+      McapReader r;
+      r.open(path);
+      const std::vector<MetadataRecord> md = r.metadata();
+      const std::vector<AttachmentRecord> at1 = r.attachments();
+      const std::vector<MessageRecord> msg = r.read_all_messages();
+      ASSERT_EQ(md.size(), md0.size()) << "offset " << at;
+      for (std::size_t i = 0; i < md.size(); ++i) {
+        ASSERT_EQ(md[i].name, md0[i].name) << "offset " << at;
+        ASSERT_EQ(md[i].values, md0[i].values) << "offset " << at;
+      }
+      ASSERT_EQ(at1.size(), at0.size()) << "offset " << at;
+      for (std::size_t i = 0; i < at1.size(); ++i) {
+        ASSERT_EQ(at1[i].name, at0[i].name) << "offset " << at;
+        ASSERT_EQ(at1[i].media_type, at0[i].media_type) << "offset " << at;
+        ASSERT_EQ(at1[i].data, at0[i].data) << "offset " << at;
+      }
+      ASSERT_EQ(msg.size(), msg0.size()) << "offset " << at;
+      for (std::size_t i = 0; i < msg.size(); ++i) {
+        ASSERT_EQ(msg[i].log_time_ns, msg0[i].log_time_ns) << "offset " << at;
+        ASSERT_EQ(msg[i].data, msg0[i].data) << "offset " << at;
+        ASSERT_EQ(r.channels().at(msg[i].channel_id).topic, ref.channels().at(msg0[i].channel_id).topic) << at;
+      }
+      ++intact;
+    } catch (const InputError& e) {
+      EXPECT_GT(std::strlen(e.what()), 10u);
+      ++refused;
+    }
+  }
+  EXPECT_GT(refused, 0);
+  EXPECT_GT(intact, 0);  // e.g. a damaged summary: the data section, scanned, is intact
+  EXPECT_GE(per_op.size(), 10u);
+}
+
+TEST(McapReader, NonRegularFilesAreRefusedAtOnce) {
+  const std::string dir = test::scratch_dir("reader_fifo");
+  const std::string fifo = dir + "/log.mcap";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& p : {fifo, dir, std::string("/dev/null")}) {
+    McapReader r;
+    try {
+      r.open(p);  // before the fix: blocked forever on the FIFO
+      FAIL() << p;
+    } catch (const InputError& e) {
+      const std::string w = e.what();
+      EXPECT_NE(w.find(p), std::string::npos) << w;
+      EXPECT_NE(w.find("expected a regular file"), std::string::npos) << w;
+    }
+  }
+  McapWriter w;
+  EXPECT_THROW(w.open(fifo), InputError);  // would block until a reader opened it
 }
 
 TEST(McapReader, MissingAndNonMcapFilesNameThePath) {

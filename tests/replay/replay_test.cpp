@@ -10,6 +10,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "app/log_schema.h"
@@ -281,6 +282,103 @@ TEST(Replay, OneUlpChangeInOneSensorValueIsReportedAtThatTick) {
   EXPECT_NE(output.find(r.first_divergence.replayed), std::string::npos) << output;
   EXPECT_EQ(run_cli("replay '" + recorded().log + "'", &output), 0) << output;
   EXPECT_NE(output.find("bit-identical over 1200 ticks"), std::string::npos) << output;
+}
+
+// ---- damaged logs ---------------------------------------------------------------------------
+
+void expect_input_error_naming(const std::string& path, const std::string& what);  // below
+
+// Copies a log without the messages whose log time is in [from_ns, to_ns) (every channel): what
+// `recover` leaves after dropping a damaged chunk. Metadata `run` gets `run_values` when given.
+void copy_log_without(const std::string& in, const std::string& out, std::uint64_t from_ns, std::uint64_t to_ns,
+                      const std::map<std::string, std::string>& run_values = {}) {
+  recorder::McapReader r;
+  r.open(in);
+  recorder::McapWriterOptions wo;
+  wo.profile = r.profile();
+  recorder::McapWriter w(wo);
+  w.open(out);
+  std::map<std::uint16_t, std::uint16_t> ids;
+  for (const auto& [id, ch] : r.channels()) {
+    const recorder::SchemaInfo* s = r.schema_of(id);
+    ids[id] = w.add_channel(s ? w.add_schema(s->name, s->encoding, s->data) : 0, ch.topic, ch.message_encoding, ch.metadata);
+  }
+  for (const recorder::MetadataRecord& m : r.metadata()) {
+    std::map<std::string, std::string> v = m.values;
+    if (m.name == app::MetadataNames::kRun) {
+      for (const auto& [k, x] : run_values) v[k] = x;
+    }
+    w.add_metadata(m.name, v);
+  }
+  for (const recorder::AttachmentRecord& a : r.attachments()) w.add_attachment(a.name, a.media_type, a.data, a.log_time_ns);
+  r.read_messages([&](const recorder::MessageView& m) {
+    if (m.log_time_ns >= from_ns && m.log_time_ns < to_ns) return;
+    w.write(ids.at(m.channel_id), m.log_time_ns, m.publish_time_ns, m.data, m.size);
+  });
+  w.close();
+}
+
+TEST(ReplayDamagedLog, AGapIsReportedAsAGapNotADivergence) {
+  // Before the fix: "DIVERGED at tick 200", exit 4.
+  const std::string dir = scratch("gap");
+  const std::string gap = dir + "/gap.mcap";
+  copy_log_without(recorded().log, gap, 1000000000ull, 1500000000ull);  // ticks 200-299
+  const ReplayResult r = replay_log(opts(gap));
+  ASSERT_TRUE(r.gap.found) << format_replay(r);
+  EXPECT_EQ(r.gap.first_tick, 200u);
+  EXPECT_EQ(r.gap.last_tick, 299u);
+  EXPECT_TRUE(r.identical) << format_replay(r);
+  EXPECT_EQ(r.ticks, 200u);
+  EXPECT_EQ(replay_exit_code(r), 5);
+  const std::string text = format_replay(r);
+  EXPECT_NE(text.find("ticks 200-299 missing, 1.000-1.495 s: replayed up to the gap"), std::string::npos) << text;
+  std::string output;
+  EXPECT_EQ(run_cli("replay '" + gap + "'", &output), 5) << output;
+  EXPECT_EQ(output.find("DIVERGED"), std::string::npos) << output;
+}
+
+TEST(ReplayDamagedLog, ATruncatedLogSaysItIsTruncatedAndHowFarItGot) {
+  // Before the fix: "bit-identical over N ticks", exit 0, nothing about the truncation.
+  const std::string dir = scratch("truncated");
+  const std::string cut = dir + "/cut.mcap";
+  const std::string bytes = file_bytes(recorded().log);
+  std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  const ReplayResult r = replay_log(opts(cut));
+  EXPECT_TRUE(r.truncated);
+  EXPECT_TRUE(r.identical) << format_replay(r);
+  EXPECT_GT(r.ticks, 0u);
+  EXPECT_LT(r.ticks, 1200u);
+  EXPECT_EQ(replay_exit_code(r), 5);
+  const std::string text = format_replay(r);
+  EXPECT_NE(text.find("truncated"), std::string::npos) << text;
+  EXPECT_NE(text.find("it holds " + std::to_string(r.ticks) + " ticks"), std::string::npos) << text;
+  std::string output;
+  EXPECT_EQ(run_cli("replay '" + cut + "'", &output), 5) << output;
+}
+
+TEST(ReplayDamagedLog, NoMessagesIsAnErrorNotBitIdentical) {
+  // Before the fix: "bit-identical over 0 ticks", exit 0.
+  const std::string dir = scratch("empty");
+  const std::string empty = dir + "/empty.mcap";
+  copy_log_without(recorded().log, empty, 0, ~0ull);
+  expect_input_error_naming(empty, "no /sensors messages");
+}
+
+TEST(ReplayDamagedLog, CorruptMetadataIsRefusedNamingTheRecord) {
+  // One byte of a parameter key changed: before the fix the key was replaced by its default,
+  // with a warning about an "older build", and the replay said bit-identical, exit 0.
+  const std::string dir = scratch("metadata");
+  std::string bytes = file_bytes(recorded().log);
+  const std::size_t at = bytes.find("controller.stabilizer.");
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 12] ^= 0x01;
+  const std::string bad = dir + "/bad_key.mcap";
+  std::ofstream(bad, std::ios::binary) << bytes;
+  expect_input_error_naming(bad, "data section CRC mismatch");
+  // A log whose run metadata has a damaged control period (rewritten with a fresh CRC).
+  const std::string period = dir + "/period.mcap";
+  copy_log_without(recorded().log, period, 0, 0, {{"control_period_ns", "500&000"}});
+  expect_input_error_naming(period, "control_period_ns = '500&000'");
 }
 
 // ---- bad input -----------------------------------------------------------------------------
