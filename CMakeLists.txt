@@ -20,6 +20,10 @@ endif()
 # Warnings apply to project code only (targets created below through biped_library).
 set(BIPED_WARNINGS -Wall -Wextra)
 
+# Install layout (cmake --install, CPack): PREFIX/bin/biped, PREFIX/share/biped/data, the
+# exported libraries with their headers under PREFIX/include/biped (see "Install" below).
+include(GNUInstallDirs)
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
@@ -47,7 +51,8 @@ function(biped_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PUBLIC_LIBS" ${ARGN})
   add_library(biped_${name} STATIC ${ARG_SOURCES})
   add_library(biped::${name} ALIAS biped_${name})
-  target_include_directories(biped_${name} PUBLIC ${CMAKE_SOURCE_DIR})
+  target_include_directories(biped_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/biped>)
   target_compile_options(biped_${name} PRIVATE ${BIPED_WARNINGS})
   target_link_libraries(biped_${name} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_LIBS})
 endfunction()
@@ -64,3 +69,46 @@ add_subdirectory(app)
 add_subdirectory(sweep)
 add_subdirectory(tests)
 add_subdirectory(bench)
+
+# ---- Install ------------------------------------------------------------------------------------
+# The `biped` command (app/) and the data it reads at run time; the libraries another project can
+# link through find_package(biped): biped::robot, biped::robot_urdf and biped::controller (their
+# headers under include/biped/<folder>/, so that "controller/walking_controller.h" resolves as in
+# the source tree). Tests and benchmarks are not installed.
+foreach(dir params scenarios hrp2 suites foxglove)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/data/${dir})
+    install(DIRECTORY data/${dir} DESTINATION ${CMAKE_INSTALL_DATADIR}/biped/data COMPONENT runtime
+            PATTERN "*.py" EXCLUDE)
+  endif()
+endforeach()
+
+set(BIPED_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/biped)
+install(EXPORT bipedTargets NAMESPACE biped:: DESTINATION ${BIPED_CMAKE_DIR} COMPONENT dev)
+include(CMakePackageConfigHelpers)
+set(BIPED_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/biped/data)
+configure_package_config_file(cmake/bipedConfig.cmake.in ${CMAKE_BINARY_DIR}/bipedConfig.cmake
+                              INSTALL_DESTINATION ${BIPED_CMAKE_DIR} PATH_VARS BIPED_INSTALL_DATADIR)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/bipedConfigVersion.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/bipedConfig.cmake ${CMAKE_BINARY_DIR}/bipedConfigVersion.cmake
+        DESTINATION ${BIPED_CMAKE_DIR} COMPONENT dev)
+
+# ---- Debian package (cpack -G DEB, or `cmake --build . --target package`) ----------------------
+# biped_<version>_amd64.deb installing under /usr; its Depends are computed by dpkg-shlibdeps from
+# the shared libraries the installed binary links (ODE, yaml-cpp, urdfdom, zstd, OpenCV, Ceres...).
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME biped)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_VENDOR "biped")
+set(CPACK_PACKAGE_CONTACT "biped maintainers <biped@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Biped walking controller with ODE simulation, MCAP logs and tools")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES TRUE)  # the executable only (CMake strips no static library)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE amd64)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# The static libraries, headers and CMake package in the same package need these to be used.
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libeigen3-dev, liburdfdom-dev, cmake")
+set(CPACK_SOURCE_IGNORE_FILES "/\\.git/;/build[^/]*/")
+include(CPack)

@@ -9,7 +9,7 @@ biped_library(config SOURCES config.cpp scenario.cpp PUBLIC_LIBS biped::robot ya
 target_compile_definitions(biped_config PRIVATE BIPED_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 
 # Parameter binding, log layout and the walk loop: simulator + controller + recorder.
-biped_library(app SOURCES params.cpp log_schema.cpp log_input.cpp walk_loop.cpp
+biped_library(app SOURCES params.cpp log_schema.cpp log_input.cpp scene_messages.cpp walk_loop.cpp
               PUBLIC_LIBS biped::config biped::robot_urdf biped::sim biped::controller biped::recorder
                           nlohmann_json::nlohmann_json)
 target_compile_definitions(biped_app PRIVATE BIPED_VERSION="${PROJECT_VERSION}"
@@ -28,3 +28,11 @@ target_link_libraries(biped PRIVATE biped::app CLI11::CLI11)
 target_link_libraries(biped PRIVATE $<TARGET_NAME_IF_EXISTS:biped_replay> $<TARGET_NAME_IF_EXISTS:biped_plot_figures>
                                     $<TARGET_NAME_IF_EXISTS:biped_plot> $<TARGET_NAME_IF_EXISTS:biped_calib>
                                     $<TARGET_NAME_IF_EXISTS:biped_sweep>)
+
+# Installed: PREFIX/bin/biped, reading PREFIX/share/biped/data (installed by the root
+# CMakeLists.txt): project_data_dir() looks there, relative to the executable, before the
+# source tree's data/ compiled in above, so that an installed binary never reads the source tree.
+file(RELATIVE_PATH BIPED_INSTALL_DATA_REL "/prefix/${CMAKE_INSTALL_BINDIR}"
+     "/prefix/${CMAKE_INSTALL_DATADIR}/biped/data")
+target_compile_definitions(biped_config PRIVATE BIPED_INSTALL_DATA_REL="${BIPED_INSTALL_DATA_REL}")
+install(TARGETS biped RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -6,6 +6,7 @@
 
 #include "app/commands.h"
 #include "app/log_input.h"
+#include "app/scene_messages.h"
 #include "recorder/log_tools.h"
 #include "recorder/mcap_doctor.h"
 #include "robot/input_error.h"
@@ -32,6 +33,8 @@ void add_log_commands(CLI::App& cli, int& rc) {
     o.required_metadata = {MetadataNames::kParams, MetadataNames::kScenario};
     o.required_attachments = {MetadataNames::kUrdfAttachment};
     o.required_topics = {Topics::kSensors, Topics::kCommand, Topics::kController};
+    // Written every control tick; /events and the 3D scene's /scene are written when things happen.
+    o.periodic_topics = {Topics::kSensors, Topics::kCommand, Topics::kController, Topics::kTruth, SceneTopics::kTf};
     const recorder::DoctorReport r = recorder::doctor(log_a, o);
     std::fputs(recorder::format_doctor(r).c_str(), stdout);
     rc = r.clean() ? 0 : 1;
@@ -55,6 +58,7 @@ void add_log_commands(CLI::App& cli, int& rc) {
     if (ec) throw InputError(csv_dir + ": cannot create the output folder (" + ec.message() + ")");
     const recorder::ExportReport r = recorder::export_csv(log_a, csv_dir);
     for (const std::string& f : r.files) std::printf("wrote %s\n", f.c_str());
+    for (const std::string& f : r.skipped) std::printf("skipped %s\n", f.c_str());
     rc = 0;
   });
 

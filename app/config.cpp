@@ -368,6 +368,18 @@ const char* param_kind_name(ParamKind kind) {
 }
 
 std::string project_data_dir() {
+#ifdef BIPED_INSTALL_DATA_REL
+  // An installed program (PREFIX/bin/biped) reads the copy installed beside it
+  // (PREFIX/share/biped/data), never the source tree it was built from, which may be gone.
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed = exe.parent_path() / BIPED_INSTALL_DATA_REL;
+    if (std::filesystem::is_directory(installed / "params", ec)) {
+      return installed.lexically_normal().string();
+    }
+  }
+#endif
 #ifdef BIPED_DATA_DIR
   return BIPED_DATA_DIR;
 #else

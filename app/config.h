@@ -152,8 +152,11 @@ ParamSet parse_param_text(const std::string& yaml_text, const std::string& sourc
 /// unreadable folder or file, or unparsable YAML, is an InputError.
 ParamSet load_param_files(const std::string& dir);
 
-/// The project's data folder: the compile definition BIPED_DATA_DIR when the build defines it,
-/// else "data" (relative to the current directory).
+/// The project's data folder. For an installed program, the folder BIPED_INSTALL_DATA_REL
+/// (compile definition, e.g. "../share/biped/data") relative to the running executable's
+/// directory, when it exists and holds params/; otherwise the compile definition BIPED_DATA_DIR
+/// (the source tree's data/) when the build defines it, else "data" (relative to the current
+/// directory).
 std::string project_data_dir();
 
 /// Levenshtein distance between two strings (for "did you mean" suggestions).

@@ -11,6 +11,7 @@
 
 #include "app/log_schema.h"
 #include "app/params.h"
+#include "app/scene_messages.h"
 #include "controller/kinematics.h"
 #include "controller/support_polygon.h"
 #include "controller/walking_controller.h"
@@ -118,6 +119,10 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
   std::unique_ptr<recorder::MessageBuilder> b_sensors, b_command, b_tel, b_truth, b_event;
   std::uint16_t ch_sensors = 0, ch_command = 0, ch_tel = 0, ch_truth = 0, ch_event = 0;
   TruthRecord truth_record;
+  // The 3D scene (Foxglove / RViz): /tf every tick, /scene at its own rates, the URDF once.
+  std::uint16_t ch_tf = 0, ch_scene = 0;
+  std::unique_ptr<SceneRecorder> scene;
+  Ros1Buffer scene_buffer;
   if (!options.log_path.empty()) {
     recorder::McapWriterOptions wo;
     wo.profile = "";
@@ -153,6 +158,17 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
                                             {"control_period_ns", std::to_string(kControlPeriod_ns)}});
     log->add_attachment(MetadataNames::kUrdfAttachment, "application/xml",
                         std::vector<std::uint8_t>(model.urdf_xml.begin(), model.urdf_xml.end()), 0);
+    ch_tf = log->add_channel(log->add_schema(SceneTopics::kTfSchema, "ros1msg", tf_message_definition()),
+                             SceneTopics::kTf, "ros1");
+    const std::uint16_t ch_description = log->add_channel(
+        log->add_schema(SceneTopics::kStringSchema, "ros1msg", string_definition()), SceneTopics::kRobotDescription, "ros1");
+    ch_scene = log->add_channel(log->add_schema(SceneTopics::kMarkerArraySchema, "ros1msg", marker_array_definition()),
+                                SceneTopics::kScene, "ros1");
+    encode_string(model.urdf_xml, &scene_buffer);
+    log->write(ch_description, 0, 0, scene_buffer.bytes());
+    SceneParams sp;
+    sp.control_period_ns = kControlPeriod_ns;
+    scene = std::make_unique<SceneRecorder>(model, scenario.terrain.tiles, sp);
   }
 
   WalkSummary s;
@@ -186,6 +202,12 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
       log->write(ch_truth, t_ns, t_ns, encode(*b_truth, truth_record, visit_truth));
       for (int e = 0; e < out.event_count; ++e) {
         log->write(ch_event, t_ns, t_ns, encode(*b_event, out.events[static_cast<std::size_t>(e)], visit_event));
+      }
+      encode_tf(model, sim.truth().link_poses, t_ns, &scene_buffer);
+      log->write(ch_tf, t_ns, t_ns, scene_buffer.bytes());
+      if (scene->step(t_ns, out.telemetry, out.events.data(), out.event_count, ctrl.footprints(), sim.truth().X_W_sole,
+                      &scene_buffer)) {
+        log->write(ch_scene, t_ns, t_ns, scene_buffer.bytes());
       }
     }
     for (int e = 0; e < out.event_count; ++e) {

@@ -9,3 +9,11 @@ foreach(src pattern_generator.cpp support_polygon.cpp swing_trajectory.cpp foot_
   endif()
 endforeach()
 biped_library(controller SOURCES ${CONTROLLER_SOURCES} PUBLIC_LIBS biped::robot)
+
+# Installed and exported (find_package(biped) -> biped::controller); headers under
+# include/biped/controller/.
+set_target_properties(biped_controller PROPERTIES EXPORT_NAME controller)
+install(TARGETS biped_controller EXPORT bipedTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/biped/controller
+        COMPONENT dev FILES_MATCHING PATTERN "*.h")

@@ -1258,6 +1258,17 @@ Figure::Figure(int rows, int cols, const FigureOptions& options) : rows_(rows), 
   axes_.resize(static_cast<std::size_t>(rows * cols));
 }
 
+void Figure::set_row_heights(const std::vector<double>& weights) {
+  if (weights.size() != static_cast<std::size_t>(rows_)) {
+    throw InputError("plot: set_row_heights: " + std::to_string(weights.size()) + " weights for " +
+                     std::to_string(rows_) + " rows");
+  }
+  for (double w : weights) {
+    if (!(std::isfinite(w) && w > 0.0)) throw InputError("plot: set_row_heights: weight " + std::to_string(w) + " is not positive");
+  }
+  row_heights_ = weights;
+}
+
 Axes& Figure::axes(int r, int c) {
   if (r < 0 || r >= rows_ || c < 0 || c >= cols_) {
     std::ostringstream os;
@@ -1319,12 +1330,21 @@ void Figure::layout() {
   }
   const int W = options_.width_px - bar_strip;
   const int H = options_.height_px - top;
+  // Row r spans [row_y(r), row_y(r + 1)): equal rows, or cumulative weights.
+  double weight_sum = 0.0;
+  for (double w : row_heights_) weight_sum += w;
+  auto row_y = [&](int r) {
+    if (row_heights_.empty()) return top + r * H / rows_;
+    double acc = 0.0;
+    for (int i = 0; i < r; ++i) acc += row_heights_[static_cast<std::size_t>(i)];
+    return top + static_cast<int>(std::lround(H * acc / weight_sum));
+  };
   auto cell_of = [&](int r, int c) {
     PixelRect cell;
     cell.x = c * W / cols_;
-    cell.y = top + r * H / rows_;
+    cell.y = row_y(r);
     cell.width = (c + 1) * W / cols_ - cell.x;
-    cell.height = top + (r + 1) * H / rows_ - cell.y;
+    cell.height = row_y(r + 1) - cell.y;
     return cell;
   };
   // Pass 1: each Axes on its own. Pass 2: the widest margins of each grid column (left, right)

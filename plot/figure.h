@@ -232,6 +232,10 @@ class Figure {
   /// the plotting boxes from the top of the first row to the bottom of the last and is labelled
   /// "label [unit]". Throws biped::InputError for an invalid ramp.
   void set_colorbar(const ColorRamp& ramp, const std::string& label, const std::string& unit = "");
+  /// Relative heights of the rows (default: all equal), e.g. {2, 1}: the first row gets two
+  /// thirds of the height below the title. One positive finite weight per row, else
+  /// biped::InputError.
+  void set_row_heights(const std::vector<double>& weights);
   /// The shared colour bar's gradient in pixels after layout (width 0 if none).
   PixelRect colorbar_box() const { return colorbar_box_; }
   /// Computes limits, ticks and boxes of every Axes (render does this too).
@@ -251,6 +255,7 @@ class Figure {
   FigureOptions options_;
   std::string title_;
   std::vector<Axes> axes_;
+  std::vector<double> row_heights_;  ///< relative row heights (empty: equal)
   std::optional<ColorRamp> colorbar_;
   std::string colorbar_label_;
   PixelRect colorbar_box_;

@@ -13,6 +13,7 @@
 
 #include "app/scenario.h"
 #include "plot/series.h"
+#include "plot/walk_scene.h"
 #include "robot/input_error.h"
 #include "robot/urdf_loader.h"
 
@@ -20,52 +21,9 @@ namespace biped::plot {
 
 namespace {
 
+using namespace scene;  // NOLINT(google-build-using-namespace): the shared drawing pieces
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kPi = 3.14159265358979323846;
-
-// Event kinds (controller/telemetry.h EventKind).
-constexpr int kLiftOff = 0, kLanding = 1, kHorizontalContact = 2, kHorizontalRelease = 3, kEarlyLanding = 4,
-              kLateLanding = 5;
-
-bool is_landing(int kind) { return kind == kLanding || kind == kEarlyLanding || kind == kLateLanding; }
-
-const char* foot_letter(int foot) { return foot == 0 ? "R" : "L"; }
-const char* foot_word(int foot) { return foot == 0 ? "right" : "left"; }
-
-std::string fmt(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
-// Colours of the quantities (Okabe-Ito-like, luminance spread for greyscale print).
-const Color kCog{31, 58, 147};        // dark blue
-const Color kZmp{213, 94, 0};         // vermilion
-const Color kDesired{0, 140, 100};    // bluish green
-const Color kTrueZmp{120, 120, 120};  // grey
-const Color kRightSpan{60, 100, 200};
-const Color kLeftSpan{220, 140, 30};
-const Color kTerrainFill{214, 196, 160};
-const Color kTerrainEdge{120, 100, 70};
-
-SeriesStyle style(const Color& c, LineStyle line, double width = 2.0, Marker m = Marker::kNone) {
-  SeriesStyle s;
-  s.color = c;
-  s.line = line;
-  s.width_px = width;
-  s.marker = m;
-  return s;
-}
-
-SeriesStyle marker_style(const Color& c, Marker m, double size = 11.0, double width = 2.0) {
-  SeriesStyle s;
-  s.color = c;
-  s.line = LineStyle::kNone;
-  s.marker = m;
-  s.marker_size_px = size;
-  s.width_px = width;
-  return s;
-}
 
 /// Legend suffix naming the run in overlays ("" for a single run).
 std::string run_suffix(const std::vector<WalkLog>& runs, std::size_t r) {
@@ -136,65 +94,6 @@ std::vector<TimeSpan> single_support_spans(const ChannelData& tel, const std::st
   return spans;
 }
 
-/// The terrain of a run from its scenario metadata; nullopt when the log lacks it or it does not
-/// parse (with the reason in `why`).
-std::optional<app::Terrain> terrain_of(const WalkLog& log, std::string* why) {
-  const std::optional<std::string> yaml = log.meta("scenario", "effective_yaml");
-  if (!yaml) {
-    *why = "terrain unknown: no scenario metadata";
-    return std::nullopt;
-  }
-  try {
-    return app::scenario_from_text(*yaml, log.label + " (log scenario)").terrain;
-  } catch (const InputError&) {
-    *why = "terrain unknown: scenario metadata does not load";
-    return std::nullopt;
-  }
-}
-
-/// Terrain height profile along x at lateral position y: x samples with the tile edges kept
-/// sharp (two samples 1e-6 m apart at each edge).
-void terrain_profile(const app::Terrain& terrain, double y, double x0, double x1, std::vector<double>& xs,
-                     std::vector<double>& zs) {
-  std::set<double> xset;
-  const int n = std::max(2, static_cast<int>(std::ceil((x1 - x0) / 0.002)));
-  for (int i = 0; i <= n; ++i) xset.insert(x0 + (x1 - x0) * i / n);
-  for (const app::TerrainTile& t : terrain.tiles) {
-    for (double e : {t.center_xy_m[0] - 0.5 * t.size_m, t.center_xy_m[0] + 0.5 * t.size_m}) {
-      if (e - 1e-6 > x0 && e + 1e-6 < x1) {
-        xset.insert(e - 1e-6);
-        xset.insert(e + 1e-6);
-      }
-    }
-  }
-  xs.assign(xset.begin(), xset.end());
-  zs.resize(xs.size());
-  for (std::size_t i = 0; i < xs.size(); ++i) zs[i] = app::terrain_height_at(terrain, xs[i], y);
-}
-
-/// Side silhouette of the terrain: the highest point over y in [y0, y1] at each x.
-void terrain_silhouette(const app::Terrain& terrain, double y0, double y1, double x0, double x1,
-                        std::vector<double>& xs, std::vector<double>& zs) {
-  std::vector<double> zrow;
-  terrain_profile(terrain, y0, x0, x1, xs, zs);
-  const int ny = std::max(1, static_cast<int>(std::ceil((y1 - y0) / 0.01)));
-  for (int j = 1; j <= ny; ++j) {
-    const double y = y0 + (y1 - y0) * j / ny;
-    for (std::size_t i = 0; i < xs.size(); ++i) zs[i] = std::max(zs[i], app::terrain_height_at(terrain, xs[i], y));
-  }
-}
-
-/// Draws a terrain profile as a filled block down to z_bottom.
-void draw_profile(Axes& ax, const std::vector<double>& xs, const std::vector<double>& zs, double z_bottom,
-                  const std::string& name, double alpha = 1.0) {
-  std::vector<double> px = xs, pz = zs;
-  px.push_back(xs.back());
-  pz.push_back(z_bottom);
-  px.push_back(xs.front());
-  pz.push_back(z_bottom);
-  ax.polygon(px, pz, name, kTerrainFill, alpha, kTerrainEdge);
-}
-
 double median(std::vector<double> v) {
   v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
   if (v.empty()) return 0.0;
@@ -202,44 +101,6 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-const char* pose_field(int foot) { return foot == 0 ? "right_sole_pose" : "left_sole_pose"; }
-
-double yaw_of(double w, double x, double y, double z) {
-  return std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
-}
-
-/// Half length and half width of the sole (from the URDF's sole link box; HRP-2 defaults).
-std::pair<double, double> sole_half_size(const WalkLog& log) {
-  double hl = 0.1086, hw = 0.069;
-  if (!log.urdf_xml) return {hl, hw};
-  try {
-    const RobotModel m = parse_urdf(*log.urdf_xml, log.path + " (robot.urdf attachment)");
-    const int fi = m.frame_index(FrameNames::kRightSole);
-    if (fi < 0) return {hl, hw};
-    for (const Geometry& g : m.links[static_cast<std::size_t>(m.frames[static_cast<std::size_t>(fi)].link)].collisions) {
-      if (g.type == Geometry::Type::kBox) {
-        hl = 0.5 * g.box_size_m.x();
-        hw = 0.5 * g.box_size_m.y();
-      }
-    }
-  } catch (const InputError&) {
-  }
-  return {hl, hw};
-}
-
-/// A rectangle of half sizes (hl, hw) at (x, y) rotated by yaw, as polygon vertices.
-void footprint(double x, double y, double yaw, double hl, double hw, std::vector<double>& px, std::vector<double>& py) {
-  px.clear();
-  py.clear();
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  const double cx[4] = {-hl, hl, hl, -hl}, cy[4] = {-hw, -hw, hw, hw};
-  for (int k = 0; k < 4; ++k) {
-    px.push_back(x + c * cx[k] - s * cy[k]);
-    py.push_back(y + s * cx[k] + c * cy[k]);
-  }
-}
-
-/// Detection thresholds from the params metadata (keys controller.reactive.* naming a
 /// detection or release), split by unit: forces (_n) and displacements (_m).
 struct Thresholds {
   bool any_reactive_key = false;
@@ -272,31 +133,6 @@ Thresholds thresholds_of(const WalkLog& log) {
   return t;
 }
 
-/// Style of an event marker by kind.
-struct EventLook {
-  Color color;
-  const char* word;
-};
-EventLook event_look(int kind) {
-  switch (kind) {
-    case kLiftOff: return {{110, 110, 110}, "lift"};
-    case kLanding: return {{0, 0, 0}, "land"};
-    case kHorizontalContact: return {{190, 0, 0}, "hit"};
-    case kHorizontalRelease: return {{190, 90, 90}, "free"};
-    case kEarlyLanding: return {{120, 0, 140}, "early"};
-    case kLateLanding: return {{120, 0, 140}, "late"};
-    default: return {{90, 90, 90}, "?"};
-  }
-}
-
-std::string event_label(const LoggedEvent& e) {
-  std::string s = std::string(foot_letter(e.foot)) + " " + event_look(e.kind).word;
-  if ((e.kind == kHorizontalContact || e.kind == kHorizontalRelease) && e.axis >= 0 && e.axis <= 2)
-    s += std::string(" ") + "xyz"[e.axis];
-  return s;
-}
-
-/// Runs check() for a run, adding the run's label to a MissingData it throws.
 template <class F>
 void require(const WalkLog& run, F check) {
   try {
@@ -752,126 +588,6 @@ Figure contact_figure(const std::vector<WalkLog>& runs, const WalkFigureOptions&
 // snapshots.png
 
 namespace {
-
-/// The robot's collision geometry as sample points in each link frame.
-struct RobotShape {
-  std::vector<std::size_t> link;                       ///< link of each shape
-  std::vector<std::vector<Eigen::Vector3d>> points_L;  ///< sample points in the link frame
-};
-
-RobotShape robot_shape(const RobotModel& m) {
-  RobotShape s;
-  for (std::size_t l = 0; l < m.links.size(); ++l) {
-    for (const Geometry& g : m.links[l].collisions) {
-      std::vector<Eigen::Vector3d> p;
-      if (g.type == Geometry::Type::kBox) {
-        for (int c = 0; c < 8; ++c) {
-          p.push_back(Eigen::Vector3d((c & 1) ? 0.5 : -0.5, (c & 2) ? 0.5 : -0.5, (c & 4) ? 0.5 : -0.5)
-                          .cwiseProduct(g.box_size_m));
-        }
-      } else {
-        const double half = g.type == Geometry::Type::kSphere ? 0.0 : 0.5 * g.length_m;
-        const int n = 16;
-        for (int k = 0; k < n; ++k) {
-          const double a = 2.0 * kPi * k / n;
-          for (double z : {-half, half}) {
-            p.push_back(Eigen::Vector3d(g.radius_m * std::cos(a), g.radius_m * std::sin(a), z));
-            if (g.type != Geometry::Type::kCylinder) {
-              // Spheres and capsule ends: also the circles in the two other planes.
-              p.push_back(Eigen::Vector3d(g.radius_m * std::cos(a), 0.0, z + g.radius_m * std::sin(a)));
-              p.push_back(Eigen::Vector3d(0.0, g.radius_m * std::cos(a), z + g.radius_m * std::sin(a)));
-            }
-          }
-        }
-      }
-      for (auto& q : p) q = g.X_LG * q;
-      s.link.push_back(l);
-      s.points_L.push_back(std::move(p));
-    }
-  }
-  return s;
-}
-
-/// Convex hull (counter-clockwise) of 2-D points.
-std::vector<std::pair<double, double>> hull(std::vector<std::pair<double, double>> pts) {
-  std::sort(pts.begin(), pts.end());
-  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  if (pts.size() < 3) return pts;
-  std::vector<std::pair<double, double>> h(2 * pts.size());
-  std::size_t k = 0;
-  auto cross = [](const auto& o, const auto& a, const auto& b) {
-    return (a.first - o.first) * (b.second - o.second) - (a.second - o.second) * (b.first - o.first);
-  };
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross(h[k - 2], h[k - 1], pts[i - 1]) <= 0) --k;
-    h[k++] = pts[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
-}
-
-/// One shape of the robot at one instant, projected on the x-z plane.
-struct ShapeView {
-  double y = 0.0;  ///< mean world y (depth: larger is farther from a viewer at -y)
-  std::vector<double> x, z;
-};
-
-/// Every shape of the robot at truth message `row`, sorted far to near.
-std::vector<ShapeView> robot_at(const RobotShape& shape, const ChannelData& truth, std::size_t row) {
-  const FieldColumn& lp = truth.field("link_poses");
-  std::vector<ShapeView> out;
-  for (std::size_t s = 0; s < shape.link.size(); ++s) {
-    const std::size_t l = shape.link[s];
-    if (7 * l + 6 >= lp.width) continue;
-    const double* p = &lp.values[row * lp.width + 7 * l];
-    if (!std::isfinite(p[0])) continue;
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-    X.linear() = Eigen::Quaterniond(p[3], p[4], p[5], p[6]).normalized().toRotationMatrix();
-    ShapeView v;
-    std::vector<std::pair<double, double>> pts;
-    for (const Eigen::Vector3d& q : shape.points_L[s]) {
-      const Eigen::Vector3d w = X * q;
-      pts.push_back({w.x(), w.z()});
-      v.y += w.y();
-    }
-    v.y /= static_cast<double>(shape.points_L[s].size());
-    for (const auto& h : hull(pts)) {
-      v.x.push_back(h.first);
-      v.z.push_back(h.second);
-    }
-    out.push_back(std::move(v));
-  }
-  std::stable_sort(out.begin(), out.end(), [](const ShapeView& a, const ShapeView& b) { return a.y > b.y; });
-  return out;
-}
-
-/// Draws the robot: near side (right, y below the waist) dark, far side light, middle between.
-void draw_robot(Axes& ax, const std::vector<ShapeView>& shapes, double waist_y, int tint, bool outline_only,
-                const Color& outline, bool name_it, const std::string& sfx) {
-  // Two tints for alternate snapshots, apart in luminance too (66 / 113 near, 195 / 224 far).
-  static const Color kNear[2] = {{55, 65, 100}, {160, 100, 60}};
-  static const Color kMid[2] = {{120, 130, 160}, {200, 150, 110}};
-  static const Color kFar[2] = {{190, 195, 210}, {240, 220, 200}};
-  bool named_near = false, named_far = false;
-  for (const ShapeView& v : shapes) {
-    const int side = v.y < waist_y - 0.03 ? 0 : (v.y > waist_y + 0.03 ? 2 : 1);
-    const Color fill = side == 0 ? kNear[tint] : (side == 2 ? kFar[tint] : kMid[tint]);
-    std::string name;
-    if (name_it && side == 0 && !named_near) {
-      name = "robot, right side (near)" + sfx;
-      named_near = true;
-    } else if (name_it && side == 2 && !named_far) {
-      name = "robot, left side (far)" + sfx;
-      named_far = true;
-    }
-    ax.polygon(v.x, v.z, name, fill, outline_only ? 0.0 : 0.9, outline);
-  }
-}
 
 /// Robot extent in x and z at a truth row.
 void robot_extent(const std::vector<ShapeView>& shapes, double& x0, double& x1, double& z1) {

@@ -257,6 +257,21 @@ std::string format_recover(const RecoverReport& r) {
   return o.str();
 }
 
+namespace {
+
+// The decoder of a channel's flat biped layout; null for a ros1msg layout it cannot read as a
+// flat row (variable-length arrays, nested messages), whose reason goes to `why`.
+std::unique_ptr<MessageDecoder> flat_decoder(const McapReader& r, std::uint16_t id, std::string* why) {
+  try {
+    return std::make_unique<MessageDecoder>(r.schema_of(id)->data);
+  } catch (const InputError& e) {
+    if (why) *why = e.what();
+    return nullptr;
+  }
+}
+
+}  // namespace
+
 ExportReport export_csv(const std::string& path, const std::string& dir) {
   McapReader r;
   r.open(path);
@@ -273,6 +288,12 @@ ExportReport export_csv(const std::string& path, const std::string& dir) {
   ExportReport rep;
   for (const auto& [id, c] : r.channels()) {
     if (!is_ros1(r, id)) continue;
+    std::string why;
+    std::unique_ptr<MessageDecoder> decoder = flat_decoder(r, id, &why);
+    if (!decoder) {
+      rep.skipped.push_back(c.topic + ": not a flat layout (" + why + ")");
+      continue;
+    }
     std::string base = c.topic;
     while (!base.empty() && base[0] == '/') base.erase(0, 1);
     for (char& ch : base) {
@@ -282,7 +303,7 @@ ExportReport export_csv(const std::string& path, const std::string& dir) {
     if (used_names[base]++ > 0) base += "_" + std::to_string(id);
     const std::string file = (std::filesystem::path(dir) / (base + ".csv")).string();
     Out o;
-    o.decoder = std::make_unique<MessageDecoder>(r.schema_of(id)->data);
+    o.decoder = std::move(decoder);
     o.file = std::make_unique<std::ofstream>(file);
     o.topic = c.topic;
     if (!*o.file) throw InputError("cannot write " + file);
@@ -419,9 +440,18 @@ DiffReport diff(const std::string& path_a, const std::string& path_b) {
       continue;
     }
     if (is_ros1(ra, ca->id) && is_ros1(rb, cb->id)) {
-      t.dec_a = std::make_unique<MessageDecoder>(ra.schema_of(ca->id)->data);
-      t.dec_b = std::make_unique<MessageDecoder>(rb.schema_of(cb->id)->data);
-      if (ra.schema_of(ca->id)->data != rb.schema_of(cb->id)->data) {
+      t.dec_a = flat_decoder(ra, ca->id, nullptr);
+      t.dec_b = flat_decoder(rb, cb->id, nullptr);
+      if (!t.dec_a || !t.dec_b) {
+        // Not a flat layout (the 3D scene's messages): compared message by message as bytes.
+        t.dec_a.reset();
+        t.dec_b.reset();
+        t.result.notes.push_back("not a flat layout: messages compared as bytes");
+        if (ra.schema_of(ca->id)->data != rb.schema_of(cb->id)->data) {
+          t.result.notes.push_back("schemas differ");
+          t.result.identical = false;
+        }
+      } else if (ra.schema_of(ca->id)->data != rb.schema_of(cb->id)->data) {
         t.result.notes.push_back("schemas differ; fields compared by name");
         t.result.identical = false;
         for (const FieldSpec& f : t.dec_a->fields()) {

@@ -94,12 +94,16 @@ std::string format_recover(const RecoverReport& report);
 struct ExportReport {
   std::vector<std::string> files;              ///< CSV paths, one per channel
   std::map<std::string, std::uint64_t> rows;   ///< topic -> data rows
+  /// Channels not exported, with why (a ros1msg layout that is not flat: /tf, /scene, ...).
+  std::vector<std::string> skipped;
 };
 
 /// Writes one CSV per ros1 channel into `dir` (created if missing), named after the topic
 /// ("/sensors" -> sensors.csv). Columns: log_time_ns, then one per field (arrays expanded as
 /// name[i]); the header row carries units, e.g. `q_rad[3] (rad)`; doubles with 17 significant
-/// digits. Channels without a ros1msg schema are skipped.
+/// digits. Channels without a ros1msg schema, or whose layout is not flat (variable-length arrays
+/// and nested messages: the 3D scene's /tf, /scene, /robot_description), are skipped and listed in
+/// ExportReport::skipped.
 ExportReport export_csv(const std::string& path, const std::string& dir);
 
 /// One field (array element) that differs between two logs.

@@ -696,7 +696,11 @@ class Doctor {
       const auto mode = std::max_element(steps.begin(), steps.end(),
                                          [](const auto& a, const auto& b) { return a.second < b.second; });
       const std::uint64_t period = mode->first;
-      if (static_cast<double>(mode->second) < o_.periodic_fraction * static_cast<double>(v.size() - 1)) continue;
+      if (o_.periodic_topics.empty()) {
+        if (static_cast<double>(mode->second) < o_.periodic_fraction * static_cast<double>(v.size() - 1)) continue;
+      } else if (std::find(o_.periodic_topics.begin(), o_.periodic_topics.end(), topic) == o_.periodic_topics.end()) {
+        continue;
+      }
       for (std::size_t i = 1; i < v.size(); ++i) {
         const std::uint64_t a = v[i - 1].log_time_ns, b = v[i].log_time_ns;
         if (b == a) {

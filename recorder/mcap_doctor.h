@@ -20,8 +20,11 @@ struct DoctorOptions {
   std::vector<std::string> required_metadata;     ///< metadata record names
   std::vector<std::string> required_attachments;  ///< attachment names
   std::vector<std::string> required_topics;       ///< channels that must exist and have messages
-  /// A channel is checked for gaps and repeated ticks when at least this fraction of its
-  /// message-to-message log-time steps equal its most common step [0.5, 1].
+  /// The channels written once per tick, checked for gaps and repeated ticks (their period is
+  /// their most common log-time step). Empty: every channel at least periodic_fraction of whose
+  /// message-to-message steps equal its most common step (for logs of unknown layout).
+  std::vector<std::string> periodic_topics;
+  /// See periodic_topics, [0.5, 1].
   double periodic_fraction = 0.9;
 };
 

@@ -32,7 +32,7 @@ function(biped_test name)
   endif()
 endfunction()
 
-foreach(sub robot controller sim recorder replay calib plot app sweep)
+foreach(sub robot controller sim recorder replay calib plot app sweep install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

@@ -8,6 +8,9 @@ if(TARGET biped::app)
   endforeach()
   # The closed-loop tests: each walk its own ctest test, run in parallel.
   biped_test(walk_loop_test SOURCES walk_loop_test.cpp LIBS biped::app DISCOVER)
+  # The 3D scene channels, decoded by the reference readers under Node.js (npm ci --prefix
+  # tests/recorder/node); one closed-loop walk.
+  biped_test(scene_messages_test SOURCES scene_messages_test.cpp LIBS biped::app TIMEOUT 300)
 endif()
 
 # The command line is exercised through the real binary.

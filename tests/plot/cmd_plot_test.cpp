@@ -56,6 +56,30 @@ TEST(CmdPlot, MissingChannelExitsZeroAndSaysWhich) {
   EXPECT_NE(read(temp_path("nos.txt")).find("has no channel /sensors"), std::string::npos) << read(temp_path("nos.txt"));
 }
 
+TEST(CmdPlot, VideoIsWrittenAndBadInputExitsTwo) {
+  const std::string log = temp_path("video.mcap"), video = temp_path("walk.mp4"), png = temp_path("frame.png");
+  biped::plot::testing::write_synthetic_log(log);
+  fs::remove(video);
+  ASSERT_EQ(run("plot " + log + " --video " + video + " --speed 2 --fps 10 --frame-png " + png + " --frame-time 2.5",
+                temp_path("video.txt")),
+            0)
+      << read(temp_path("video.txt"));
+  EXPECT_GT(fs::file_size(video), 1000u);
+  EXPECT_GT(fs::file_size(png), 1000u);
+  EXPECT_NE(read(temp_path("video.txt")).find("(20 frames of 1280x720"), std::string::npos) << read(temp_path("video.txt"));
+  // Unwritable path, unknown codec, a log without what the video needs: exit 2 with the reason.
+  EXPECT_EQ(run("plot " + log + " --video /nonexistent_h30v/walk.mp4", temp_path("v1.txt")), 2);
+  EXPECT_NE(read(temp_path("v1.txt")).find("/nonexistent_h30v/walk.mp4"), std::string::npos) << read(temp_path("v1.txt"));
+  EXPECT_EQ(run("plot " + log + " --video " + temp_path("c.mp4") + " --codec QQQQ", temp_path("v2.txt")), 2);
+  EXPECT_NE(read(temp_path("v2.txt")).find("codec 'QQQQ'"), std::string::npos) << read(temp_path("v2.txt"));
+  const std::string nolog = temp_path("video_nocontroller.mcap");
+  biped::plot::testing::SyntheticLog o;
+  o.omit = {"/controller"};
+  biped::plot::testing::write_synthetic_log(nolog, o);
+  EXPECT_EQ(run("plot " + nolog + " --video " + temp_path("n.mp4"), temp_path("v3.txt")), 2);
+  EXPECT_NE(read(temp_path("v3.txt")).find("has no channel /controller"), std::string::npos) << read(temp_path("v3.txt"));
+}
+
 TEST(CmdPlot, UnreadableLogExitsTwo) {
   const std::string bad = temp_path("bad.mcap");
   std::ofstream(bad) << "garbage";
