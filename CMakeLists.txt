@@ -67,11 +67,12 @@ add_subdirectory(calib)
 add_subdirectory(plot)
 add_subdirectory(app)
 add_subdirectory(sweep)
+add_subdirectory(cli)
 add_subdirectory(tests)
 add_subdirectory(bench)
 
 # ---- Install ------------------------------------------------------------------------------------
-# The `biped` command (app/) and the data it reads at run time; the libraries another project can
+# The `biped` command (cli/) and the data it reads at run time; the libraries another project can
 # link through find_package(biped): biped::robot, biped::robot_urdf and biped::controller (their
 # headers under include/biped/<folder>/, so that "controller/walking_controller.h" resolves as in
 # the source tree). Tests and benchmarks are not installed.

@@ -1,8 +1,7 @@
-# The edge of the system: configuration and scenario loading (yaml-cpp), the log layout, the walk
-# loop that connects simulator, controller and recorder, and the `biped` command (CLI11).
+# The edge of the system: configuration and scenario loading (yaml-cpp), the log layout, and the walk
+# loop that connects simulator, controller and recorder. The `biped` command is in cli/.
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(CLI11 REQUIRED)
 
 # Configuration and scenarios only (yaml-cpp): what plots and tools need to read a log's metadata.
 biped_library(config SOURCES config.cpp scenario.cpp PUBLIC_LIBS biped::robot yaml-cpp)
@@ -15,24 +14,9 @@ biped_library(app SOURCES params.cpp log_schema.cpp log_input.cpp scene_messages
 target_compile_definitions(biped_app PRIVATE BIPED_VERSION="${PROJECT_VERSION}"
                                              BIPED_GIT_REV="${BIPED_GIT_REV}")
 
-set(BIPED_CLI_SOURCES main.cpp)
-foreach(src cmd_log.cpp cmd_plot.cpp cmd_replay.cpp cmd_calib.cpp cmd_sweep.cpp cmd_tune.cpp)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
-    list(APPEND BIPED_CLI_SOURCES ${src})
-  endif()
-endforeach()
-add_executable(biped ${BIPED_CLI_SOURCES})
-target_compile_options(biped PRIVATE ${BIPED_WARNINGS})
-target_link_libraries(biped PRIVATE biped::app CLI11::CLI11)
-# Libraries of later folders (replay, plot, calib): linked when they exist (resolved at generate time).
-target_link_libraries(biped PRIVATE $<TARGET_NAME_IF_EXISTS:biped_replay> $<TARGET_NAME_IF_EXISTS:biped_plot_figures>
-                                    $<TARGET_NAME_IF_EXISTS:biped_plot> $<TARGET_NAME_IF_EXISTS:biped_calib>
-                                    $<TARGET_NAME_IF_EXISTS:biped_sweep>)
-
-# Installed: PREFIX/bin/biped, reading PREFIX/share/biped/data (installed by the root
+# The installed `biped` (cli/) reads PREFIX/share/biped/data (installed by the root
 # CMakeLists.txt): project_data_dir() looks there, relative to the executable, before the
 # source tree's data/ compiled in above, so that an installed binary never reads the source tree.
 file(RELATIVE_PATH BIPED_INSTALL_DATA_REL "/prefix/${CMAKE_INSTALL_BINDIR}"
      "/prefix/${CMAKE_INSTALL_DATADIR}/biped/data")
 target_compile_definitions(biped_config PRIVATE BIPED_INSTALL_DATA_REL="${BIPED_INSTALL_DATA_REL}")
-install(TARGETS biped RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

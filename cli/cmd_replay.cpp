@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "app/commands.h"
+#include "cli/commands.h"
 #include "app/config.h"
 #include "replay/replay.h"
 

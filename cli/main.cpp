@@ -10,7 +10,7 @@
 #include <fstream>
 #include <iostream>
 
-#include "app/commands.h"
+#include "cli/commands.h"
 #include "app/params.h"
 #include "app/scenario.h"
 #include "app/walk_loop.h"

@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "app/commands.h"
+#include "cli/commands.h"
 #include "robot/input_error.h"
 #include "sweep/report.h"
 #include "sweep/runner.h"

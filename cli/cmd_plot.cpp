@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "app/commands.h"
+#include "cli/commands.h"
 #include "plot/walk_figures.h"
 #include "plot/walk_video.h"
 #include "robot/input_error.h"

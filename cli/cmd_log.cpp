@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "app/commands.h"
+#include "cli/commands.h"
 #include "app/log_input.h"
 #include "app/scene_messages.h"
 #include "recorder/log_tools.h"

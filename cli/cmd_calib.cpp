@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "app/commands.h"
+#include "cli/commands.h"
 #include "calib/log_calibration.h"
 #include "robot/input_error.h"
 
