@@ -15,12 +15,9 @@
 #include "app/scenario.h"
 #include "app/walk_loop.h"
 #include "bench/bench_util.h"
+#include "replay/replay.h"
 #include "robot/input_error.h"
 #include "robot/urdf_loader.h"
-
-#if BIPED_BENCH_HAVE_REPLAY
-#include "replay/replay.h"
-#endif
 
 int main(int argc, char** argv) {
   using namespace biped;
@@ -34,13 +31,6 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-#if !BIPED_BENCH_HAVE_REPLAY
-  (void)repeats;
-  std::printf("bench_replay: TODO: the replay library (biped::replay, replay/replay.h) was not built "
-              "in this tree; nothing measured\n");
-  std::printf("RESULT replay speed=n/a\n");
-  return 0;
-#else
   try {
     std::string log_path = given_log;
     if (log_path.empty()) {
@@ -81,5 +71,4 @@ int main(int argc, char** argv) {
     return 2;
   }
   return 0;
-#endif
 }

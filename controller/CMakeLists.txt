@@ -1,14 +1,9 @@
 # The walking controller: pure computation on Eigen and the shared robot types (no files, no
-# urdfdom, no ODE). Sources other than kinematics.cpp are added by their own issues; they are
-# listed only when present so that the tree configures at every moment.
-set(CONTROLLER_SOURCES kinematics.cpp)
-foreach(src pattern_generator.cpp support_polygon.cpp swing_trajectory.cpp foot_admittance.cpp contact_detector.cpp attitude_estimator.cpp
-            walking_params.cpp walking_controller.cpp)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
-    list(APPEND CONTROLLER_SOURCES ${src})
-  endif()
-endforeach()
-biped_library(controller SOURCES ${CONTROLLER_SOURCES} PUBLIC_LIBS biped::robot)
+# urdfdom, no ODE).
+biped_library(controller SOURCES kinematics.cpp pattern_generator.cpp support_polygon.cpp swing_trajectory.cpp
+                                 foot_admittance.cpp contact_detector.cpp attitude_estimator.cpp walking_params.cpp
+                                 walking_controller.cpp
+              PUBLIC_LIBS biped::robot)
 
 # Installed and exported (find_package(biped) -> biped::controller); headers under
 # include/biped/controller/.

@@ -12,9 +12,5 @@ else()
 endif()
 find_package(nlohmann_json 3 REQUIRED)
 
-set(BIPED_RECORDER_SOURCES message.cpp mcap_format.cpp mcap_writer.cpp mcap_reader.cpp mcap_doctor.cpp)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/log_tools.cpp)
-  list(APPEND BIPED_RECORDER_SOURCES log_tools.cpp)
-endif()
-biped_library(recorder SOURCES ${BIPED_RECORDER_SOURCES}
+biped_library(recorder SOURCES message.cpp mcap_format.cpp mcap_writer.cpp mcap_reader.cpp mcap_doctor.cpp log_tools.cpp
               LIBS ${BIPED_ZSTD} nlohmann_json::nlohmann_json)

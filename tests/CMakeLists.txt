@@ -33,7 +33,5 @@ function(biped_test name)
 endfunction()
 
 foreach(sub robot controller sim recorder replay calib plot app sweep install)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
-    add_subdirectory(${sub})
-  endif()
+  add_subdirectory(${sub})
 endforeach()

@@ -16,11 +16,9 @@ biped_test(kinematics_test SOURCES kinematics_test.cpp
 target_include_directories(kinematics_test SYSTEM PRIVATE ${KDL_PARSER_INCLUDE_DIR} ${TINYXML_INCLUDE_DIR}
                            ${orocos_kdl_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 
-# Tests of the other controller sources, registered when their files exist.
+# Tests of the other controller sources.
 foreach(src pattern_generator support_polygon swing_trajectory foot_admittance contact_detector attitude_estimator)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src}_test.cpp)
-    biped_test(${src}_test SOURCES ${src}_test.cpp LIBS biped::controller biped::robot_urdf)
-  endif()
+  biped_test(${src}_test SOURCES ${src}_test.cpp LIBS biped::controller biped::robot_urdf)
 endforeach()
 
 # The walking controller is exercised with sensor frames from the real simulator (tests only).

@@ -2,8 +2,6 @@
 # them first with `npm ci --prefix tests/recorder/node` (the tests fail, not skip, without them).
 find_package(nlohmann_json 3 REQUIRED)
 foreach(t message mcap_format mcap_writer mcap_reader mcap_doctor log_tools)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.cpp)
-    biped_test(test_recorder_${t} SOURCES test_${t}.cpp
-               LIBS biped::recorder nlohmann_json::nlohmann_json LABELS recorder TIMEOUT 120)
-  endif()
+  biped_test(test_recorder_${t} SOURCES test_${t}.cpp
+             LIBS biped::recorder nlohmann_json::nlohmann_json LABELS recorder TIMEOUT 120)
 endforeach()
