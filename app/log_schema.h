@@ -14,7 +14,6 @@
 #include "recorder/message.h"
 #include "robot/input_error.h"
 #include "robot/sensor_frame.h"
-#include "sim/simulation.h"
 
 namespace biped::app {
 
@@ -36,7 +35,13 @@ struct MetadataNames {
   static constexpr const char* kUrdfAttachment = "robot.urdf";
 };
 
-/// Ground truth flattened for logging: fixed-size arrays plus every link's pose.
+/// Contact points per foot in a truth record: the simulator's sim::kMaxTruthContacts (checked
+/// where the record is filled from the simulator, in walk_loop.cpp), stated here so that the log
+/// layout and reading do not include the simulator.
+constexpr int kTruthRecordContacts = 16;
+
+/// Ground truth flattened for logging: fixed-size arrays plus every link's pose. Filled from
+/// sim::GroundTruth by the walk loop.
 struct TruthRecord {
   std::uint64_t tick = 0;
   double time_s = 0.0;
@@ -51,18 +56,13 @@ struct TruthRecord {
   std::array<double, 3> right_contact_torque_origin_nm{};
   std::array<double, 3> left_contact_torque_origin_nm{};
   std::array<double, 2> contact_count{};
-  std::array<double, 3 * sim::kMaxTruthContacts> right_contact_points_m{};
-  std::array<double, 3 * sim::kMaxTruthContacts> left_contact_points_m{};
+  std::array<double, 3 * kTruthRecordContacts> right_contact_points_m{};
+  std::array<double, 3 * kTruthRecordContacts> left_contact_points_m{};
   std::array<double, 2> zmp_m{};
   std::array<double, 7> right_sole_pose{};  ///< position (m), quaternion wxyz
   std::array<double, 7> left_sole_pose{};
   std::vector<double> link_poses;           ///< 7 per link (x y z qw qx qy qz), model link order
 };
-
-TruthRecord make_truth_record(const sim::GroundTruth& t);
-/// The same into `out`, reusing its link_poses storage (no allocation once it has the size):
-/// for the per-tick recording.
-void make_truth_record(const sim::GroundTruth& t, TruthRecord* out);
 
 template <class T, class V>
 void visit_truth_fields(T& r, V&& v) {
