@@ -66,6 +66,25 @@ struct Paired {
   int both = 0, only_a = 0, only_b = 0, neither = 0;
 };
 
+// Walked (true) or not per case group and variant.
+using ByGroup = std::map<std::string, std::map<std::string, bool>>;
+
+// Variant a against b on the groups both ran (and that `keep` accepts).
+template <class Keep>
+Paired pair_up(const ByGroup& by_group, const std::string& a, const std::string& b, Keep keep) {
+  Paired p;
+  for (const auto& [g, m] : by_group) {
+    if (!keep(g)) continue;
+    const auto x = m.find(a), y = m.find(b);
+    if (x == m.end() || y == m.end()) continue;
+    if (x->second && y->second) ++p.both;
+    else if (x->second) ++p.only_a;
+    else if (y->second) ++p.only_b;
+    else ++p.neither;
+  }
+  return p;
+}
+
 std::string paired_row(const Paired& p) {
   return std::to_string(p.both) + " | " + std::to_string(p.only_a) + " | " + std::to_string(p.only_b) + " | " +
          std::to_string(p.neither) + " | " + fmt("%.3g", mcnemar_exact_p(p.only_a, p.only_b));
@@ -280,7 +299,7 @@ std::string report_markdown(const ReportInput& a, const ReportInput* b, const st
 
   // Each variant against the first on the same case groups.
   if (variants.size() > 1) {
-    std::map<std::string, std::map<std::string, bool>> by_group;  // group -> variant -> walked
+    ByGroup by_group;
     for (const json& r : rs) {
       if (ran(r)) by_group[r.value("group", "")][r.value("variant", "")] = walked(r);
     }
@@ -288,15 +307,7 @@ std::string report_markdown(const ReportInput& a, const ReportInput* b, const st
          variants[0] + " only, by the variant only, by neither; two-sided exact McNemar p-value.\n\n";
     s += "| variant | both | " + variants[0] + " only | variant only | neither | McNemar p |\n|---|---|---|---|---|---|\n";
     for (std::size_t i = 1; i < variants.size(); ++i) {
-      Paired p;
-      for (const auto& [g, m] : by_group) {
-        const auto x = m.find(variants[0]), y = m.find(variants[i]);
-        if (x == m.end() || y == m.end()) continue;
-        if (x->second && y->second) ++p.both;
-        else if (x->second) ++p.only_a;
-        else if (y->second) ++p.only_b;
-        else ++p.neither;
-      }
+      const Paired p = pair_up(by_group, variants[0], variants[i], [](const std::string&) { return true; });
       s += "| " + variants[i] + " | " + paired_row(p) + " |\n";
     }
     s += "\n";
@@ -313,16 +324,7 @@ std::string report_markdown(const ReportInput& a, const ReportInput* b, const st
            "|---|---|---|---|---|---|---|\n";
       for (const std::string& e : entry_order) {
         for (std::size_t i = 1; i < variants.size(); ++i) {
-          Paired p;
-          for (const auto& [g, m] : by_group) {
-            if (entry_of[g] != e) continue;
-            const auto x = m.find(variants[0]), y = m.find(variants[i]);
-            if (x == m.end() || y == m.end()) continue;
-            if (x->second && y->second) ++p.both;
-            else if (x->second) ++p.only_a;
-            else if (y->second) ++p.only_b;
-            else ++p.neither;
-          }
+          const Paired p = pair_up(by_group, variants[0], variants[i], [&](const std::string& g) { return entry_of[g] == e; });
           if (p.both + p.only_a + p.only_b + p.neither > 0) s += "| " + e + " | " + variants[i] + " | " + paired_row(p) + " |\n";
         }
       }
