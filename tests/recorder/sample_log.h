@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <vector>
@@ -20,6 +21,18 @@
 #include "recorder/message.h"
 
 namespace biped::recorder::test {
+
+/// The bytes of a file (empty when unreadable).
+inline std::vector<std::uint8_t> slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+/// Writes the first n bytes of b to path (created or truncated): a damaged or cut copy of a log.
+inline void spit(const std::string& path, const std::vector<std::uint8_t>& b, std::size_t n) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(n));
+}
 
 inline double from_bits(std::uint64_t b) {
   double d;

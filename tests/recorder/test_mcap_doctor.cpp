@@ -17,15 +17,8 @@
 namespace biped::recorder {
 namespace {
 
-std::vector<std::uint8_t> slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void spit(const std::string& path, const std::vector<std::uint8_t>& b, std::size_t n) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(n));
-}
+using test::slurp;
+using test::spit;
 
 std::uint64_t le64(const std::vector<std::uint8_t>& b, std::size_t at) {
   std::uint64_t v = 0;
