@@ -12,6 +12,7 @@
 #include "controller/attitude_estimator.h"
 #include "controller/kinematics.h"
 #include "controller/telemetry.h"
+#include "controller/walk_schedule.h"
 #include "controller/walking_params.h"
 #include "recorder/mcap_reader.h"
 #include "recorder/message.h"

@@ -9,9 +9,6 @@
 
 namespace biped::controller {
 
-/// Walking phase of the state machine.
-enum class WalkPhase : int { kStand = 0, kDoubleSupport = 1, kSingleSupport = 2 };
-
 /// Maximum vertices of the logged support polygon.
 constexpr int kTelemetryPolygonVertices = 8;
 
@@ -19,7 +16,7 @@ constexpr int kTelemetryPolygonVertices = 8;
 struct Telemetry {
   std::uint64_t tick = 0;
   double time_s = 0.0;
-  std::int32_t phase = 0;            ///< WalkPhase
+  std::int32_t phase = 0;            ///< WalkPhase (walk_schedule.h)
   std::int32_t swing_foot = -1;      ///< Foot index swinging, -1 in double support
   std::int32_t step_index = 0;       ///< footprints completed
   // Pattern generator (x, y).
@@ -153,6 +150,28 @@ struct Event {
   double value = 0.0;               ///< displacement (m) or force (N) at detection
   std::array<double, 3> position_m{};  ///< sole position at the event (world)
   std::array<double, 3> target_m{};    ///< landing target after the event (world)
+};
+
+/// Maximum number of events one tick can emit.
+constexpr int kMaxEventsPerTick = 8;
+
+/// The events of one tick, appended as they happen (beyond kMaxEventsPerTick they are dropped).
+struct EventSink {
+  std::array<Event, kMaxEventsPerTick>* events = nullptr;
+  int* count = nullptr;
+  double t_s = 0.0;  ///< the tick's time
+  template <class Vec3>
+  void add(EventKind kind, int foot, int axis, double value, const Vec3& position, const Vec3& target) const {
+    if (*count >= kMaxEventsPerTick) return;
+    Event& e = (*events)[static_cast<std::size_t>((*count)++)];
+    e.t_s = t_s;
+    e.foot = foot;
+    e.kind = static_cast<int>(kind);
+    e.axis = axis;
+    e.value = value;
+    e.position_m = {position.x(), position.y(), position.z()};
+    e.target_m = {target.x(), target.y(), target.z()};
+  }
 };
 
 template <class T, class V>
