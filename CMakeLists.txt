@@ -47,17 +47,34 @@ if(EXISTS "${CMAKE_SOURCE_DIR}/.git/HEAD")
 endif()
 
 # biped_library(NAME SOURCES ... LIBS ...): one library per folder, exported as biped::NAME.
+# A library of the folder it is declared in. Its headers are included as "<folder>/<file>.h",
+# through an include folder of its own (build/include/<name>/<folder> links to the source
+# folder): a target sees the headers of its own folder and of the libraries it links, nothing
+# else, so a dependency that is not declared does not compile.
+# The include folder build/include/<link_name>/<folder> -> the source folder `source_dir`.
+function(biped_include_root out link_name source_dir)
+  get_filename_component(folder ${source_dir} NAME)
+  set(root ${CMAKE_BINARY_DIR}/include/${link_name})
+  file(MAKE_DIRECTORY ${root})
+  if(NOT EXISTS ${root}/${folder})
+    file(CREATE_LINK ${source_dir} ${root}/${folder} SYMBOLIC)
+  endif()
+  set(${out} ${root} PARENT_SCOPE)
+endfunction()
+
 function(biped_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PUBLIC_LIBS" ${ARGN})
   add_library(biped_${name} STATIC ${ARG_SOURCES})
   add_library(biped::${name} ALIAS biped_${name})
-  target_include_directories(biped_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
+  biped_include_root(include_root ${name} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(biped_${name} PUBLIC $<BUILD_INTERFACE:${include_root}>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/biped>)
   target_compile_options(biped_${name} PRIVATE ${BIPED_WARNINGS})
   target_link_libraries(biped_${name} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_LIBS})
 endfunction()
 
 enable_testing()
+add_subdirectory(base)
 add_subdirectory(robot)
 add_subdirectory(controller)
 add_subdirectory(sim)

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <system_error>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::app {
 

@@ -11,7 +11,7 @@
 #include "app/log_schema.h"
 #include "recorder/mcap_reader.h"
 #include "recorder/message.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "robot/robot_model.h"
 
 namespace biped::app {

@@ -12,7 +12,7 @@
 
 #include "controller/telemetry.h"
 #include "recorder/message.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "robot/sensor_frame.h"
 
 namespace biped::app {

@@ -4,7 +4,7 @@
 #include <limits>
 #include <utility>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::app {
 namespace {

@@ -10,8 +10,8 @@
 #include <sstream>
 #include <system_error>
 
-#include "robot/input_error.h"
-#include "robot/input_file.h"
+#include "base/input_error.h"
+#include "base/input_file.h"
 
 namespace biped::app {
 

@@ -23,7 +23,7 @@
 #include "app/walk_loop.h"
 #include "bench/bench_util.h"
 #include "controller/walking_controller.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "robot/urdf_loader.h"
 #include "sim/simulation.h"
 

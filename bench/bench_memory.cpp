@@ -16,7 +16,7 @@
 #include "app/scenario.h"
 #include "app/walk_loop.h"
 #include "bench/bench_util.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "robot/urdf_loader.h"
 
 int main(int argc, char** argv) {

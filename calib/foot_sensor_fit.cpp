@@ -6,7 +6,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::calib {
 namespace {

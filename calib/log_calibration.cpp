@@ -16,7 +16,7 @@
 #include "controller/walking_params.h"
 #include "recorder/mcap_reader.h"
 #include "recorder/message.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "robot/robot_model.h"
 #include "robot/sensor_frame.h"
 

@@ -4,6 +4,8 @@ find_package(CLI11 REQUIRED)
 
 add_executable(biped main.cpp cmd_log.cpp cmd_plot.cpp cmd_replay.cpp cmd_calib.cpp cmd_sweep.cpp)
 target_compile_options(biped PRIVATE ${BIPED_WARNINGS})
+biped_include_root(cli_include_root cli ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(biped PRIVATE ${cli_include_root})  # "cli/commands.h"
 target_link_libraries(biped PRIVATE biped::app CLI11::CLI11 biped::replay biped::plot_figures biped::plot
                                     biped::calib biped::sweep)
 # The binary stays at build/app/biped, where the README, docs, scripts and tests expect it.

@@ -12,7 +12,7 @@
 
 #include "cli/commands.h"
 #include "calib/log_calibration.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::app {
 

@@ -9,7 +9,7 @@
 #include "app/scene_messages.h"
 #include "recorder/log_tools.h"
 #include "recorder/mcap_doctor.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::app {
 

@@ -19,7 +19,7 @@
 #include "cli/commands.h"
 #include "plot/walk_figures.h"
 #include "plot/walk_video.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::app {
 

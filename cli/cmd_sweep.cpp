@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "sweep/report.h"
 #include "sweep/runner.h"
 #include "sweep/slurm.h"

@@ -14,7 +14,7 @@
 #include "app/params.h"
 #include "app/scenario.h"
 #include "app/walk_loop.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "robot/urdf_loader.h"
 #include "sim/simulation.h"
 

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::controller {
 namespace {

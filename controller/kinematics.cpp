@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::controller {
 namespace {

@@ -44,8 +44,8 @@ ReactiveSwing::ReactiveSwing(const ReactiveParams& params, const SwingParams& sw
       com_height_m_(com_height_m),
       timing_(params.timing(kControlPeriod_s)),
       swing_(swing),
-      feet_{Foot{make_admittance(params), ContactDetector(params.detector())},
-            Foot{make_admittance(params), ContactDetector(params.detector())}} {}
+      feet_{Foot{make_admittance(params), ContactDetector(params.detector()), Eigen::Vector3d::Zero(), Obstacle{}},
+            Foot{make_admittance(params), ContactDetector(params.detector()), Eigen::Vector3d::Zero(), Obstacle{}}} {}
 
 FootMode ReactiveSwing::swing_mode() const {
   if (mode_ != FootMode::kSwing) return mode_;

@@ -48,7 +48,8 @@ class Stabilizer {
 
   /// Foot damping rotation of `foot` (roll, pitch), rad.
   const RollPitch& damping_rad(int foot) const { return feet_[static_cast<std::size_t>(foot)].damping; }
-  /// Height difference of the feet from the force difference control (left up, right down by half), m.
+  /// Height difference of the feet from the force difference control, m: positive lowers the left
+  /// sole and raises the right one by half of it each (the left foot is to carry more).
   double force_difference_m() const { return force_difference_m_; }
   /// Waist roll and pitch correction of the posture control, rad.
   const RollPitch& posture_rad() const { return posture_rad_; }

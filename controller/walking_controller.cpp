@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::controller {
 namespace {
@@ -36,7 +36,6 @@ PatternPlannerParams planner_params(const ControllerParams& p, const FootGeometr
   pp.anchor = {g.ankle_in_sole_m, p.zmp_forward_offset_m, p.zmp_inward_offset_m};
   pp.lookahead_steps = p.lookahead_steps;
   pp.final_shift_s = p.final_shift_s;
-  pp.measured_state_at_landing = p.measured_state_at_landing;
   pp.measured_state_gain = p.measured_state_gain;
   pp.measured_state_band_m = p.measured_state_band_m;
   pp.measured_state_band_m_s = p.measured_state_band_m_s;

@@ -4,23 +4,16 @@
 #include <sstream>
 #include <string>
 
-#include "robot/input_error.h"
+#include "base/range_check.h"
 
 namespace biped::controller {
 namespace {
 
 void check(bool ok, const std::string& key, double value, const std::string& expected) {
-  if (ok) return;
-  std::ostringstream os;
-  os << key << " = " << value << ": expected " << expected;
-  throw InputError(os.str());
+  check_input(ok, key, value, expected);
 }
 
-void range(const std::string& key, double v, double lo, double hi) {
-  std::ostringstream r;
-  r << "a number in [" << lo << ", " << hi << "]";
-  check(std::isfinite(v) && v >= lo && v <= hi, key, v, r.str());
-}
+void range(const std::string& key, double v, double lo, double hi) { check_range(key, v, lo, hi); }
 
 }  // namespace
 

@@ -2,7 +2,7 @@
 # headers are OpenCV-free, so users of biped::plot need not see it).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 biped_library(plot SOURCES style.cpp ticks.cpp figure.cpp series.cpp demo.cpp sweep_figures.cpp
-              LIBS ${OpenCV_LIBS})
+              PUBLIC_LIBS biped::base LIBS ${OpenCV_LIBS})
 target_include_directories(biped_plot SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 # The figures of a walk log (`biped plot`, and `biped walk` after a walk): reads the MCAP through

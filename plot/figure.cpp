@@ -12,7 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::plot {
 

@@ -5,7 +5,7 @@
 #include <set>
 #include <sstream>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::plot {
 

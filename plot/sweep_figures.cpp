@@ -7,7 +7,7 @@
 #include <sstream>
 #include <utility>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::plot {
 

@@ -14,7 +14,7 @@
 #include "app/scenario.h"
 #include "plot/series.h"
 #include "plot/walk_scene.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "robot/urdf_loader.h"
 
 namespace biped::plot {

@@ -8,7 +8,7 @@
 
 #include "recorder/mcap_reader.h"
 #include "recorder/message.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::plot {
 

@@ -6,7 +6,7 @@
 #include <limits>
 #include <set>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "robot/urdf_loader.h"
 
 namespace biped::plot::scene {

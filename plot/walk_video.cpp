@@ -16,7 +16,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "plot/walk_scene.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "robot/urdf_loader.h"
 
 namespace biped::plot {

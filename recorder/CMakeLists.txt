@@ -13,4 +13,4 @@ endif()
 find_package(nlohmann_json 3 REQUIRED)
 
 biped_library(recorder SOURCES message.cpp mcap_format.cpp mcap_writer.cpp mcap_reader.cpp mcap_doctor.cpp log_tools.cpp
-              LIBS ${BIPED_ZSTD} nlohmann_json::nlohmann_json)
+              LIBS ${BIPED_ZSTD} nlohmann_json::nlohmann_json PUBLIC_LIBS biped::base)

@@ -12,8 +12,8 @@
 
 #include "recorder/mcap_writer.h"
 #include "recorder/message.h"
-#include "robot/input_error.h"
-#include "robot/input_file.h"
+#include "base/input_error.h"
+#include "base/input_file.h"
 
 namespace biped::recorder {
 namespace {

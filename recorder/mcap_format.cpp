@@ -3,7 +3,7 @@
 #include <array>
 #include <cstring>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::recorder::mcap {
 

@@ -7,8 +7,8 @@
 #include <cstring>
 
 #include "recorder/mcap_format.h"
-#include "robot/input_error.h"
-#include "robot/input_file.h"
+#include "base/input_error.h"
+#include "base/input_file.h"
 
 namespace biped::recorder {
 

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::recorder {
 namespace {

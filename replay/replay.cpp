@@ -18,7 +18,7 @@
 #include "recorder/mcap_reader.h"
 #include "recorder/mcap_writer.h"
 #include "recorder/message.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 #ifndef BIPED_VERSION
 #define BIPED_VERSION "0.0.0"

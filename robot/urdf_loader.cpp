@@ -9,8 +9,8 @@
 #include <functional>
 #include <sstream>
 
-#include "robot/input_error.h"
-#include "robot/input_file.h"
+#include "base/input_error.h"
+#include "base/input_file.h"
 
 namespace biped {
 namespace {

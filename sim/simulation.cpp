@@ -8,7 +8,7 @@
 
 #include <ode/threading_impl.h>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::sim {
 namespace {

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "plot/sweep_figures.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "sweep/runner.h"
 #include "sweep/stats.h"
 

@@ -20,7 +20,7 @@
 
 #include "app/params.h"
 #include "app/scenario.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "robot/urdf_loader.h"
 
 namespace biped::sweep {

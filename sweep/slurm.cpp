@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::sweep {
 namespace {

@@ -16,7 +16,7 @@
 #include "app/scenario.h"
 #include "controller/swing_trajectory.h"
 #include "controller/walking_controller.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "robot/urdf_loader.h"
 #include "sim/simulation.h"
 #include "sweep/terrain_gen.h"

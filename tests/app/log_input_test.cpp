@@ -10,7 +10,7 @@
 #include <string>
 
 #include "recorder/mcap_writer.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::app {
 namespace {

@@ -8,7 +8,7 @@
 #include <random>
 
 #include "calib/foot_sensor_fit.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::calib {
 namespace {

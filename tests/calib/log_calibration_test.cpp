@@ -22,7 +22,7 @@
 #include "recorder/mcap_reader.h"
 #include "recorder/mcap_writer.h"
 #include "recorder/message.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "robot/urdf_loader.h"
 
 namespace biped::calib {

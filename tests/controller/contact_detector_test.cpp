@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "controller/foot_admittance.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 #include "tests/support/alloc_counter.h"
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 #include "tests/support/alloc_counter.h"
 

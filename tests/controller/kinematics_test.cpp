@@ -19,7 +19,7 @@
 #include <random>
 #include <string>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "robot/urdf_loader.h"
 
 #include "tests/support/alloc_counter.h"

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::controller {
 namespace {

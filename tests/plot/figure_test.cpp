@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::plot {
 namespace {

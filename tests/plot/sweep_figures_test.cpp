@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::plot {
 namespace {

@@ -10,7 +10,7 @@
 #include <iterator>
 #include <sstream>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "synthetic_log.h"
 
 namespace biped::plot {

@@ -6,7 +6,7 @@
 
 #include <fstream>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "synthetic_log.h"
 
 namespace biped::plot {

@@ -14,7 +14,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "synthetic_log.h"
 
 namespace biped::plot {

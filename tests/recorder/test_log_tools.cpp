@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "recorder/mcap_reader.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "sample_log.h"
 
 namespace biped::recorder {

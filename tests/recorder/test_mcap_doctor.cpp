@@ -11,7 +11,7 @@
 
 #include "recorder/log_tools.h"
 #include "recorder/mcap_reader.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "sample_log.h"
 
 namespace biped::recorder {

@@ -6,7 +6,7 @@
 
 #include <cstring>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::recorder::mcap {
 namespace {

@@ -14,7 +14,7 @@
 #include <random>
 
 #include "recorder/mcap_writer.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "sample_log.h"
 
 namespace biped::recorder {

@@ -10,7 +10,7 @@
 #include <set>
 
 #include "recorder/mcap_reader.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "sample_log.h"
 
 namespace biped::recorder {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "sample_log.h"
 
 namespace biped::recorder {

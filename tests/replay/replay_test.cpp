@@ -21,7 +21,7 @@
 #include "recorder/mcap_reader.h"
 #include "recorder/mcap_writer.h"
 #include "replay/replay.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "robot/urdf_loader.h"
 
 namespace biped::replay {

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 #include <thread>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "robot/urdf_loader.h"
 
 namespace biped::sim {

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 #include "sweep/runner.h"
 
 namespace biped::sweep {

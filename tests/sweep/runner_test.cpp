@@ -15,7 +15,7 @@
 #include <map>
 #include <thread>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::sweep {
 namespace {
@@ -23,9 +23,10 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
-// A fresh folder of this test's own (ctest runs the tests of this file in parallel).
+// A fresh folder of this test's own (ctest runs the tests of this file in parallel, and other
+// checkouts may run the same test at the same time: the process id keeps them apart).
 std::string temp_dir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "sweep_runner_test/" +
+  const std::string d = ::testing::TempDir() + "sweep_runner_test/" + std::to_string(::getpid()) + "/" +
                         ::testing::UnitTest::GetInstance()->current_test_info()->name() + "/" + name;
   fs::remove_all(d);
   fs::create_directories(d);

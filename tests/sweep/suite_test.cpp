@@ -9,7 +9,7 @@
 
 #include "app/params.h"
 #include "app/scenario.h"
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped::sweep {
 namespace {

@@ -9,7 +9,7 @@
 #include <cstring>
 #include <string>
 
-#include "robot/input_error.h"
+#include "base/input_error.h"
 
 namespace biped {
 
