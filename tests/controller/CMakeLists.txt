@@ -16,8 +16,11 @@ biped_test(kinematics_test SOURCES kinematics_test.cpp
 target_include_directories(kinematics_test SYSTEM PRIVATE ${KDL_PARSER_INCLUDE_DIR} ${TINYXML_INCLUDE_DIR}
                            ${orocos_kdl_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 
-# Tests of the other controller sources.
-foreach(src pattern_generator support_polygon swing_trajectory foot_admittance contact_detector attitude_estimator)
+# Tests of the other controller sources. The components of the walking controller
+# (walk_schedule ... foot_rolling) are fed hand-made inputs (component_inputs.h), no simulator.
+foreach(src pattern_generator support_polygon swing_trajectory foot_admittance contact_detector attitude_estimator
+            walk_schedule foot_geometry state_estimator pattern_planner reactive_swing stabilizer terrain_adaptation
+            foot_rolling)
   biped_test(${src}_test SOURCES ${src}_test.cpp LIBS biped::controller biped::robot_urdf)
 endforeach()
 
