@@ -25,6 +25,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include "robot/sensor_frame.h"
 
 namespace biped::controller {
 
@@ -54,7 +55,7 @@ struct FootAdmittanceGains {
 
 /// Fixed settings of one foot's admittance.
 struct FootAdmittanceParams {
-  double dt_s = 0.005;  ///< control period
+  double dt_s = kControlPeriod_s;  ///< control period
   /// |x_c| is clamped to this per world axis (m); the velocity pushing further is zeroed.
   std::array<double, 3> max_displacement_m{0.04, 0.04, 0.04};
   /// Throws biped::InputError naming the field, its value and the allowed range.
@@ -65,7 +66,7 @@ struct FootAdmittanceParams {
 class AdmittanceAxis {
  public:
   /// Preconditions (asserted): dt_s > 0, max_displacement_m > 0.
-  explicit AdmittanceAxis(double dt_s = 0.005, double max_displacement_m = 0.04);
+  explicit AdmittanceAxis(double dt_s = kControlPeriod_s, double max_displacement_m = 0.04);
 
   /// Sets the gains (validated by the caller; asserted); recomputes the discrete model only
   /// if they differ from the current ones. Displacement and velocity are kept.
@@ -140,7 +141,7 @@ struct DampingAxisGains {
 
 /// Settings of the foot damping controller (roll and pitch of one foot).
 struct FootDampingParams {
-  double dt_s = 0.005;              ///< control period
+  double dt_s = kControlPeriod_s;              ///< control period
   double max_angle_rad = 0.1745;    ///< |delta| clamp (10 deg)
   std::array<DampingAxisGains, 2> axis{};  ///< 0 roll (about x), 1 pitch (about y)
   /// Throws biped::InputError naming the field, its value and the allowed range.

@@ -60,6 +60,7 @@
 #include <cstdint>
 
 #include "controller/support_polygon.h"
+#include "robot/sensor_frame.h"
 
 namespace biped::controller {
 
@@ -73,7 +74,7 @@ struct PatternGeneratorParams {
   /// Gravity, m/s^2. Allowed [1, 100].
   double gravity_m_s2 = 9.81;
   /// Control period dT, s (one step() per period). Allowed [1e-4, 0.1].
-  double control_period_s = 0.005;
+  double control_period_s = kControlPeriod_s;
   /// Magnitude of the fast feedback pole, 1/s: poles at {-w, -w, -this}. Allowed [0.1, 1000].
   double feedback_fast_pole_per_s = 50.0;
 

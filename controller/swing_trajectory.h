@@ -14,6 +14,7 @@
 #include <array>
 #include <limits>
 #include <optional>
+#include "robot/sensor_frame.h"
 
 namespace biped::controller {
 
@@ -109,7 +110,7 @@ AxisSample quintic_sample(const AxisSample& from, const AxisSample& to, double d
 
 /// Parameters of the swing-foot motion. Times in seconds, lengths in metres.
 struct SwingParams {
-  double dt_s = 0.005;                  ///< control period (the paper's dT)
+  double dt_s = kControlPeriod_s;                  ///< control period (the paper's dT)
   double swing_height_m = 0.035;         ///< apex above the higher of start and target soles
   double descent_speed_m_s = 0.25;      ///< constant vertical speed before (and after) landing
   double constant_descent_s = 0.06;     ///< duration of the constant-velocity period before landing
@@ -291,7 +292,7 @@ enum class LateDoubleSupportRule {
 
 /// Parameters of the timing update.
 struct SupportTimingParams {
-  double dt_s = 0.005;  ///< extension per tick (the paper's dT)
+  double dt_s = kControlPeriod_s;  ///< extension per tick (the paper's dT)
   NextDoubleSupportRule rule = NextDoubleSupportRule::kPaperEq16;
   /// Lower bound on the next double support after an early contact (0 = none).
   double min_next_double_support_s = 0.0;
