@@ -8,7 +8,7 @@ biped_library(config SOURCES config.cpp scenario.cpp PUBLIC_LIBS biped::robot ya
 target_compile_definitions(biped_config PRIVATE BIPED_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 
 # Parameter binding, log layout and the walk loop: simulator + controller + recorder.
-biped_library(app SOURCES params.cpp log_schema.cpp log_input.cpp scene_messages.cpp walk_loop.cpp
+biped_library(app SOURCES params.cpp param_migrations.cpp log_schema.cpp log_input.cpp scene_messages.cpp walk_loop.cpp
               PUBLIC_LIBS biped::config biped::robot_urdf biped::sim biped::controller biped::recorder
                           nlohmann_json::nlohmann_json)
 target_compile_definitions(biped_app PRIVATE BIPED_VERSION="${PROJECT_VERSION}"

@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "robot/input_error.h"
+#include "robot/param_schema.h"
 
 namespace biped::app {
 
@@ -552,7 +553,11 @@ void ParamSet::override(const std::string& key, const std::string& value_text,
   }
   Value v = parse_value(key, value_text, source);
   const Value& old = found->second;
-  if (v.kind != old.kind || v.item_kinds != old.item_kinds) {
+  // `inherit` stands for a number (an optional number's "no value of its own"): an override may
+  // switch between the two; whether the key takes `inherit` is its binder's business.
+  const auto inherit = [](const Value& x) { return x.kind == ParamKind::kString && x.scalar == params::kInherit; };
+  const bool number_or_inherit = (v.kind == ParamKind::kNumber && inherit(old)) || (inherit(v) && old.kind == ParamKind::kNumber);
+  if (!number_or_inherit && (v.kind != old.kind || v.item_kinds != old.item_kinds)) {
     throw InputError(source + ": " + key + " = " + v.text + ": expected " +
                      describe_value_type(old.kind, old.item_kinds) + ", like the default " +
                      old.text + " (" + old.source + ")");

@@ -61,7 +61,9 @@ class ParamSet {
 
   /// Replaces the value of a known key. Throws InputError for an unknown key (suggesting the
   /// closest known key) or a value whose type differs from the current one (number, bool, string,
-  /// list; lists must keep their length and element types). The message starts with `source`.
+  /// list; lists must keep their length and element types). A number and the word `inherit` (an
+  /// optional number's "no value of its own", robot/param_schema.h) may replace each other;
+  /// the binder says whether the key takes it. The message starts with `source`.
   void override(const std::string& key, const std::string& value_text, const std::string& source);
 
   /// override() for each entry, in order.

@@ -1,5 +1,6 @@
 #include "app/log_input.h"
 
+#include "app/param_migrations.h"
 #include "robot/urdf_loader.h"
 
 namespace biped::app {
@@ -32,6 +33,41 @@ const recorder::MetadataRecord* find_metadata(const std::vector<recorder::Metada
     if (r.name == name) return &r;
   }
   return nullptr;
+}
+
+int param_schema_version(const std::vector<recorder::MetadataRecord>& metadata, const std::string& path) {
+  const recorder::MetadataRecord* r = find_metadata(metadata, MetadataNames::kParamSchema);
+  if (r == nullptr) return 0;
+  const auto it = r->values.find("version");
+  const std::string text = it == r->values.end() ? "" : it->second;
+  int v = -1;
+  const bool digits = !text.empty() && text.size() < 9 && text.find_first_not_of("0123456789") == std::string::npos;
+  if (digits) v = std::stoi(text);
+  if (!digits) {
+    throw InputError(path + ": metadata '" + std::string(MetadataNames::kParamSchema) + "' version = '" + text +
+                     "': expected a non-negative integer (the parameter schema version)");
+  }
+  if (v > kParamSchemaVersion) {
+    throw InputError(path + ": parameter schema version " + text + " is newer than this build's (" +
+                     std::to_string(kParamSchemaVersion) +
+                     "): this build does not know what the log's parameters mean; read it with a build of that version or later");
+  }
+  return v;
+}
+
+LogParams read_log_params(const std::vector<recorder::MetadataRecord>& metadata, const std::string& path) {
+  const recorder::MetadataRecord* md = find_metadata(metadata, MetadataNames::kParams);
+  if (md == nullptr || md->values.empty()) {
+    throw InputError(path + ": no '" + std::string(MetadataNames::kParams) + "' metadata record: the parameters are unknown");
+  }
+  LogParams out;
+  out.schema_version = param_schema_version(metadata, path);
+  std::vector<ParamEntry> entries;
+  for (const auto& [k, v] : md->values) entries.push_back({k, v, path + " (params metadata)"});
+  out.params = from_entries(entries);
+  out.notes = migrate_params(out.params, out.schema_version, path);
+  out.migrated = out.schema_version < kParamSchemaVersion;
+  return out;
 }
 
 RobotModel robot_model_from_log(recorder::McapReader& reader, const std::string& path) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/config.h"
 #include "app/log_schema.h"
 #include "recorder/mcap_reader.h"
 #include "recorder/message.h"
@@ -51,6 +52,25 @@ void decode_message_into(const InChannel& c, const recorder::MessageView& m, V v
 /// The metadata record called `name`, or nullptr.
 const recorder::MetadataRecord* find_metadata(const std::vector<recorder::MetadataRecord>& metadata,
                                               const std::string& name);
+
+/// The parameter schema version of a log's "params" (metadata "param_schema", "version"); 0 when
+/// the log has no such record (written before versions). Throws InputError naming the path when
+/// the version is not a non-negative integer, or is newer than this build's kParamSchemaVersion
+/// (this build cannot know what such parameters mean).
+int param_schema_version(const std::vector<recorder::MetadataRecord>& metadata, const std::string& path);
+
+/// A log's parameters as this build reads them.
+struct LogParams {
+  ParamSet params;                 ///< the "params" record (sources "PATH (params metadata)"), migrated
+  int schema_version = 0;          ///< the log's parameter schema version
+  bool migrated = false;           ///< schema_version is older than this build's: read through migrations
+  std::vector<std::string> notes;  ///< what migrate_params() changed, one line each
+};
+
+/// The "params" record of a log rebuilt as a ParamSet and brought to this build's parameter
+/// schema by migrate_params() (app/param_migrations.h). Throws InputError naming the path when
+/// the record is missing or empty, or as param_schema_version() does.
+LogParams read_log_params(const std::vector<recorder::MetadataRecord>& metadata, const std::string& path);
 
 /// The robot model from the log's URDF attachment. Throws InputError naming the path when the
 /// attachment is missing or does not parse.

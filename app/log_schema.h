@@ -30,6 +30,9 @@ struct Topics {
 struct MetadataNames {
   static constexpr const char* kScenario = "scenario";     ///< name, source, effective YAML
   static constexpr const char* kParams = "params";         ///< every parameter after overrides
+  /// "version": the parameter schema version of "params" (app/param_migrations.h); absent in
+  /// logs written before versions.
+  static constexpr const char* kParamSchema = "param_schema";
   static constexpr const char* kBuild = "build";           ///< version, git revision, compiler
   static constexpr const char* kRun = "run";               ///< seed, duration, mode
   static constexpr const char* kUrdfAttachment = "robot.urdf";

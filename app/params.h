@@ -1,23 +1,26 @@
 // Binds the flat parameter set (data/params/*.yaml after overrides) and a scenario to the plain
-// parameter structs of the simulator and the controller. The only place that knows both the
-// dotted keys and the structs.
+// parameter structs of the simulator and the controller, through the structs' declarations
+// (their visit, robot/param_schema.h): the only place that knows both the dotted keys' values
+// and the structs. The default parameter files are generated from the same declarations.
 #pragma once
 
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "app/config.h"
 #include "app/scenario.h"
 #include "controller/walking_params.h"
+#include "robot/param_schema.h"
 #include "sim/simulation.h"
 
 namespace biped::app {
 
-/// Simulator parameters from the `sim.*` keys. Throws InputError naming the key.
+/// Simulator parameters from the `sim.*` keys, each read as its declaration says. Throws
+/// InputError "SOURCE: KEY = VALUE: expected ..." for a missing key or a bad value.
 sim::SimParams bind_sim_params(const ParamSet& p);
 
-/// Controller parameters from the `controller.*` keys. Throws InputError naming the key.
+/// Controller parameters from the `controller.*` keys (an optional number may be `inherit`), each
+/// read as its declaration says, then validated. Throws InputError naming the source and the key.
 controller::ControllerParams bind_controller_params(const ParamSet& p);
 
 /// The footstep plan of a scenario (disabled when it has no walk section).
@@ -33,18 +36,22 @@ ParamSet load_params_for(const Scenario& s);
 /// Throws InputError when `p` has keys that no binder read (a parameter file typo).
 void check_all_used(const ParamSet& p);
 
-/// A log's parameters (rebuilt with from_entries()) lack the `controller.*` keys added after the
-/// build that wrote it: adds each such key with the current parameter files' value (source
-/// "current default from FILE:LINE, not in LOG_PATH") and returns one warning per added key, in
-/// key order ("LOG_PATH: parameter KEY is not in the log (...): the current default VALUE is
-/// used"), so that replay and calibration can still read an older log and say what they assumed.
-/// A key whose default changed the controller's behaviour when it was added (listed by
-/// controller_keys_added_with_new_behaviour()) gets the value that reproduces the older walk
-/// instead, and its warning says so and names the current default.
-std::vector<std::string> add_missing_controller_defaults(ParamSet& from_log, const std::string& log_path);
+/// The sections of the parameter files, one file each: "controller" (data/params/controller.yaml)
+/// and "sim" (data/params/sim.yaml).
+const std::vector<std::string>& param_sections();
 
-/// The `controller.*` keys whose default changes what the controller did before they existed,
-/// each with the value that reproduces that behaviour (e.g. release_capture_gain 0).
-const std::vector<std::pair<std::string, std::string>>& controller_keys_added_with_new_behaviour();
+/// Every declared parameter with its default, in declaration order: the controller's, then
+/// the simulator's (groups included, marked as such).
+const std::vector<params::Description>& declared_params();
+
+/// What a declared parameter accepts, short: "[0.5, 0.9]", "(0, 0.3]", "integer in [1, 12]",
+/// "[1, 100000] or inherit (= KEY)", "one of world_step | quick_step".
+std::string short_allowed(const params::Description& d);
+
+/// The default parameter file of a section (see param_sections()) as `biped params --yaml
+/// SECTION` prints it: a header saying how it is generated, then each key with its one-line doc,
+/// unit and range as a comment above it. data/params/SECTION.yaml is this text (tested). Throws
+/// InputError for an unknown section.
+std::string param_file_yaml(const std::string& section);
 
 }  // namespace biped::app

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/log_schema.h"
+#include "app/param_migrations.h"
 #include "app/params.h"
 #include "app/scene_messages.h"
 #include "controller/kinematics.h"
@@ -198,6 +199,7 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
     std::map<std::string, std::string> pm;
     for (const ParamEntry& e : params.entries()) pm[e.key] = e.value_text;
     log->add_metadata(MetadataNames::kParams, pm);
+    log->add_metadata(MetadataNames::kParamSchema, {{"version", std::to_string(kParamSchemaVersion)}});
     log->add_metadata(MetadataNames::kBuild, {{"version", BIPED_VERSION},
                                               {"git_revision", BIPED_GIT_REV},
                                               {"compiler", __VERSION__},

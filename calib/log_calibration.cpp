@@ -85,11 +85,9 @@ LogSamples read_swing_samples(const std::string& path, const LogCalibrationOptio
     throw InputError(path + ": no '" + std::string(app::MetadataNames::kParams) +
                      "' metadata record: not a biped walk log (the controller parameters are unknown)");
   }
-  std::vector<app::ParamEntry> entries;
-  for (const auto& [k, v] : md_params->values) entries.push_back({k, v, path + " (params metadata)"});
-  app::ParamSet param_set = app::from_entries(entries);
-  out.warnings = app::add_missing_controller_defaults(param_set, path);
-  const controller::ControllerParams params = app::bind_controller_params(param_set);
+  app::LogParams log_params = app::read_log_params(metadata, path);
+  out.warnings = log_params.notes;
+  const controller::ControllerParams params = app::bind_controller_params(log_params.params);
   out.current = {params.reactive.vertical_detect_n, params.reactive.vertical_release_n,
                  params.reactive.horizontal_detect_m, params.reactive.horizontal_release_m};
   out.swing_stiffness_n_m = params.reactive.swing_stiffness_n_m;

@@ -2,7 +2,7 @@
 # sweep/, each of which it links directly.
 find_package(CLI11 REQUIRED)
 
-add_executable(biped main.cpp cmd_log.cpp cmd_plot.cpp cmd_replay.cpp cmd_calib.cpp cmd_sweep.cpp)
+add_executable(biped main.cpp cmd_log.cpp cmd_plot.cpp cmd_replay.cpp cmd_calib.cpp cmd_sweep.cpp cmd_params.cpp)
 target_compile_options(biped PRIVATE ${BIPED_WARNINGS})
 target_link_libraries(biped PRIVATE biped::app CLI11::CLI11 biped::replay biped::plot_figures biped::plot
                                     biped::calib biped::sweep)

@@ -1,5 +1,5 @@
-// Subcommands that work on logs (replay, diff, export, info, recover, plot, calib), registered on the
-// `biped` command line. Each sets `rc` to its exit code.
+// Subcommands that work on logs (replay, diff, export, info, recover, plot, calib), sweeps and
+// the parameters, registered on the `biped` command line. Each sets `rc` to its exit code.
 #pragma once
 
 #include <string>
@@ -18,6 +18,9 @@ void add_replay_command(CLI::App& cli, int& rc);
 
 /// Adds `biped calib` (cmd_calib.cpp).
 void add_calib_command(CLI::App& cli, int& rc);
+
+/// Adds `biped params` (cmd_params.cpp).
+void add_params_command(CLI::App& cli, int& rc);
 
 /// Adds `biped sweep` and its subcommands (cmd_sweep.cpp).
 void add_sweep_command(CLI::App& cli, int& rc);

@@ -1,5 +1,6 @@
 // The `biped` command: one executable with subcommands (sim, walk, replay, diff, export, info,
-// doctor, recover, plot, calib). Bad input is an InputError caught here: message on stderr, exit code 2.
+// doctor, recover, plot, calib, sweep, params). Bad input is an InputError caught here: message on
+// stderr, exit code 2.
 #include <CLI/CLI.hpp>
 
 #include <unistd.h>
@@ -158,6 +159,7 @@ int main(int argc, char** argv) {
 
   add_log_commands(cli, rc);
   add_sweep_command(cli, rc);
+  add_params_command(cli, rc);
 
   // An unknown first word is named, with the commands there are (CLI11 would only say that an
   // argument was not expected).

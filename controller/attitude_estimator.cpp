@@ -1,27 +1,12 @@
 #include "controller/attitude_estimator.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "robot/input_error.h"
 
 namespace biped::controller {
-namespace {
 
-void check(const char* field, double value, bool ok, const char* range) {
-  if (ok) return;
-  std::ostringstream msg;
-  msg << "AttitudeEstimatorParams." << field << " = " << value << " is outside the allowed range " << range;
-  throw InputError(msg.str());
-}
-
-}  // namespace
-
-void AttitudeEstimatorParams::validate() const {
-  check("accel_correction_gain_1_s", accel_correction_gain_1_s,
-        accel_correction_gain_1_s >= 0.0 && accel_correction_gain_1_s <= 100.0, "[0, 100]");
-  check("accel_gate_m_s2", accel_gate_m_s2, accel_gate_m_s2 > 0.0 && accel_gate_m_s2 <= 100.0, "(0, 100]");
-}
+void AttitudeEstimatorParams::validate() const { params::check(*this, "AttitudeEstimatorParams"); }
 
 AttitudeEstimator::AttitudeEstimator(const AttitudeEstimatorParams& params, double dt_s, double gravity_m_s2)
     : params_(params), dt_s_(dt_s), gravity_m_s2_(gravity_m_s2) {

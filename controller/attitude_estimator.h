@@ -8,16 +8,30 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "robot/param_schema.h"
+
 namespace biped::controller {
 
 struct AttitudeEstimatorParams {
-  /// Read the sensor frame's ideal attitude (the simulator's truth, an oracle) instead of
-  /// running the filter: the reference the filter is compared against.
   bool ideal = true;
-  double accel_correction_gain_1_s = 0.01;  ///< rate at which the accelerometer corrects the tilt, 1/s, >= 0
-  double accel_gate_m_s2 = 1.5;              ///< the accelerometer corrects only while | |a| - g | is below this, > 0
+  double accel_correction_gain_1_s = 0.01;
+  double accel_gate_m_s2 = 1.5;
   /// Throws biped::InputError naming the field, its value and the allowed range.
   void validate() const;
+
+  /// The parameter-file keys (controller.attitude.*), each declared once (robot/param_schema.h).
+  template <class V>
+  void visit(V& v) { visit_fields(*this, v); }
+  template <class V>
+  void visit(V& v) const { visit_fields(*this, v); }
+  template <class P, class V>
+  static void visit_fields(P& p, V& v) {
+    v("ideal", p.ideal, "read the sensor frame's ideal attitude (the simulator's truth); false: run the filter");
+    v("accel_correction_gain_1_s", p.accel_correction_gain_1_s, {0.0, 100.0},
+      "filter: rate at which the accelerometer pulls the gyro-integrated tilt back; 0: gyro only");
+    v("accel_gate_m_s2", p.accel_gate_m_s2, {1e-6, 100.0},
+      "filter: the accelerometer corrects only while its magnitude is within this of g");
+  }
 };
 
 class AttitudeEstimator {

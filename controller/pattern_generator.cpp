@@ -142,7 +142,7 @@ void PatternGeneratorParams::validate() const {
   check_range("com_height_m", com_height_m, 0.1, 5.0);
   check_range("gravity_m_s2", gravity_m_s2, 1.0, 100.0);
   check_range("control_period_s", control_period_s, 1e-4, 0.1);
-  check_range("feedback_fast_pole_per_s", feedback_fast_pole_per_s, 0.1, 1000.0);
+  params::check(*this, "PatternGeneratorParams");
 }
 
 bool ZmpPhasePlan::push(const ZmpPhase& phase) {

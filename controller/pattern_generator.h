@@ -60,6 +60,7 @@
 #include <cstdint>
 
 #include "controller/support_polygon.h"
+#include "robot/param_schema.h"
 
 namespace biped::controller {
 
@@ -74,11 +75,23 @@ struct PatternGeneratorParams {
   double gravity_m_s2 = 9.81;
   /// Control period dT, s (one step() per period). Allowed [1e-4, 0.1].
   double control_period_s = 0.005;
-  /// Magnitude of the fast feedback pole, 1/s: poles at {-w, -w, -this}. Allowed [0.1, 1000].
   double feedback_fast_pole_per_s = 50.0;
 
   /// Throws biped::InputError naming the field, its value and the allowed range.
   void validate() const;
+
+  /// The parameter-file keys (controller.pattern.*), each declared once (robot/param_schema.h).
+  /// com_height_m, gravity_m_s2 and control_period_s are set by whoever builds the generator
+  /// (the walking controller: controller.com_height_m and its own constants).
+  template <class V>
+  void visit(V& v) { visit_fields(*this, v); }
+  template <class V>
+  void visit(V& v) const { visit_fields(*this, v); }
+  template <class P, class V>
+  static void visit_fields(P& p, V& v) {
+    v("feedback_fast_pole_per_s", p.feedback_fast_pole_per_s, {0.1, 1000.0},
+      "magnitude of the fast pole of the ZMP feedback: poles {-w, -w, -this}");
+  }
 };
 
 /// One support phase of a plan: the ZMP moves from zmp_start_m to zmp_end_m (double support)

@@ -181,14 +181,7 @@ AxisSample quintic_sample(const AxisSample& from, const AxisSample& to, double d
 void SwingParams::validate() const {
   const char* o = "SwingParams";
   check_range(o, "dt_s", dt_s, 0.0, true, 0.1, false);
-  check_range(o, "swing_height_m", swing_height_m, 0.0, true, 0.5, false);
-  check_range(o, "descent_speed_m_s", descent_speed_m_s, 0.0, true, 2.0, false);
-  check_range(o, "constant_descent_s", constant_descent_s, 0.0, false, 1.0, false);
-  check_range(o, "lift_fraction", lift_fraction, 0.0, true, 1.0, true);
-  check_range(o, "horizontal_end_before_landing_s", horizontal_end_before_landing_s, 0.0, false, 1.0, false);
-  check_range(o, "stop_time_s", stop_time_s, 0.0, true, 1.0, false);
-  check_range(o, "release_speed_limit_m_s", release_speed_limit_m_s, 0.0, true, 10.0, false);
-  check_range(o, "late_descent_limit_m", late_descent_limit_m, 0.0, false, 0.5, false);
+  params::check(*this, o);
   if (!(descent_speed_m_s * constant_descent_s < swing_height_m)) {
     std::ostringstream msg;
     msg << "SwingParams: descent_speed_m_s * constant_descent_s = " << descent_speed_m_s * constant_descent_s
@@ -405,10 +398,7 @@ SupportTimingUpdate update_support_timing(const SupportTiming& timing, double no
 
 // ---------------------------------------------------------------------------------------------
 
-void RollingParams::validate() const {
-  check_range("RollingParams", "toe_off_pitch_rad", toe_off_pitch_rad, 0.0, false, 0.8, false);
-  check_range("RollingParams", "heel_strike_pitch_rad", heel_strike_pitch_rad, -0.8, false, 0.0, false);
-}
+void RollingParams::validate() const { params::check(*this, "RollingParams"); }
 
 AxisSample rolling_pitch(double t_s, const RollingTiming& timing, const RollingParams& params) {
   const AxisSample flat{0.0, 0.0, 0.0};

@@ -15,6 +15,8 @@
 #include <limits>
 #include <optional>
 
+#include "robot/param_schema.h"
+
 namespace biped::controller {
 
 /// Position, velocity and acceleration of one coordinate at one instant (m, m/s, m/s^2; or
@@ -109,23 +111,40 @@ AxisSample quintic_sample(const AxisSample& from, const AxisSample& to, double d
 
 /// Parameters of the swing-foot motion. Times in seconds, lengths in metres.
 struct SwingParams {
-  double dt_s = 0.005;                  ///< control period (the paper's dT)
-  double swing_height_m = 0.035;         ///< apex above the higher of start and target soles
-  double descent_speed_m_s = 0.25;      ///< constant vertical speed before (and after) landing
-  double constant_descent_s = 0.06;     ///< duration of the constant-velocity period before landing
-  /// Share of [lift-off, start of the constant descent] spent rising to the apex, in (0, 1).
+  double dt_s = 0.005;  ///< control period (the paper's dT); not a parameter-file key
+  double swing_height_m = 0.035;
+  double descent_speed_m_s = 0.25;
+  double constant_descent_s = 0.06;
   double lift_fraction = 0.5;
-  /// The horizontal motion ends this long before the planned landing (the foot then comes down
-  /// vertically; eq. (14) also uses this end time). 0 ends it at the landing.
   double horizontal_end_before_landing_s = 0.05;
-  double stop_time_s = 0.05;            ///< t_stop of eq. (13)
-  double release_speed_limit_m_s = 2.0; ///< v_lim of eq. (14)
-  /// A late landing keeps descending at descent_speed_m_s down to this far below the planned
-  /// landing height, then holds.
+  double stop_time_s = 0.05;
+  double release_speed_limit_m_s = 2.0;
   double late_descent_limit_m = 0.05;
 
   /// Throws biped::InputError naming the field, its value and the allowed range.
   void validate() const;
+
+  /// The parameter-file keys (controller.swing.*), each declared once (robot/param_schema.h).
+  template <class V>
+  void visit(V& v) { visit_fields(*this, v); }
+  template <class V>
+  void visit(V& v) const { visit_fields(*this, v); }
+  template <class P, class V>
+  static void visit_fields(P& p, V& v) {
+    using params::Range;
+    v("swing_height_m", p.swing_height_m, Range::above(0.0, 0.3), "apex above the higher of the start and target soles");
+    v("descent_speed_m_s", p.descent_speed_m_s, Range::above(0.0, 2.0),
+      "constant vertical speed before (and after) the planned landing");
+    v("constant_descent_s", p.constant_descent_s, {0.0, 1.0}, "duration of that constant-speed descent");
+    v("lift_fraction", p.lift_fraction, {0.01, 0.99},
+      "share of [lift-off, start of the constant descent] spent rising to the apex");
+    v("horizontal_end_before_landing_s", p.horizontal_end_before_landing_s, {0.0, 1.0},
+      "the horizontal motion ends this long before the planned landing (eq. (14) too); 0: at the landing");
+    v("stop_time_s", p.stop_time_s, Range::above(0.0, 1.0), "t_stop of eq. (13): a stopped axis comes to rest in this time");
+    v("release_speed_limit_m_s", p.release_speed_limit_m_s, Range::above(0.0, 5.0), "v_lim of eq. (14) after a release");
+    v("late_descent_limit_m", p.late_descent_limit_m, {0.0, 0.3},
+      "a late landing keeps descending down to this far below the planned height, then holds");
+  }
 };
 
 /// The step a swing executes: sole positions in the world frame and absolute times.
@@ -346,10 +365,21 @@ SupportTimingUpdate update_support_timing(const SupportTiming& timing, double no
 /// Pitch of the foot rolling about its pivot (rad, about the sole's y axis; positive pitches
 /// the toe down, i.e. heel up). 0 disables a knot.
 struct RollingParams {
-  double toe_off_pitch_rad = 0.0;      ///< pitch at lift-off (rotation about the toe), >= 0
-  double heel_strike_pitch_rad = 0.0;  ///< pitch at touch-down (rotation about the heel), <= 0
+  double toe_off_pitch_rad = 0.0;
+  double heel_strike_pitch_rad = 0.0;
   /// Throws biped::InputError naming the field, its value and the allowed range.
   void validate() const;
+
+  /// The parameter-file keys (controller.rolling.*), each declared once (robot/param_schema.h).
+  template <class V>
+  void visit(V& v) { visit_fields(*this, v); }
+  template <class V>
+  void visit(V& v) const { visit_fields(*this, v); }
+  template <class P, class V>
+  static void visit_fields(P& p, V& v) {
+    v("toe_off_pitch_rad", p.toe_off_pitch_rad, {0.0, 0.8}, "sole pitch at lift-off, about the toe (+ toe down); 0: flat");
+    v("heel_strike_pitch_rad", p.heel_strike_pitch_rad, {-0.8, 0.0}, "sole pitch at touch-down, about the heel (- toe up); 0: flat");
+  }
 };
 
 /// Knot times of the rolling (s): flat at roll_start_s (middle of the previous double support),

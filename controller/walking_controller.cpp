@@ -41,10 +41,10 @@ void put2(std::array<double, 2>& a, const Eigen::Vector2d& v) { a = {v.x(), v.y(
 // The part of d beyond a dead band of +-band (0 inside it).
 double beyond(double d, double band) { return d > band ? d - band : (d < -band ? d + band : 0.0); }
 
-// A gain that differs for a foot that landed off the plan: its own value there, unless that is 0
-// (the parameters' "0: the stabilizer's"), otherwise the stabilizer's.
-double off_plan_or(bool off_plan, double off_plan_value, double stabilizer_value) {
-  return off_plan && off_plan_value > 0.0 ? off_plan_value : stabilizer_value;
+// A gain that differs for a foot that landed off the plan: its own value there, unless it has
+// none (the parameters' `inherit`), otherwise the stabilizer's.
+double off_plan_or(bool off_plan, const std::optional<double>& off_plan_value, double stabilizer_value) {
+  return off_plan && off_plan_value ? *off_plan_value : stabilizer_value;
 }
 
 }  // namespace

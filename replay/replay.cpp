@@ -12,6 +12,7 @@
 
 #include "app/log_input.h"
 #include "app/log_schema.h"
+#include "app/param_migrations.h"
 #include "app/params.h"
 #include "app/scenario.h"
 #include "controller/walking_controller.h"
@@ -284,10 +285,21 @@ ReplayResult replay_log(const ReplayOptions& options) {
   const std::string scenario_source = path + " (scenario metadata)";
   const app::Scenario scenario =
       app::scenario_from_text(md_scenario->values.at("effective_yaml"), scenario_source, scenario_sets);
-  std::vector<app::ParamEntry> entries;
-  for (const auto& [k, v] : md_params->values) entries.push_back({k, v, path + " (params metadata)"});
-  app::ParamSet params = app::from_entries(entries);
-  for (const std::string& w : app::add_missing_controller_defaults(params, path)) res.warnings.push_back(w);
+  app::LogParams log_params = app::read_log_params(metadata, path);
+  app::ParamSet& params = log_params.params;
+  res.param_schema_version = log_params.schema_version;
+  res.params_migrated = log_params.migrated;
+  if (log_params.migrated) {
+    // The parameters say what the older build did only as far as its keys go; its code was
+    // another: compared as a what-if replay.
+    res.what_if = true;
+    res.params_note = "the log's parameters are of schema version " + std::to_string(log_params.schema_version) +
+                      (log_params.schema_version == 0 ? " (written before versions)" : "") + ", migrated to " +
+                      std::to_string(app::kParamSchemaVersion) +
+                      " (app/param_migrations.h; each change is a warning): a what-if replay, bit-exactness is not "
+                      "expected across builds";
+  }
+  for (const std::string& w : log_params.notes) res.warnings.push_back(w);
   params.apply(param_sets);
   const controller::ControllerParams ctrl_params = app::bind_controller_params(params);
   const controller::WalkPlanParams plan = app::walk_plan(scenario);
@@ -311,7 +323,8 @@ ReplayResult replay_log(const ReplayOptions& options) {
                          ? "same build identity as the log (" + logged + (id.empty() ? "" : "; build " + id) +
                                "): bit-exact replay expected"
                          : "the log comes from another build (" + logged + "; this binary: " + build_identity() +
-                               "): differences may come from the build, not the parameters";
+                               "): bit-exactness is not expected across builds; differences may come from the build, "
+                               "not the parameters";
   } else {
     res.same_build = false;
     res.build_note = "the log has no 'build' metadata: its build is unknown (this binary: " + build_identity() + ")";
@@ -369,9 +382,13 @@ ReplayResult replay_log(const ReplayOptions& options) {
     if (in_events.info == nullptr) out_events = writer->add_channel(spec_event);
     for (const recorder::MetadataRecord& m : metadata) {
       if (m.name == app::MetadataNames::kParams) {
+        // The parameters replayed: migrated, in this build's schema.
         std::map<std::string, std::string> pm;
         for (const app::ParamEntry& e : params.entries()) pm[e.key] = e.value_text;
         writer->add_metadata(m.name, pm);
+        writer->add_metadata(app::MetadataNames::kParamSchema, {{"version", std::to_string(app::kParamSchemaVersion)}});
+      } else if (m.name == app::MetadataNames::kParamSchema) {
+        continue;
       } else if (m.name == app::MetadataNames::kScenario && !scenario_sets.empty()) {
         std::map<std::string, std::string> v = m.values;
         v["effective_yaml"] = scenario.effective_yaml;
@@ -431,7 +448,7 @@ ReplayResult replay_log(const ReplayOptions& options) {
       d.field = field;
       d.logged = logged;
       d.replayed = replayed;
-      if (options.stop_at_first_divergence) stop = true;
+      if (options.stop_at_first_divergence && !res.what_if) stop = true;
     }
   };
 
@@ -716,6 +733,7 @@ std::string format_replay(const ReplayResult& r) {
       o << buf;
     }
   }
+  if (!r.params_note.empty()) o << "  parameters: " << r.params_note << "\n";
   for (const std::string& w : r.warnings) o << "  warning: " << w << "\n";
   o << "  build: " << r.build_note << "\n";
   if (!r.out_path.empty()) {

@@ -1,9 +1,11 @@
 // Deterministic replay of a walk log: rebuilds the walking controller from the log alone (the
 // "params" metadata, the scenario's effective YAML for the walk plan, the URDF attachment),
 // re-feeds every /sensors frame in log order and compares every output (/command, /controller
-// and the /events of the same tick) with the logged one, bit for bit. With parameter overrides
-// it is a what-if replay (open loop: the logged sensors are re-fed whatever the new outputs
-// are) that can write the new outputs to a new log and summarises what changed.
+// and the /events of the same tick) with the logged one, bit for bit. With parameter overrides,
+// or for a log whose parameters are of an older schema version (read through the migrations of
+// app/param_migrations.h: another build, bit-exactness not expected), it is a what-if replay
+// (open loop: the logged sensors are re-fed whatever the new outputs are) that can write the new
+// outputs to a new log and summarises what changed.
 //
 // Reading is streamed through the recorder's reader (one group of chunks at a time) and the new
 // log is written while replaying, so memory stays bounded whatever the log's length (only the
@@ -26,7 +28,8 @@ struct ReplayOptions {
   /// which change the walk plan). Non-empty: a what-if replay.
   std::vector<app::SetArg> sets;
   std::string out_path;            ///< new MCAP log with the replayed outputs; empty: none
-  /// Stop at the first output that differs (the result then counts the ticks up to it).
+  /// Stop at the first output that differs (the result then counts the ticks up to it); not in
+  /// a what-if replay, which summarises every tick.
   bool stop_at_first_divergence = false;
 
   /// Throws biped::InputError when log_path is empty or out_path equals log_path.
@@ -88,7 +91,9 @@ struct FieldChange {
 /// What a replay found.
 struct ReplayResult {
   std::string log_path;
-  bool what_if = false;            ///< sets were given
+  /// Sets were given, or the log's parameters are of an older schema version (migrated): the
+  /// outputs are compared and summarised, but a difference is no failure.
+  bool what_if = false;
   std::uint64_t ticks = 0;         ///< /sensors frames replayed
   std::uint64_t log_ticks = 0;     ///< /sensors frames in the log (from its statistics)
   bool identical = true;           ///< every compared output matched bit for bit
@@ -104,6 +109,9 @@ struct ReplayResult {
   /// equals this binary's, so bit-exact replay is expected.
   bool same_build = false;
   std::string build_note;          ///< one line about the log's build versus this binary's
+  int param_schema_version = 0;    ///< of the log's parameters (0: written before versions)
+  bool params_migrated = false;    ///< older than this build's: read through app/param_migrations.h
+  std::string params_note;         ///< one line when migrated, empty otherwise
   std::vector<std::string> warnings;  ///< e.g. a --set key the controller does not read
   double simulated_s = 0.0;        ///< simulated time replayed, s (ticks x control period)
   double wall_s = 0.0;             ///< wall time of the replay loop, s
@@ -122,7 +130,8 @@ struct ReplayResult {
 };
 
 /// Replays a log. Throws biped::InputError naming the file for a missing or non-MCAP file, a
-/// log without the "params" or "scenario" metadata or the URDF attachment, damaged metadata or
+/// log without the "params" or "scenario" metadata or the URDF attachment, parameters of a newer
+/// schema version than this build's, damaged metadata or
 /// attachments (data section CRC), a channel missing, a log without /sensors messages, a
 /// message that does not decode, or a bad --set.
 ReplayResult replay_log(const ReplayOptions& options);

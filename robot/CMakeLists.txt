@@ -1,5 +1,6 @@
-# Types shared by the controller and the simulator (robot model, sensor frame, joint command).
-biped_library(robot SOURCES robot_model.cpp terrain.cpp PUBLIC_LIBS Eigen3::Eigen)
+# Types shared by the controller and the simulator (robot model, sensor frame, joint command) and
+# the machinery of parameter declarations (param_schema.h).
+biped_library(robot SOURCES robot_model.cpp terrain.cpp param_schema.cpp PUBLIC_LIBS Eigen3::Eigen)
 
 # URDF parsing (urdfdom) into the plain RobotModel: used by the commands, the simulator and
 # tests, never by the controller itself (it receives a RobotModel).

@@ -67,79 +67,20 @@ bool is_upper_body_link(const RobotModel& model, int link) {
 
 }  // namespace
 
-void ContactParams::validate() const {
-  auto bad = [](const std::string& key, double v, const std::string& range) {
-    std::ostringstream os;
-    os << "sim.contact." << key << " = " << v << ": expected " << range;
-    throw InputError(os.str());
-  };
-  if (!(friction_mu >= 0.0 && friction_mu <= 10.0)) bad("friction_mu", friction_mu, "a number in [0, 10]");
-  if (!(stiffness_n_m > 0.0)) bad("stiffness_n_m", stiffness_n_m, "a positive number");
-  if (!(damping_ns_m >= 0.0)) bad("damping_ns_m", damping_ns_m, "a non-negative number");
-  if (!(surface_layer_m >= 0.0 && surface_layer_m <= 0.01)) bad("surface_layer_m", surface_layer_m, "a number in [0, 0.01]");
-  if (!(max_correcting_vel_m_s > 0.0)) bad("max_correcting_vel_m_s", max_correcting_vel_m_s, "a positive number");
-  if (!(max_contacts_per_pair >= 1 && max_contacts_per_pair <= 64)) {
-    bad("max_contacts_per_pair", max_contacts_per_pair, "an integer in [1, 64]");
-  }
-}
+void ContactParams::validate() const { params::check(*this, "sim.contact"); }
 
-void ServoParams::validate() const {
-  if (!(position_gain_1_s > 0.0 && position_gain_1_s <= 2000.0)) {
-    std::ostringstream os;
-    os << "sim.servo.position_gain_1_s = " << position_gain_1_s << ": expected a number in (0, 2000]";
-    throw InputError(os.str());
-  }
-  if (!(effort_scale > 0.0 && effort_scale <= 10.0)) {
-    std::ostringstream os;
-    os << "sim.servo.effort_scale = " << effort_scale << ": expected a number in (0, 10]";
-    throw InputError(os.str());
-  }
-}
+void ServoParams::validate() const { params::check(*this, "sim.servo"); }
 
-void NoiseParams::validate() const {
-  const std::pair<const char*, double> all[] = {{"encoder_rad", encoder_rad},
-                                                {"encoder_velocity_rad_s", encoder_velocity_rad_s},
-                                                {"force_n", force_n},
-                                                {"torque_nm", torque_nm},
-                                                {"gyro_rad_s", gyro_rad_s},
-                                                {"accel_m_s2", accel_m_s2}};
-  for (const auto& [key, v] : all) {
-    if (!(v >= 0.0 && std::isfinite(v))) {
-      std::ostringstream os;
-      os << "sim.noise." << key << " = " << v << ": expected a non-negative number";
-      throw InputError(os.str());
-    }
-  }
-}
+void NoiseParams::validate() const { params::check(*this, "sim.noise"); }
 
 void SimParams::validate() const {
-  if (!(physics_step_s >= 1e-4 && physics_step_s <= kControlPeriod_s)) {
-    std::ostringstream os;
-    os << "sim.physics_step_s = " << physics_step_s << ": expected a number in [0.0001, 0.005]";
-    throw InputError(os.str());
-  }
+  params::check(*this, kKeyPrefix);
   const double n = kControlPeriod_s / physics_step_s;
   if (std::fabs(n - std::round(n)) > 1e-9) {
     std::ostringstream os;
     os << "sim.physics_step_s = " << physics_step_s << ": the control period 0.005 s must be a whole multiple of it";
     throw InputError(os.str());
   }
-  if (stepper != "world_step" && stepper != "quick_step") {
-    throw InputError("sim.stepper = " + stepper + ": expected world_step or quick_step");
-  }
-  if (!(quick_step_iterations >= 1 && quick_step_iterations <= 1000)) {
-    throw InputError("sim.quick_step_iterations = " + std::to_string(quick_step_iterations) +
-                     ": expected an integer in [1, 1000]");
-  }
-  if (!(gravity_m_s2 >= 0.0 && gravity_m_s2 <= 100.0)) {
-    throw InputError("sim.gravity_m_s2: expected a number in [0, 100]");
-  }
-  if (!(spawn_clearance_m >= 0.0 && spawn_clearance_m <= 0.1)) {
-    throw InputError("sim.spawn_clearance_m: expected a number in [0, 0.1]");
-  }
-  contact.validate();
-  servo.validate();
-  noise.validate();
 }
 
 Simulation::Simulation(const RobotModel& model, const SimSetup& setup)

@@ -1,25 +1,50 @@
-# Simulator parameters (sim/sim_params.h documents each key; the defaults there are these).
+# Simulator parameters, with their defaults. GENERATED from the declarations (the visit of
+# each parameter struct, sim/sim_params.h) by
+#   biped params --yaml sim > data/params/sim.yaml
+# Edit the declarations and regenerate; tests/app/params_test.cpp checks that this file is
+# what they give. Each key's comment: what it does (unit, allowed values). `biped params KEY`
+# prints the same; docs/controller.md says how the parts work.
 sim:
-  physics_step_s: 0.001          # ODE step; 0.005 s must be a whole multiple of it
-  stepper: world_step            # world_step (dWorldStep, Dantzig LCP) | quick_step
-  quick_step_iterations: 50      # used when stepper = quick_step
+  # ODE step; the control period 0.005 s must be a whole multiple of it  (s, [0.0001, 0.005])
+  physics_step_s: 0.001
+  # world_step (dWorldStep, Dantzig LCP) or quick_step (iterative)  (one of world_step | quick_step)
+  stepper: world_step
+  # iterations when the stepper is quick_step  (integer in [1, 1000])
+  quick_step_iterations: 50
+  # magnitude of gravity, pointing -z  (m/s^2, [0, 100])
   gravity_m_s2: 9.81
-  spawn_clearance_m: 0.0         # gap between the lowest sole and the terrain at spawn
-  sensor_noise: false            # Gaussian noise on every sensor (seeded by the scenario seed)
-  contact:
-    friction_mu: 1.0             # Coulomb friction, pyramid approximation
-    stiffness_n_m: 1000000.0     # contact spring per contact point (ERP/CFM from kp, kd, h)
-    damping_ns_m: 2000.0         # contact damper per contact point
-    surface_layer_m: 0.0005      # penetration allowed before correction
-    max_correcting_vel_m_s: 0.1  # cap on the penetration-correcting velocity
+  # gap between the lowest sole and the terrain at spawn  (m, [0, 0.1])
+  spawn_clearance_m: 0.0
+  # Gaussian noise on every sensor (seeded by the scenario seed)
+  sensor_noise: false
+  contact:  # ground contact
+    # Coulomb friction (pyramid approximation, dContactApprox1)  ([0, 10])
+    friction_mu: 1.0
+    # contact spring per contact point (ERP and CFM from it and the damper)  (N/m, [1, 1000000000])
+    stiffness_n_m: 1000000.0
+    # contact damper per contact point  (N s/m, [0, 10000000])
+    damping_ns_m: 2000.0
+    # penetration allowed before correction  (m, [0, 0.01])
+    surface_layer_m: 0.0005
+    # cap on the penetration-correcting velocity  (m/s, [0.000001, 100])
+    max_correcting_vel_m_s: 0.1
+    # contact points kept per geom pair  (integer in [1, 64])
     max_contacts_per_pair: 8
-  servo:
-    position_gain_1_s: 200.0     # joint velocity command per rad of position error
-    effort_scale: 1.0            # multiplies the URDF effort limits
-  noise:                         # standard deviations when sensor_noise is true
+  servo:  # joint position servos
+    # joint velocity command per rad of position error  (1/s, [0.001, 2000])
+    position_gain_1_s: 200.0
+    # multiplies the URDF effort limits  ([0.001, 10])
+    effort_scale: 1.0
+  noise:  # sensor noise, standard deviations when sensor_noise is true
+    # joint encoders: standard deviation  (rad, [0, 1])
     encoder_rad: 0.00001
+    # joint velocities: standard deviation  (rad/s, [0, 10])
     encoder_velocity_rad_s: 0.001
+    # ankle force sensors: standard deviation per axis  (N, [0, 1000])
     force_n: 2.0
+    # ankle torque sensors: standard deviation per axis  (N m, [0, 100])
     torque_nm: 0.2
+    # IMU gyro: standard deviation per axis  (rad/s, [0, 10])
     gyro_rad_s: 0.002
+    # IMU accelerometer: standard deviation per axis  (m/s^2, [0, 100])
     accel_m_s2: 0.02

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "app/param_migrations.h"
 #include "recorder/mcap_writer.h"
 #include "robot/input_error.h"
 
@@ -105,6 +106,59 @@ TEST(LogInput, ALogWithoutTheModelIsAnErrorNamingTheFile) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(MetadataNames::kUrdfAttachment), std::string::npos) << e.what();
+  }
+}
+
+// The parameter schema version of a log, and its parameters read through the migrations.
+TEST(LogInput, TheParameterSchemaVersionComesFromItsRecordAndANewerOneIsRefused) {
+  auto md = [](const std::string* version) {
+    std::vector<recorder::MetadataRecord> m(1);
+    m[0].name = MetadataNames::kParams;
+    m[0].values = {{"controller.com_height_m", "0.79"}};
+    if (version != nullptr) {
+      recorder::MetadataRecord v;
+      v.name = MetadataNames::kParamSchema;
+      v.values = {{"version", *version}};
+      m.push_back(v);
+    }
+    return m;
+  };
+  EXPECT_EQ(param_schema_version(md(nullptr), "old.mcap"), 0);  // written before versions
+  const std::string now = std::to_string(kParamSchemaVersion);
+  EXPECT_EQ(param_schema_version(md(&now), "new.mcap"), kParamSchemaVersion);
+  auto error_of = [&](const std::string& v) {
+    try {
+      param_schema_version(md(&v), "x.mcap");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string newer = error_of(std::to_string(kParamSchemaVersion + 1));
+  EXPECT_NE(newer.find("x.mcap: parameter schema version " + std::to_string(kParamSchemaVersion + 1) +
+                       " is newer than this build's (" + now + ")"),
+            std::string::npos)
+      << newer;
+  EXPECT_NE(error_of("one").find("x.mcap: metadata 'param_schema' version = 'one': expected a non-negative integer"),
+            std::string::npos);
+  EXPECT_NE(error_of("-1").find("expected a non-negative integer"), std::string::npos);
+  EXPECT_NE(error_of("").find("expected a non-negative integer"), std::string::npos);
+
+  // Read: a log of no version is migrated (its one key kept, the other controller keys added).
+  const LogParams old_log = read_log_params(md(nullptr), "old.mcap");
+  EXPECT_EQ(old_log.schema_version, 0);
+  EXPECT_TRUE(old_log.migrated);
+  EXPECT_FALSE(old_log.notes.empty());
+  EXPECT_EQ(old_log.params.value_text("controller.com_height_m"), "0.79");
+  EXPECT_EQ(old_log.params.source("controller.com_height_m"), "old.mcap (params metadata)");
+  EXPECT_EQ(old_log.params.value_text("controller.reactive.release_capture_gain"), "0");
+  const LogParams new_log = read_log_params(md(&now), "new.mcap");
+  EXPECT_FALSE(new_log.migrated);
+  try {
+    read_log_params({}, "none.mcap");
+    FAIL() << "no error for a log without parameters";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("none.mcap: no 'params' metadata record"), std::string::npos) << e.what();
   }
 }
 

@@ -1,170 +1,169 @@
-// Tests of app/params: filling the controller keys an older log lacks from the current
-// parameter files (what replay and calib do before binding a log's parameters).
+// Tests of app/params: binding the parameter files to the structs through their declarations,
+// the messages for bad values, `inherit`, and the default parameter files, which must be what
+// the declarations generate.
 #include "app/params.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/config.h"
+#include "robot/input_error.h"
 
 namespace biped::app {
 namespace {
 
-// The current parameter files without the given keys: a log written before they existed.
-ParamSet without(const std::vector<std::string>& keys) {
+namespace fs = std::filesystem;
+
+ParamSet defaults() { return load_param_files(project_data_dir() + "/params"); }
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Every declared field of two structs as text (the values, in declaration order).
+template <class P>
+std::vector<std::string> values(const P& p, const char* prefix) {
+  std::vector<std::string> out;
+  for (const params::Description& d : params::describe(p, prefix)) {
+    if (!d.group) out.push_back(d.key + " = " + d.value_text);
+  }
+  return out;
+}
+
+TEST(ParamFiles, AreWhatTheDeclarationsGenerate) {
+  // `biped params --yaml SECTION > data/params/SECTION.yaml` regenerates them.
+  for (const std::string& section : param_sections()) {
+    const std::string path = project_data_dir() + "/params/" + section + ".yaml";
+    EXPECT_EQ(file_text(path), param_file_yaml(section)) << path << " is not what the declarations give: run\n  biped params --yaml "
+                                                         << section << " > data/params/" << section << ".yaml";
+  }
+  // And there are no other parameter files.
+  std::size_t files = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(project_data_dir() + "/params")) {
+    files += e.path().extension() == ".yaml" ? 1 : 0;
+  }
+  EXPECT_EQ(files, param_sections().size());
+  EXPECT_NE(error_of([] { (void)param_file_yaml("walk"); }).find("expected one of controller, sim"), std::string::npos);
+}
+
+TEST(Binding, TheParameterFilesGiveTheDeclaredDefaultsAndEveryKeyIsRead) {
+  const ParamSet p = defaults();
+  const controller::ControllerParams c = bind_controller_params(p);
+  const sim::SimParams s = bind_sim_params(p);
+  EXPECT_NO_THROW(check_all_used(p));
+  EXPECT_EQ(values(c, "controller"), values(controller::ControllerParams{}, "controller"));
+  EXPECT_EQ(values(s, "sim"), values(sim::SimParams{}, "sim"));
+  // Not declared, set by the binding: the pattern generator's COG height is the controller's.
+  EXPECT_EQ(c.pattern.com_height_m, c.com_height_m);
+  // Every declared key is in the files and nothing else is.
+  std::size_t declared = 0;
+  for (const params::Description& d : declared_params()) {
+    if (d.group) continue;
+    ++declared;
+    EXPECT_TRUE(p.has(d.key)) << d.key;
+  }
+  EXPECT_EQ(declared, p.size());
+}
+
+TEST(Binding, BadValuesNameTheSourceTheKeyTheValueAndWhatTheDeclarationAccepts) {
+  auto bound_with = [](const std::string& key, const std::string& value) {
+    ParamSet p = defaults();
+    p.override(key, value, "--set");
+    return error_of([&] {
+      (void)bind_controller_params(p);
+      (void)bind_sim_params(p);
+    });
+  };
+  EXPECT_EQ(bound_with("controller.com_height_m", "1.5"), "--set: controller.com_height_m = 1.5: expected a number in [0.5, 0.9]");
+  EXPECT_EQ(bound_with("controller.swing.swing_height_m", "0"),
+            "--set: controller.swing.swing_height_m = 0: expected a number in (0, 0.3]");
+  EXPECT_EQ(bound_with("controller.reactive.horizontal_release_ticks", "2.5"),
+            "--set: controller.reactive.horizontal_release_ticks = 2.5: expected an integer in [1, 200]");
+  EXPECT_EQ(bound_with("controller.lookahead_steps", "13"), "--set: controller.lookahead_steps = 13: expected an integer in [1, 12]");
+  EXPECT_EQ(bound_with("sim.stepper", "euler"), "--set: sim.stepper = euler: expected one of world_step | quick_step");
+  EXPECT_EQ(bound_with("sim.noise.force_n", "-1"), "--set: sim.noise.force_n = -1: expected a number in [0, 1000]");
+  EXPECT_EQ(bound_with("controller.stabilizer.damping_nms_rad", "1e6"),
+            "--set: controller.stabilizer.damping_nms_rad = 1e6: expected a number in [1, 100000]");
+  // What involves two keys: named by the one that is off.
+  EXPECT_NE(bound_with("controller.reactive.vertical_release_n", "70").find("controller.reactive.vertical_release_n = 70"),
+            std::string::npos);
+
+  // A bad value in a parameter file: the message names the file and line.
+  const std::string dir = (fs::temp_directory_path() / "biped_params_test_files").string();
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string text = file_text(project_data_dir() + "/params/controller.yaml");
+  const std::string line = "  com_height_m: 0.79\n";
+  const std::size_t at = text.find(line);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, line.size(), "  com_height_m: 1.5\n");
+  std::ofstream(dir + "/controller.yaml") << text;
+  const int line_no = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  EXPECT_EQ(error_of([&] { (void)bind_controller_params(load_param_files(dir)); }),
+            dir + "/controller.yaml:" + std::to_string(line_no) + ": controller.com_height_m = 1.5: expected a number in [0.5, 0.9]");
+
+  // A key the files lack.
   std::vector<ParamEntry> kept;
-  for (const ParamEntry& e : load_param_files(project_data_dir() + "/params").entries()) {
-    if (std::find(keys.begin(), keys.end(), e.key) == keys.end()) kept.push_back(e);
+  for (const ParamEntry& e : defaults().entries()) {
+    if (e.key != "controller.reactive.retreat_m") kept.push_back(e);
   }
-  return from_entries(kept);
+  EXPECT_NE(error_of([&] { (void)bind_controller_params(from_entries(kept)); })
+                .find("parameter 'controller.reactive.retreat_m' is not defined by the parameter files"),
+            std::string::npos);
 }
 
-TEST(AddMissingControllerDefaults, AddsTheControllerKeysAnOlderLogLacks) {
-  const ParamSet current = load_param_files(project_data_dir() + "/params");
-  ParamSet old_log = without({"controller.attitude.ideal", "controller.reactive.landing_edge_pivot", "sim.sensor_noise"});
-  const std::vector<std::string> warnings = add_missing_controller_defaults(old_log, "old.mcap");
-  const std::vector<std::string> added = {"controller.attitude.ideal", "controller.reactive.landing_edge_pivot"};
-  ASSERT_EQ(warnings.size(), added.size());
-  for (std::size_t i = 0; i < added.size(); ++i) {
-    const std::string& k = added[i];
-    ASSERT_TRUE(old_log.has(k)) << k;
-    EXPECT_EQ(old_log.value_text(k), current.value_text(k)) << k;
-    EXPECT_NE(old_log.source(k).find("not in old.mcap"), std::string::npos) << old_log.source(k);
-    // One warning per key, in key order, naming the log, the key and the value assumed.
-    EXPECT_EQ(warnings[i], "old.mcap: parameter " + k + " is not in the log (an older build wrote it): the current default " +
-                               current.value_text(k) + " is used");
+TEST(Binding, InheritIsTheOptionalGainsNoValueOfTheirOwn) {
+  ParamSet p = defaults();
+  const std::string k = "controller.reactive.off_plan_damping_nms_rad";
+  EXPECT_EQ(*bind_controller_params(p).reactive.off_plan_damping_nms_rad, 400.0);
+  p.override(k, "inherit", "--set");
+  EXPECT_FALSE(bind_controller_params(p).reactive.off_plan_damping_nms_rad.has_value());
+  p.override(k, "300", "--set");  // and back to a number
+  EXPECT_EQ(*bind_controller_params(p).reactive.off_plan_damping_nms_rad, 300.0);
+  // 0 was "the stance value" once: now out of range, and the message says what to write.
+  p.override(k, "0", "--set");
+  EXPECT_EQ(error_of([&] { (void)bind_controller_params(p); }),
+            "--set: " + k + " = 0: expected a number in [1, 100000] or inherit (= controller.stabilizer.damping_nms_rad)");
+  // A key that is not optional does not take it.
+  ParamSet q = defaults();
+  q.override("controller.com_height_m", "inherit", "--set");
+  EXPECT_EQ(error_of([&] { (void)bind_controller_params(q); }),
+            "--set: controller.com_height_m = inherit: expected a number in [0.5, 0.9]");
+  // Another word or a bool is still a type error at once.
+  EXPECT_NE(error_of([&] { q.override(k, "true", "--set"); }).find("expected a number"), std::string::npos);
+  EXPECT_NE(error_of([&] { q.override(k, "stance", "--set"); }).find("expected a number"), std::string::npos);
+}
+
+TEST(Declarations, CoverBothSectionsOnceWithTheirDocs) {
+  std::set<std::string> keys;
+  for (const params::Description& d : declared_params()) {
+    EXPECT_TRUE(keys.insert(d.key).second) << d.key;
+    EXPECT_FALSE(d.doc.empty()) << d.key;
+    EXPECT_TRUE(d.key.rfind("controller.", 0) == 0 || d.key.rfind("sim.", 0) == 0) << d.key;
   }
-  EXPECT_EQ(old_log.size(), current.size() - 1);  // all but the simulator key
-  // Only controller keys: the simulator's are not the controller's to assume.
-  EXPECT_FALSE(old_log.has("sim.sensor_noise"));
-  EXPECT_NO_THROW(bind_controller_params(old_log));
-}
-
-// A log written before the release capture existed walked without it: it gets gain 0 (so that
-// replay reproduces its walk), and the warning says so and names the current default.
-TEST(AddMissingControllerDefaults, AKeyThatChangedTheBehaviourGetsTheValueBeforeIt) {
-  const ParamSet current = load_param_files(project_data_dir() + "/params");
-  const std::string k = "controller.reactive.release_capture_gain";
-  ASSERT_NE(current.value_text(k), "0");
-  ParamSet old_log = without({k});
-  const std::vector<std::string> warnings = add_missing_controller_defaults(old_log, "old.mcap");
-  ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_EQ(old_log.value_text(k), "0");
-  EXPECT_EQ(warnings[0], "old.mcap: parameter " + k + " is not in the log (an older build wrote it): 0, the behaviour before it "
-                         "existed, is used (the current default is " + current.value_text(k) + ")");
-  EXPECT_EQ(bind_controller_params(old_log).reactive.release_capture_gain, 0.0);
-  // Every listed key is a controller key of the parameter files.
-  for (const auto& kv : controller_keys_added_with_new_behaviour()) EXPECT_TRUE(current.has(kv.first)) << kv.first;
-}
-
-// A log written before ground following and the two landing changes were the default (they
-// were added or turned on together) replays them off: every one of their keys gets the value
-// that reproduces the older walk.
-TEST(AddMissingControllerDefaults, ALogFromBeforeGroundFollowingGetsItOff) {
-  const std::vector<std::string> keys = {"controller.stabilizer.ground_follow_gain_1_s",
-                                         "controller.stabilizer.ground_follow_dead_band_rad",
-                                         "controller.stabilizer.ground_follow_lead",
-                                         "controller.reactive.landing_edge_reference_at_sole_only",
-                                         "controller.reactive.landing_settle_in_landing_phase"};
-  ParamSet old_log = without(keys);
-  EXPECT_EQ(add_missing_controller_defaults(old_log, "old.mcap").size(), keys.size());
-  const controller::ControllerParams c = bind_controller_params(old_log);
-  EXPECT_EQ(c.stabilizer.ground_follow_gain_1_s, 0.0);
-  EXPECT_EQ(c.stabilizer.ground_follow_dead_band_rad, 0.0);
-  EXPECT_EQ(c.stabilizer.ground_follow_lead, 0.0);
-  EXPECT_FALSE(c.reactive.landing_edge_reference_at_sole_only);
-  EXPECT_FALSE(c.reactive.landing_settle_in_landing_phase);
-  const controller::ControllerParams now = bind_controller_params(load_param_files(project_data_dir() + "/params"));
-  EXPECT_GT(now.stabilizer.ground_follow_gain_1_s, 0.0);
-  EXPECT_TRUE(now.reactive.landing_settle_in_landing_phase);
-}
-
-// The parameters a log without `keys` replays with (each key gets its value from before it
-// existed, one warning each) and those of the current parameter files.
-struct ThenAndNow {
-  controller::ControllerParams then, now;
-};
-ThenAndNow replayed_without(const std::vector<std::string>& keys) {
-  ParamSet old_log = without(keys);
-  EXPECT_EQ(add_missing_controller_defaults(old_log, "old.mcap").size(), keys.size());
-  return {bind_controller_params(old_log), bind_controller_params(load_param_files(project_data_dir() + "/params"))};
-}
-
-// A log from before the softer damping of a foot that landed off the plan replays without it.
-TEST(AddMissingControllerDefaults, ALogFromBeforeTheOffPlanDampingGetsTheStanceValue) {
-  const ThenAndNow c = replayed_without({"controller.reactive.off_plan_damping_nms_rad"});
-  EXPECT_EQ(c.then.reactive.off_plan_damping_nms_rad, 0.0);
-  EXPECT_GT(c.now.reactive.off_plan_damping_nms_rad, 0.0);
-}
-
-// A log from before the softer force difference control off the plan replays with the
-// stabilizer's value in every double support.
-TEST(AddMissingControllerDefaults, ALogFromBeforeTheOffPlanForceDifferenceDampingGetsTheStabilizersValue) {
-  const ThenAndNow c = replayed_without({"controller.reactive.off_plan_force_difference_damping_ns_m"});
-  EXPECT_EQ(c.then.reactive.off_plan_force_difference_damping_ns_m, 0.0);
-  EXPECT_GT(c.now.reactive.off_plan_force_difference_damping_ns_m, 0.0);
-}
-
-// A log from before the wider ground following off the plan replays with the stabilizer's
-// fraction for every foot.
-TEST(AddMissingControllerDefaults, ALogFromBeforeTheOffPlanGroundFollowingFractionGetsTheStabilizersFraction) {
-  const ThenAndNow c = replayed_without({"controller.reactive.off_plan_ground_follow_cop_fraction"});
-  EXPECT_EQ(c.then.reactive.off_plan_ground_follow_cop_fraction, 0.0);
-  EXPECT_GT(c.now.reactive.off_plan_ground_follow_cop_fraction, 0.0);
-}
-
-// A log from before the lead at the rim off the plan replays with the lead only where the ground
-// following engages.
-TEST(AddMissingControllerDefaults, ALogFromBeforeTheLeadAtTheRimLeadsOnlyWhereTheGroundFollowingEngages) {
-  const ThenAndNow c = replayed_without({"controller.reactive.off_plan_lead_at_rim"});
-  EXPECT_FALSE(c.then.reactive.off_plan_lead_at_rim);
-  EXPECT_TRUE(c.now.reactive.off_plan_lead_at_rim);
-}
-
-// A log from before the retreat at the release deadline replays with the held foot waiting.
-TEST(AddMissingControllerDefaults, ALogFromBeforeTheRetreatAtTheReleaseDeadlineWaits) {
-  const ThenAndNow c = replayed_without({"controller.reactive.retreat_at_release_deadline"});
-  EXPECT_FALSE(c.then.reactive.retreat_at_release_deadline);
-  EXPECT_TRUE(c.now.reactive.retreat_at_release_deadline);
-}
-
-// A log from before the landing height from the feet and the tilted sole's softer damping
-// replays with the plan's landing height and without the tilt test.
-TEST(AddMissingControllerDefaults, ALogFromBeforeTheFeetHeightAndTheTiltTestGetsNeither) {
-  const ThenAndNow c = replayed_without({"controller.reactive.landing_height_from_feet", "controller.reactive.off_plan_tilt_rad",
-                                         "controller.reactive.off_plan_tilt_window_s", "controller.reactive.tilted_damping_nms_rad"});
-  EXPECT_FALSE(c.then.reactive.landing_height_from_feet);
-  EXPECT_EQ(c.then.reactive.off_plan_tilt_rad, 0.0);
-  EXPECT_TRUE(c.now.reactive.landing_height_from_feet);
-  EXPECT_GT(c.now.reactive.off_plan_tilt_rad, 0.0);
-}
-
-// A log from before the rise to the stance foot's height replays with the foot moving forward
-// from lift-off.
-TEST(AddMissingControllerDefaults, ALogFromBeforeTheRiseToTheStanceHeightMovesForwardAtOnce) {
-  const ThenAndNow c = replayed_without({"controller.reactive.rise_to_stance_height", "controller.reactive.rise_to_stance_margin_m"});
-  EXPECT_FALSE(c.then.reactive.rise_to_stance_height);
-  EXPECT_TRUE(c.now.reactive.rise_to_stance_height);
-}
-
-// A log from before the leg-stretch limit on that rise and the clamped inverse kinematics
-// replays with neither.
-TEST(AddMissingControllerDefaults, ALogFromBeforeTheStretchLimitAndTheClampedIkGetsNeither) {
-  const ThenAndNow c = replayed_without({"controller.reactive.rise_wait_max_extension", "controller.ik_clamp_to_limits"});
-  EXPECT_EQ(c.then.reactive.rise_wait_max_extension, 1.0);
-  EXPECT_FALSE(c.then.ik_clamp_to_limits);
-  EXPECT_LT(c.now.reactive.rise_wait_max_extension, 1.0);
-  EXPECT_TRUE(c.now.ik_clamp_to_limits);
-}
-
-TEST(AddMissingControllerDefaults, ACompleteLogIsLeftAsItIs) {
-  ParamSet log = load_param_files(project_data_dir() + "/params");
-  const ParamSet before = log;
-  EXPECT_TRUE(add_missing_controller_defaults(log, "new.mcap").empty());
-  EXPECT_EQ(log, before);
+  EXPECT_TRUE(keys.count("sim.contact.stiffness_n_m"));
+  EXPECT_TRUE(keys.count("controller.reactive.tilted_damping_nms_rad"));
+  EXPECT_FALSE(keys.count("sim.servo.always_bounded"));  // a cross-check switch for tests, not a parameter
 }
 
 }  // namespace

@@ -444,9 +444,27 @@ TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
   expect_walked_onto_a_slope(method.summary, 3.0, 0.01);  // the toe came down 1 cm up the ramp
   const WalkRun noisy = walk("data/scenarios/ramp_landing.yaml", {"sim.sensor_noise=true"});
   EXPECT_FALSE(noisy.summary.fell) << "fell at " << noisy.summary.fall_time_s << " s";
-  const WalkRun stiff = walk("data/scenarios/ramp_landing.yaml", {"controller.reactive.off_plan_damping_nms_rad=0"});
+  const WalkRun stiff = walk("data/scenarios/ramp_landing.yaml", {"controller.reactive.off_plan_damping_nms_rad=inherit"});
   expect_walked_onto_a_slope(stiff.summary, 3.0, 0.01);
   // (Turned about the sole's centre, landing_edge_pivot false: data/suites/terrain_adaptation.yaml.)
+}
+
+// `inherit` is the value its declaration names: off-plan gains that inherit give the command
+// stream of the same values written out, on walks whose landings are off the plan (where the
+// gains change the walk: the defaults give another stream).
+TEST(Reactive, AnInheritingOffPlanGainIsTheValueItNames) {
+  const std::string ramp = "data/scenarios/ramp_landing.yaml";
+  const std::uint64_t inherit = walk(ramp, {"controller.reactive.off_plan_damping_nms_rad=inherit",
+                                            "controller.reactive.tilted_damping_nms_rad=inherit"}).summary.command_hash;
+  EXPECT_EQ(inherit, walk(ramp, {"controller.reactive.off_plan_damping_nms_rad=1000",
+                                 "controller.reactive.tilted_damping_nms_rad=1000"}).summary.command_hash);
+  EXPECT_NE(inherit, walk(ramp, {}).summary.command_hash);
+  const std::string rims = "data/scenarios/tile_rims.yaml";
+  const std::uint64_t stabilizers = walk(rims, {"controller.reactive.off_plan_force_difference_damping_ns_m=inherit",
+                                                "controller.reactive.off_plan_ground_follow_cop_fraction=inherit"}).summary.command_hash;
+  EXPECT_EQ(stabilizers, walk(rims, {"controller.reactive.off_plan_force_difference_damping_ns_m=200000",
+                                     "controller.reactive.off_plan_ground_follow_cop_fraction=0.6"}).summary.command_hash);
+  EXPECT_NE(stabilizers, walk(rims, {}).summary.command_hash);
 }
 
 // outward_tiles.yaml: a random tile field (tuning seed 293) whose stance soles rest on tiles

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "robot/input_error.h"
 
@@ -35,22 +38,70 @@ TEST(WalkingParams, BadValuesNameTheirKeyAndRange) {
   c.lookahead_steps = 0;
   EXPECT_NE(error_of(c).find("controller.lookahead_steps"), std::string::npos);
   c = ControllerParams{};
-  c.reactive.off_plan_force_difference_damping_ns_m = 5.0;  // 0 (off) or at least 10
+  c.reactive.off_plan_force_difference_damping_ns_m = 5.0;  // at least 10, or inherit
   EXPECT_NE(error_of(c).find("controller.reactive.off_plan_force_difference_damping_ns_m = 5"), std::string::npos)
       << error_of(c);
-  c.reactive.off_plan_force_difference_damping_ns_m = 0.0;
+  c.reactive.off_plan_force_difference_damping_ns_m.reset();  // inherit: the stabilizer's
   EXPECT_EQ(error_of(c), "");
   c.reactive.off_plan_ground_follow_cop_fraction = 1.5;  // a fraction of the sole
   EXPECT_NE(error_of(c).find("controller.reactive.off_plan_ground_follow_cop_fraction = 1.5"), std::string::npos)
       << error_of(c);
+  // 0 is no longer "the stabilizer's" (inherit says that): a fraction above 0.
   c.reactive.off_plan_ground_follow_cop_fraction = 0.0;
+  EXPECT_NE(error_of(c).find("controller.reactive.off_plan_ground_follow_cop_fraction = 0: expected a number in (0, 1] "
+                             "or inherit (= controller.stabilizer.ground_follow_cop_fraction)"),
+            std::string::npos)
+      << error_of(c);
+  c.reactive.off_plan_ground_follow_cop_fraction.reset();
   EXPECT_EQ(error_of(c), "");
+  c = ControllerParams{};
+  c.reactive.horizontal_release_m = 0.02;  // above horizontal_detect_m: no hysteresis
+  EXPECT_NE(error_of(c).find("controller.reactive.horizontal_release_m = 0.02: expected a number in [0, 0.012]"),
+            std::string::npos)
+      << error_of(c);
+  c = ControllerParams{};
+  c.swing.stop_time_s = 0.0;  // a nested group: named by its dotted key
+  EXPECT_NE(error_of(c).find("controller.swing.stop_time_s = 0: expected a number in (0, 1]"), std::string::npos)
+      << error_of(c);
   WalkPlanParams w;
   w.single_support_s = 0.0;
   EXPECT_NE(error_of(w).find("walk.single_support_s"), std::string::npos);
   w = WalkPlanParams{};
   w.step_lengths_m.clear();
   EXPECT_NE(error_of(w).find("walk.step_lengths_m"), std::string::npos);
+}
+
+// The declarations: every parameter once, with a doc, and the unit its name says.
+TEST(WalkingParams, EveryParameterIsDeclaredOnceWithADoc) {
+  const std::vector<params::Description> d = params::describe(ControllerParams{}, ControllerParams::kKeyPrefix);
+  std::set<std::string> keys;
+  std::size_t fields = 0;
+  for (const params::Description& e : d) {
+    EXPECT_TRUE(keys.insert(e.key).second) << e.key << " declared twice";
+    EXPECT_FALSE(e.doc.empty()) << e.key;
+    EXPECT_EQ(e.key.rfind("controller.", 0), 0u) << e.key;
+    if (!e.group) ++fields;
+  }
+  EXPECT_EQ(fields, 99u);
+  EXPECT_TRUE(keys.count("controller.reactive.off_plan_damping_nms_rad"));
+  EXPECT_TRUE(keys.count("controller.stabilizer"));
+  // Not parameters (set by the code that builds the parts): not declared.
+  EXPECT_FALSE(keys.count("controller.swing.dt_s"));
+  EXPECT_FALSE(keys.count("controller.pattern.com_height_m"));
+}
+
+// The optional gains inherit what their declaration names.
+TEST(WalkingParams, TheOffPlanGainsAreOptionalAndSayWhatTheyInherit) {
+  std::map<std::string, std::string> inherits;
+  for (const params::Description& e : params::describe(ControllerParams{}, ControllerParams::kKeyPrefix)) {
+    if (e.kind == params::Kind::kOptionalNumber) inherits[e.key] = e.inherits;
+  }
+  const std::map<std::string, std::string> want = {
+      {"controller.reactive.off_plan_damping_nms_rad", "controller.stabilizer.damping_nms_rad"},
+      {"controller.reactive.off_plan_force_difference_damping_ns_m", "controller.stabilizer.force_difference_damping_ns_m"},
+      {"controller.reactive.off_plan_ground_follow_cop_fraction", "controller.stabilizer.ground_follow_cop_fraction"},
+      {"controller.reactive.tilted_damping_nms_rad", "controller.reactive.off_plan_damping_nms_rad"}};
+  EXPECT_EQ(inherits, want);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -13,7 +14,9 @@
 #include <map>
 #include <sstream>
 
+#include "app/log_input.h"
 #include "app/log_schema.h"
+#include "app/param_migrations.h"
 #include "app/params.h"
 #include "app/scenario.h"
 #include "app/walk_loop.h"
@@ -379,6 +382,130 @@ TEST(ReplayDamagedLog, CorruptMetadataIsRefusedNamingTheRecord) {
   const std::string period = dir + "/period.mcap";
   copy_log_without(recorded().log, period, 0, 0, {{"control_period_ns", "500&000"}});
   expect_input_error_naming(period, "control_period_ns = '500&000'");
+}
+
+// ---- logs of other parameter schema versions --------------------------------------------------
+
+// Copies a log with its metadata records edited (every message, schema, channel and attachment as
+// they are).
+void copy_log_with_metadata(const std::string& in, const std::string& out,
+                            const std::function<void(std::vector<recorder::MetadataRecord>&)>& edit) {
+  recorder::McapReader r;
+  r.open(in);
+  recorder::McapWriterOptions wo;
+  wo.profile = r.profile();
+  recorder::McapWriter w(wo);
+  w.open(out);
+  std::map<std::uint16_t, std::uint16_t> ids;
+  for (const auto& [id, ch] : r.channels()) {
+    const recorder::SchemaInfo* s = r.schema_of(id);
+    ids[id] = w.add_channel(s ? w.add_schema(s->name, s->encoding, s->data) : 0, ch.topic, ch.message_encoding, ch.metadata);
+  }
+  std::vector<recorder::MetadataRecord> md = r.metadata();
+  edit(md);
+  for (const recorder::MetadataRecord& m : md) w.add_metadata(m.name, m.values);
+  for (const recorder::AttachmentRecord& a : r.attachments()) w.add_attachment(a.name, a.media_type, a.data, a.log_time_ns);
+  r.read_messages([&](const recorder::MessageView& m) { w.write(ids.at(m.channel_id), m.log_time_ns, m.publish_time_ns, m.data, m.size); });
+  w.close();
+}
+
+TEST(ReplayParamSchema, ALogOfThisVersionReplaysPlainlyAndSaysNothingOfMigrations) {
+  recorder::McapReader r;
+  r.open(recorded().log);
+  const recorder::MetadataRecord* v = app::find_metadata(r.metadata(), app::MetadataNames::kParamSchema);
+  ASSERT_NE(v, nullptr);
+  EXPECT_EQ(v->values.at("version"), std::to_string(app::kParamSchemaVersion));
+  const ReplayResult res = replay_log(opts(recorded().log));
+  EXPECT_EQ(res.param_schema_version, app::kParamSchemaVersion);
+  EXPECT_FALSE(res.params_migrated);
+  EXPECT_FALSE(res.what_if);
+  EXPECT_TRUE(res.params_note.empty());
+  EXPECT_EQ(format_replay(res).find("parameters:"), std::string::npos) << format_replay(res);
+}
+
+TEST(ReplayParamSchema, ALogFromBeforeVersionsIsMigratedAndReplayedAsAWhatIf) {
+  // A log as builds before versions wrote it: no param_schema record, and (older still) without
+  // a key whose default keeps the behaviour.
+  const std::string dir = scratch("unversioned");
+  const std::string old_log = dir + "/old.mcap";
+  const std::string key = "controller.reactive.landing_edge_pivot";
+  copy_log_with_metadata(recorded().log, old_log, [&](std::vector<recorder::MetadataRecord>& md) {
+    md.erase(std::remove_if(md.begin(), md.end(), [](const auto& m) { return m.name == app::MetadataNames::kParamSchema; }),
+             md.end());
+    for (recorder::MetadataRecord& m : md) {
+      if (m.name == app::MetadataNames::kParams) m.values.erase(key);
+    }
+  });
+  const ReplayResult r = replay_log(opts(old_log, {}, dir + "/migrated.mcap"));
+  EXPECT_EQ(r.param_schema_version, 0);
+  EXPECT_TRUE(r.params_migrated);
+  EXPECT_TRUE(r.what_if);
+  EXPECT_TRUE(r.identical) << format_replay(r);  // the default kept the behaviour: same outputs
+  ASSERT_EQ(r.warnings.size(), 1u) << format_replay(r);
+  EXPECT_NE(r.warnings[0].find(old_log + ": parameter " + key + " is not in the log"), std::string::npos) << r.warnings[0];
+  const std::string text = format_replay(r);
+  EXPECT_NE(text.find("what-if replay"), std::string::npos) << text;
+  EXPECT_NE(text.find("parameters: the log's parameters are of schema version 0 (written before versions), migrated to " +
+                      std::to_string(app::kParamSchemaVersion)),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("bit-exactness is not expected across builds"), std::string::npos) << text;
+  EXPECT_EQ(replay_exit_code(r), 0);
+  std::string output;
+  EXPECT_EQ(run_cli("replay '" + old_log + "'", &output), 0) << output;
+  EXPECT_NE(output.find("migrated to"), std::string::npos) << output;
+
+  // The replayed log holds the parameters read, in this build's schema: it replays plainly.
+  recorder::McapReader w;
+  w.open(dir + "/migrated.mcap");
+  const std::vector<recorder::MetadataRecord> md = w.metadata();
+  ASSERT_NE(app::find_metadata(md, app::MetadataNames::kParamSchema), nullptr);
+  EXPECT_EQ(app::find_metadata(md, app::MetadataNames::kParamSchema)->values.at("version"),
+            std::to_string(app::kParamSchemaVersion));
+  EXPECT_EQ(app::find_metadata(md, app::MetadataNames::kParams)->values.at(key), "true");
+  const ReplayResult again = replay_log(opts(dir + "/migrated.mcap"));
+  EXPECT_FALSE(again.params_migrated);
+  EXPECT_FALSE(again.what_if);
+  EXPECT_TRUE(again.identical) << format_replay(again);
+}
+
+TEST(ReplayParamSchema, AnUnversionedZeroMeaningTheStanceValueReplaysAsInherit) {
+  // Before versions `off_plan_damping_nms_rad: 0` meant the stance damping for every foot: the
+  // log of such a walk replays bit for bit through the migration to `inherit`.
+  const std::string dir = scratch("zero");
+  const std::string k = "controller.reactive.off_plan_damping_nms_rad";
+  const std::string stiff = dir + "/stiff.mcap";
+  {
+    const app::Scenario sc = app::load_scenario(std::string(BIPED_SOURCE_DIR) + "/data/scenarios/flat.yaml",
+                                                {app::parse_set_argument("walk.steps=2"), app::parse_set_argument("duration_s=4"),
+                                                 app::parse_set_argument(k + "=inherit")});
+    app::WalkOptions o;
+    o.log_path = dir + "/walk.mcap";
+    (void)app::run_walk(sc, app::load_params_for(sc), load_urdf_file(sc.robot.urdf_path), o);
+    copy_log_with_metadata(o.log_path, stiff, [&](std::vector<recorder::MetadataRecord>& md) {
+      md.erase(std::remove_if(md.begin(), md.end(), [](const auto& m) { return m.name == app::MetadataNames::kParamSchema; }),
+               md.end());
+      for (recorder::MetadataRecord& m : md) {
+        if (m.name == app::MetadataNames::kParams) m.values[k] = "0";
+      }
+    });
+  }
+  const ReplayResult r = replay_log(opts(stiff));
+  EXPECT_TRUE(r.params_migrated);
+  EXPECT_TRUE(r.identical) << format_replay(r);
+  ASSERT_EQ(r.warnings.size(), 1u) << format_replay(r);
+  EXPECT_NE(r.warnings[0].find(k + " = 0 meant the stabilizer's damping_nms_rad"), std::string::npos) << r.warnings[0];
+}
+
+TEST(ReplayParamSchema, ALogOfANewerSchemaIsRefusedNamingTheLog) {
+  const std::string dir = scratch("newer");
+  const std::string future = dir + "/future.mcap";
+  copy_log_with_metadata(recorded().log, future, [](std::vector<recorder::MetadataRecord>& md) {
+    for (recorder::MetadataRecord& m : md) {
+      if (m.name == app::MetadataNames::kParamSchema) m.values["version"] = std::to_string(app::kParamSchemaVersion + 1);
+    }
+  });
+  expect_input_error_naming(future, "parameter schema version " + std::to_string(app::kParamSchemaVersion + 1) + " is newer");
 }
 
 // ---- bad input -----------------------------------------------------------------------------

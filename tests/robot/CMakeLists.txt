@@ -1,3 +1,5 @@
-# Tests of the shared robot types and of the URDF loader with the project's HRP-2-like model.
+# Tests of the shared robot types, the parameter declaration machinery and the URDF loader with the
+# project's HRP-2-like model.
 biped_test(robot_model_test SOURCES robot_model_test.cpp LIBS biped::robot)
+biped_test(param_schema_test SOURCES param_schema_test.cpp LIBS biped::robot)
 biped_test(urdf_loader_test SOURCES urdf_loader_test.cpp LIBS biped::robot_urdf)

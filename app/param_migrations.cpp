@@ -1,0 +1,98 @@
+#include "app/param_migrations.h"
+
+#include "app/params.h"
+#include "robot/input_error.h"
+
+namespace biped::app {
+
+const std::vector<ParamMigration>& param_migrations() {
+  static const std::vector<ParamMigration> steps = {
+      {0,
+       "logs written before parameter schema versions: the controller keys added with a default that changed "
+       "what the controller did get the value of before them; a 0 that meant another key's value is "
+       "`inherit`",
+       {
+           {"controller.reactive.release_capture_gain", "0"},
+           {"controller.stabilizer.ground_follow_gain_1_s", "0"},
+           {"controller.stabilizer.ground_follow_dead_band_rad", "0"},
+           {"controller.stabilizer.ground_follow_lead", "0"},
+           {"controller.reactive.landing_edge_reference_at_sole_only", "false"},
+           {"controller.reactive.landing_settle_in_landing_phase", "false"},
+           {"controller.reactive.off_plan_damping_nms_rad", "inherit"},
+           {"controller.reactive.retreat_at_release_deadline", "false"},
+           {"controller.reactive.landing_height_from_feet", "false"},
+           {"controller.reactive.off_plan_tilt_rad", "0"},
+           {"controller.reactive.rise_to_stance_height", "false"},
+           {"controller.reactive.rise_wait_max_extension", "1"},
+           {"controller.ik_clamp_to_limits", "false"},
+           {"controller.reactive.off_plan_force_difference_damping_ns_m", "inherit"},
+           {"controller.reactive.off_plan_ground_follow_cop_fraction", "inherit"},
+           {"controller.zmp_inward_offset_m", "0"},
+           {"controller.reactive.off_plan_lead_at_rim", "false"},
+           // Added off (011094f) and turned on later (8797fda): before it, the pattern heard of a
+           // collision only at its release or the landing.
+           {"controller.reactive.replan_on_contact", "false"},
+       },
+       {
+           {"controller.reactive.off_plan_damping_nms_rad", 0.0, "inherit",
+            "the stabilizer's damping_nms_rad"},
+           {"controller.reactive.off_plan_force_difference_damping_ns_m", 0.0, "inherit",
+            "the stabilizer's force_difference_damping_ns_m"},
+           {"controller.reactive.off_plan_ground_follow_cop_fraction", 0.0, "inherit",
+            "the stabilizer's ground_follow_cop_fraction"},
+           {"controller.reactive.tilted_damping_nms_rad", 0.0, "inherit", "off_plan_damping_nms_rad"},
+       }},
+  };
+  return steps;
+}
+
+std::vector<std::string> migrate_params(ParamSet& params, int version, const std::string& log_path) {
+  if (version < 0 || version > kParamSchemaVersion) {
+    throw InputError(log_path + ": parameter schema version " + std::to_string(version) +
+                     (version < 0
+                          ? " is not a version"
+                          : " is newer than this build's (" + std::to_string(kParamSchemaVersion) +
+                                "): this build does not know what its parameters mean; read it with a build "
+                                "of that version or later"));
+  }
+  std::vector<std::string> notes;
+  const std::string from_log = "not in " + log_path;
+  for (const ParamMigration& step : param_migrations()) {
+    if (step.from < version) continue;
+    const std::string to = std::to_string(step.from + 1);
+    for (const ValueRewritten& r : step.rewritten) {
+      if (!params.has(r.key) || params.kind(r.key) != ParamKind::kNumber) continue;
+      const std::string old_text = params.value_text(r.key);
+      if (params.get_double(r.key) != r.old_number) continue;
+      params.override(r.key, r.new_value,
+                      params.source(r.key) + ", " + old_text + " read as " + r.new_value +
+                          " (parameter schema version " + to + ")");
+      notes.push_back(log_path + ": parameter " + r.key + " = " + old_text + " meant " + r.meant +
+                      " before parameter schema version " + to + ": read as " + r.new_value);
+    }
+    for (const KeyAdded& a : step.added) {
+      if (params.has(a.key)) continue;
+      params.add(a.key, a.value,
+                 "the value before " + a.key + " existed (parameter schema version " + to + "), " + from_log);
+      std::string now = "?";
+      for (const params::Description& d : declared_params()) {
+        if (d.key == a.key) now = d.value_text;
+      }
+      notes.push_back(log_path + ": parameter " + a.key +
+                      " is not in the log (an older build wrote it): " + a.value +
+                      ", the behaviour before it existed, is used (the current default is " + now + ")");
+    }
+  }
+  const std::string controller_prefix = std::string(controller::ControllerParams::kKeyPrefix) + ".";
+  for (const params::Description& d : declared_params()) {
+    if (d.group || d.key.compare(0, controller_prefix.size(), controller_prefix) != 0 || params.has(d.key))
+      continue;
+    params.add(d.key, d.value_text, "the declared default, " + from_log);
+    notes.push_back(log_path + ": parameter " + d.key +
+                    " is not in the log (an older build wrote it): the current default " + d.value_text +
+                    " is used");
+  }
+  return notes;
+}
+
+}  // namespace biped::app

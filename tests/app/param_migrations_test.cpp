@@ -1,0 +1,273 @@
+// Tests of app/param_migrations: bringing an older log's parameters to this build's schema (what
+// replay and calib do before binding a log's parameters): the keys an older log lacks, the values
+// that reproduce the older behaviour, the 0s that meant another key's value, and the refusal of
+// a newer schema.
+#include "app/param_migrations.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "app/config.h"
+#include "app/params.h"
+#include "robot/input_error.h"
+
+namespace biped::app {
+namespace {
+
+ParamSet current() { return load_param_files(project_data_dir() + "/params"); }
+
+// The current parameter files without the given keys: a log written before they existed.
+ParamSet without(const std::vector<std::string>& keys) {
+  std::vector<ParamEntry> kept;
+  for (const ParamEntry& e : current().entries()) {
+    if (std::find(keys.begin(), keys.end(), e.key) == keys.end()) kept.push_back(e);
+  }
+  return from_entries(kept);
+}
+
+TEST(ParamMigrations, AreConsecutiveStepsUpToThisBuildsVersionOnDeclaredKeys) {
+  const std::vector<ParamMigration>& steps = param_migrations();
+  ASSERT_EQ(static_cast<int>(steps.size()), kParamSchemaVersion);
+  std::vector<std::string> declared;
+  for (const params::Description& d : declared_params()) {
+    if (!d.group) declared.push_back(d.key);
+  }
+  auto is_declared = [&](const std::string& k) {
+    return std::find(declared.begin(), declared.end(), k) != declared.end();
+  };
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    EXPECT_EQ(steps[i].from, static_cast<int>(i));
+    EXPECT_FALSE(steps[i].summary.empty());
+    for (const KeyAdded& a : steps[i].added) {
+      EXPECT_TRUE(is_declared(a.key)) << a.key;
+      // The value it gives binds: an older log lacking only this key is read without error.
+      ParamSet old_log = without({a.key});
+      EXPECT_EQ(migrate_params(old_log, steps[i].from, "old.mcap").size(), 1u) << a.key;
+      EXPECT_EQ(old_log.value_text(a.key), a.value);
+      EXPECT_NO_THROW(bind_controller_params(old_log)) << a.key;
+    }
+    for (const ValueRewritten& r : steps[i].rewritten) EXPECT_TRUE(is_declared(r.key)) << r.key;
+  }
+}
+
+TEST(MigrateParams, AddsTheControllerKeysAnOlderLogLacks) {
+  const ParamSet now = current();
+  ParamSet old_log =
+      without({"controller.attitude.ideal", "controller.reactive.landing_edge_pivot", "sim.sensor_noise"});
+  const std::vector<std::string> notes = migrate_params(old_log, 0, "old.mcap");
+  const std::vector<std::string> added = {"controller.attitude.ideal",
+                                          "controller.reactive.landing_edge_pivot"};
+  ASSERT_EQ(notes.size(), added.size());
+  for (std::size_t i = 0; i < added.size(); ++i) {
+    const std::string& k = added[i];
+    ASSERT_TRUE(old_log.has(k)) << k;
+    EXPECT_EQ(old_log.value_text(k), now.value_text(k)) << k;
+    EXPECT_NE(old_log.source(k).find("not in old.mcap"), std::string::npos) << old_log.source(k);
+    // One note per key, in declaration order, naming the log, the key and the value assumed.
+    EXPECT_EQ(notes[i], "old.mcap: parameter " + k +
+                            " is not in the log (an older build wrote it): the current default " +
+                            now.value_text(k) + " is used");
+  }
+  EXPECT_EQ(old_log.size(), now.size() - 1);  // all but the simulator key
+  // Only controller keys: the simulator's are not the controller's to assume.
+  EXPECT_FALSE(old_log.has("sim.sensor_noise"));
+  EXPECT_NO_THROW(bind_controller_params(old_log));
+}
+
+// A log written before the release capture existed walked without it: it gets gain 0 (so that
+// replay reproduces its walk), and the note says so and names the current default.
+TEST(MigrateParams, AKeyThatChangedTheBehaviourGetsTheValueBeforeIt) {
+  const ParamSet now = current();
+  const std::string k = "controller.reactive.release_capture_gain";
+  ASSERT_NE(now.value_text(k), "0");
+  ParamSet old_log = without({k});
+  const std::vector<std::string> notes = migrate_params(old_log, 0, "old.mcap");
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_EQ(old_log.value_text(k), "0");
+  EXPECT_EQ(notes[0], "old.mcap: parameter " + k +
+                          " is not in the log (an older build wrote it): 0, the behaviour before it "
+                          "existed, is used (the current default is " +
+                          now.value_text(k) + ")");
+  EXPECT_EQ(bind_controller_params(old_log).reactive.release_capture_gain, 0.0);
+}
+
+// A log written before ground following and the two landing changes were the default (they
+// were added or turned on together) replays them off: every one of their keys gets the value
+// that reproduces the older walk.
+TEST(MigrateParams, ALogFromBeforeGroundFollowingGetsItOff) {
+  const std::vector<std::string> keys = {
+      "controller.stabilizer.ground_follow_gain_1_s", "controller.stabilizer.ground_follow_dead_band_rad",
+      "controller.stabilizer.ground_follow_lead", "controller.reactive.landing_edge_reference_at_sole_only",
+      "controller.reactive.landing_settle_in_landing_phase"};
+  ParamSet old_log = without(keys);
+  EXPECT_EQ(migrate_params(old_log, 0, "old.mcap").size(), keys.size());
+  const controller::ControllerParams c = bind_controller_params(old_log);
+  EXPECT_EQ(c.stabilizer.ground_follow_gain_1_s, 0.0);
+  EXPECT_EQ(c.stabilizer.ground_follow_dead_band_rad, 0.0);
+  EXPECT_EQ(c.stabilizer.ground_follow_lead, 0.0);
+  EXPECT_FALSE(c.reactive.landing_edge_reference_at_sole_only);
+  EXPECT_FALSE(c.reactive.landing_settle_in_landing_phase);
+  const controller::ControllerParams now = bind_controller_params(current());
+  EXPECT_GT(now.stabilizer.ground_follow_gain_1_s, 0.0);
+  EXPECT_TRUE(now.reactive.landing_settle_in_landing_phase);
+}
+
+// The parameters a log (of no version) without `keys` replays with (each key gets its value from
+// before it existed, one note each) and those of the current parameter files.
+struct ThenAndNow {
+  controller::ControllerParams then, now;
+};
+ThenAndNow replayed_without(const std::vector<std::string>& keys) {
+  ParamSet old_log = without(keys);
+  EXPECT_EQ(migrate_params(old_log, 0, "old.mcap").size(), keys.size());
+  return {bind_controller_params(old_log), bind_controller_params(current())};
+}
+
+// A log from before the softer damping of a foot that landed off the plan replays without it:
+// the stance value (inherit) for every foot.
+TEST(MigrateParams, ALogFromBeforeTheOffPlanDampingGetsTheStanceValue) {
+  const ThenAndNow c = replayed_without({"controller.reactive.off_plan_damping_nms_rad"});
+  EXPECT_FALSE(c.then.reactive.off_plan_damping_nms_rad.has_value());
+  EXPECT_GT(*c.now.reactive.off_plan_damping_nms_rad, 0.0);
+}
+
+// A log from before the softer force difference control off the plan replays with the
+// stabilizer's value in every double support.
+TEST(MigrateParams, ALogFromBeforeTheOffPlanForceDifferenceDampingGetsTheStabilizersValue) {
+  const ThenAndNow c = replayed_without({"controller.reactive.off_plan_force_difference_damping_ns_m"});
+  EXPECT_FALSE(c.then.reactive.off_plan_force_difference_damping_ns_m.has_value());
+  EXPECT_GT(*c.now.reactive.off_plan_force_difference_damping_ns_m, 0.0);
+}
+
+// A log from before the wider ground following off the plan replays with the stabilizer's
+// fraction for every foot.
+TEST(MigrateParams, ALogFromBeforeTheOffPlanGroundFollowingFractionGetsTheStabilizersFraction) {
+  const ThenAndNow c = replayed_without({"controller.reactive.off_plan_ground_follow_cop_fraction"});
+  EXPECT_FALSE(c.then.reactive.off_plan_ground_follow_cop_fraction.has_value());
+  EXPECT_GT(*c.now.reactive.off_plan_ground_follow_cop_fraction, 0.0);
+}
+
+// A log from before the lead at the rim off the plan replays with the lead only where the ground
+// following engages.
+TEST(MigrateParams, ALogFromBeforeTheLeadAtTheRimLeadsOnlyWhereTheGroundFollowingEngages) {
+  const ThenAndNow c = replayed_without({"controller.reactive.off_plan_lead_at_rim"});
+  EXPECT_FALSE(c.then.reactive.off_plan_lead_at_rim);
+  EXPECT_TRUE(c.now.reactive.off_plan_lead_at_rim);
+}
+
+// A log from before the retreat at the release deadline replays with the held foot waiting.
+TEST(MigrateParams, ALogFromBeforeTheRetreatAtTheReleaseDeadlineWaits) {
+  const ThenAndNow c = replayed_without({"controller.reactive.retreat_at_release_deadline"});
+  EXPECT_FALSE(c.then.reactive.retreat_at_release_deadline);
+  EXPECT_TRUE(c.now.reactive.retreat_at_release_deadline);
+}
+
+// A log from before the landing height from the feet and the tilted sole's softer damping
+// replays with the plan's landing height and without the tilt test.
+TEST(MigrateParams, ALogFromBeforeTheFeetHeightAndTheTiltTestGetsNeither) {
+  const ThenAndNow c = replayed_without(
+      {"controller.reactive.landing_height_from_feet", "controller.reactive.off_plan_tilt_rad",
+       "controller.reactive.off_plan_tilt_window_s", "controller.reactive.tilted_damping_nms_rad"});
+  EXPECT_FALSE(c.then.reactive.landing_height_from_feet);
+  EXPECT_EQ(c.then.reactive.off_plan_tilt_rad, 0.0);
+  EXPECT_TRUE(c.now.reactive.landing_height_from_feet);
+  EXPECT_GT(c.now.reactive.off_plan_tilt_rad, 0.0);
+}
+
+// A log from before the rise to the stance foot's height replays with the foot moving forward
+// from lift-off.
+TEST(MigrateParams, ALogFromBeforeTheRiseToTheStanceHeightMovesForwardAtOnce) {
+  const ThenAndNow c = replayed_without(
+      {"controller.reactive.rise_to_stance_height", "controller.reactive.rise_to_stance_margin_m"});
+  EXPECT_FALSE(c.then.reactive.rise_to_stance_height);
+  EXPECT_TRUE(c.now.reactive.rise_to_stance_height);
+}
+
+// A log from before the leg-stretch limit on that rise and the clamped inverse kinematics
+// replays with neither.
+TEST(MigrateParams, ALogFromBeforeTheStretchLimitAndTheClampedIkGetsNeither) {
+  const ThenAndNow c =
+      replayed_without({"controller.reactive.rise_wait_max_extension", "controller.ik_clamp_to_limits"});
+  EXPECT_EQ(c.then.reactive.rise_wait_max_extension, 1.0);
+  EXPECT_FALSE(c.then.ik_clamp_to_limits);
+  EXPECT_LT(c.now.reactive.rise_wait_max_extension, 1.0);
+  EXPECT_TRUE(c.now.ik_clamp_to_limits);
+}
+
+// The replan at detection was added off and turned on later: a log from before it replays off.
+TEST(MigrateParams, ALogFromBeforeTheReplanOnContactReplansAtReleaseOrLanding) {
+  const ThenAndNow c = replayed_without({"controller.reactive.replan_on_contact"});
+  EXPECT_FALSE(c.then.reactive.replan_on_contact);
+  EXPECT_TRUE(c.now.reactive.replan_on_contact);
+}
+
+// Before version 1 an off-plan gain of 0 meant another key's value: it is read as `inherit`,
+// which means the same, whatever the number's spelling; other values stay.
+TEST(MigrateParams, AZeroThatMeantAnotherKeysValueIsReadAsInherit) {
+  const std::vector<std::string> keys = {"controller.reactive.off_plan_damping_nms_rad",
+                                         "controller.reactive.off_plan_force_difference_damping_ns_m",
+                                         "controller.reactive.off_plan_ground_follow_cop_fraction",
+                                         "controller.reactive.tilted_damping_nms_rad"};
+  ParamSet old_log = current();
+  old_log.override(keys[0], "0", "old.mcap (params metadata)");
+  old_log.override(keys[1], "0.0", "old.mcap (params metadata)");
+  old_log.override(keys[2], "0", "old.mcap (params metadata)");
+  old_log.override(keys[3], "0e0", "old.mcap (params metadata)");
+  const std::vector<std::string> notes = migrate_params(old_log, 0, "old.mcap");
+  ASSERT_EQ(notes.size(), keys.size());
+  EXPECT_EQ(
+      notes[0],
+      "old.mcap: parameter " + keys[0] +
+          " = 0 meant the stabilizer's damping_nms_rad before parameter schema version 1: read as inherit");
+  for (const std::string& k : keys) {
+    EXPECT_EQ(old_log.value_text(k), "inherit") << k;
+    EXPECT_NE(old_log.source(k).find("old.mcap (params metadata)"), std::string::npos) << old_log.source(k);
+  }
+  const controller::ControllerParams c = bind_controller_params(old_log);
+  EXPECT_FALSE(c.reactive.off_plan_damping_nms_rad.has_value());
+  EXPECT_FALSE(c.reactive.off_plan_force_difference_damping_ns_m.has_value());
+  EXPECT_FALSE(c.reactive.off_plan_ground_follow_cop_fraction.has_value());
+  EXPECT_FALSE(c.reactive.tilted_damping_nms_rad.has_value());
+
+  ParamSet kept = current();
+  kept.override(keys[0], "300", "old.mcap (params metadata)");
+  EXPECT_TRUE(migrate_params(kept, 0, "old.mcap").empty());
+  EXPECT_EQ(kept.value_text(keys[0]), "300");
+}
+
+TEST(MigrateParams, ALogOfThisVersionIsLeftAsItIs) {
+  ParamSet log = current();
+  const ParamSet before = log;
+  EXPECT_TRUE(migrate_params(log, kParamSchemaVersion, "new.mcap").empty());
+  EXPECT_EQ(log, before);
+  // Its values mean what they say: a 0 of this version is not rewritten (and is out of range).
+  log.override("controller.reactive.off_plan_damping_nms_rad", "0", "new.mcap (params metadata)");
+  EXPECT_TRUE(migrate_params(log, kParamSchemaVersion, "new.mcap").empty());
+  EXPECT_EQ(log.value_text("controller.reactive.off_plan_damping_nms_rad"), "0");
+  EXPECT_THROW(bind_controller_params(log), InputError);
+  // A key this version's log lacks still gets its default (one added since, keeping the behaviour).
+  ParamSet short_log = without({"controller.reactive.retreat_m"});
+  EXPECT_EQ(migrate_params(short_log, kParamSchemaVersion, "new.mcap").size(), 1u);
+  EXPECT_TRUE(short_log.has("controller.reactive.retreat_m"));
+}
+
+TEST(MigrateParams, ANewerVersionIsRefusedNamingTheLog) {
+  ParamSet log = current();
+  try {
+    migrate_params(log, kParamSchemaVersion + 1, "future.mcap");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("future.mcap: parameter schema version " + std::to_string(kParamSchemaVersion + 1) +
+                     " is newer"),
+              std::string::npos)
+        << m;
+  }
+  EXPECT_THROW(migrate_params(log, -1, "bad.mcap"), InputError);
+}
+
+}  // namespace
+}  // namespace biped::app
