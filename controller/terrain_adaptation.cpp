@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "controller/walk_schedule.h"
 #include "robot/sensor_frame.h"
@@ -17,10 +18,10 @@ constexpr double kCopOnSoleFraction = 1.01;
 // The part of d beyond a dead band of +-band (0 inside it).
 double beyond(double d, double band) { return d > band ? d - band : (d < -band ? d + band : 0.0); }
 
-// A gain that differs for a foot that landed off the plan: its own value there, unless that is 0
-// (the parameters' "0: the stabilizer's"), otherwise the stabilizer's.
-double off_plan_or(bool off_plan, double off_plan_value, double stabilizer_value) {
-  return off_plan && off_plan_value > 0.0 ? off_plan_value : stabilizer_value;
+// A gain that differs for a foot that landed off the plan: its own value there, unless it has
+// none (the parameters' `inherit`), otherwise the stabilizer's.
+double off_plan_or(bool off_plan, const std::optional<double>& off_plan_value, double stabilizer_value) {
+  return off_plan && off_plan_value ? *off_plan_value : stabilizer_value;
 }
 
 Eigen::Matrix3d roll_pitch_rotation(double roll, double pitch) {

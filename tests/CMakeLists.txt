@@ -40,6 +40,6 @@ function(biped_test name)
   endif()
 endfunction()
 
-foreach(sub robot controller sim recorder replay calib plot app sweep install)
+foreach(sub base robot controller sim recorder replay calib plot app sweep install)
   add_subdirectory(${sub})
 endforeach()

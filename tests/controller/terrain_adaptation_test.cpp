@@ -109,10 +109,10 @@ TEST(TerrainAdaptation, GainsAreSofterOffThePlanAndTheStabilizersOnIt) {
   EXPECT_EQ(t.force_difference_damping_ns_m(), sp.force_difference_damping_ns_m);
 }
 
-TEST(TerrainAdaptation, AZeroOffPlanGainMeansTheStabilizers) {
+TEST(TerrainAdaptation, AnInheritedOffPlanGainIsTheStabilizers) {
   ReactiveParams rp;
-  rp.off_plan_damping_nms_rad = 0.0;
-  rp.off_plan_force_difference_damping_ns_m = 0.0;
+  rp.off_plan_damping_nms_rad = std::nullopt;  // `inherit`
+  rp.off_plan_force_difference_damping_ns_m = std::nullopt;
   TerrainAdaptation t = make(rp);
   t.on_landing(kLeft, true, 2.0);
   EXPECT_EQ(t.damping_gain_nms_rad(kLeft), StabilizerParams{}.damping_nms_rad);
