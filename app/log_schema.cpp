@@ -21,10 +21,8 @@ recorder::MessageSpec command_spec() {
 recorder::MessageSpec telemetry_spec() {
   return make(Topics::kController, "biped/ControllerTelemetry", field_specs(controller::Telemetry{}, visit_telemetry));
 }
-recorder::MessageSpec truth_spec(std::size_t link_count) {
-  TruthRecord r;
-  r.link_poses.assign(7 * link_count, 0.0);
-  return make(Topics::kTruth, "biped/GroundTruth", field_specs(r, visit_truth));
+recorder::MessageSpec truth_spec() {
+  return make(Topics::kTruth, "biped/GroundTruth", field_specs(TruthRecord{}, visit_truth));
 }
 recorder::MessageSpec event_spec() {
   return make(Topics::kEvents, "biped/Event", field_specs(controller::Event{}, visit_event));

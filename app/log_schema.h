@@ -40,8 +40,8 @@ struct MetadataNames {
 /// layout and reading do not include the simulator.
 constexpr int kTruthRecordContacts = 16;
 
-/// Ground truth flattened for logging: fixed-size arrays plus every link's pose. Filled from
-/// sim::GroundTruth by the walk loop.
+/// Ground truth flattened for logging: fixed-size arrays. Filled from sim::GroundTruth by the
+/// walk loop. The pose of every link is in /tf (logs before it had them here as `link_poses`).
 struct TruthRecord {
   std::uint64_t tick = 0;
   double time_s = 0.0;
@@ -61,7 +61,6 @@ struct TruthRecord {
   std::array<double, 2> zmp_m{};
   std::array<double, 7> right_sole_pose{};  ///< position (m), quaternion wxyz
   std::array<double, 7> left_sole_pose{};
-  std::vector<double> link_poses;           ///< 7 per link (x y z qw qx qy qz), model link order
 };
 
 template <class T, class V>
@@ -84,7 +83,6 @@ void visit_truth_fields(T& r, V&& v) {
   v("zmp_m", "m", r.zmp_m);
   v("right_sole_pose", "m", r.right_sole_pose);
   v("left_sole_pose", "m", r.left_sole_pose);
-  v("link_poses", "m", r.link_poses);
 }
 
 // ---- generic mapping between visited structs and messages ----------------------------------
@@ -223,11 +221,11 @@ inline auto visit_telemetry = [](auto& x, auto&& v) { controller::visit_fields(x
 inline auto visit_truth = [](auto& x, auto&& v) { visit_truth_fields(x, v); };
 inline auto visit_event = [](auto& x, auto&& v) { controller::visit_fields_event(x, v); };
 
-/// The five channel layouts of a walk log (the truth layout depends on the model's link count).
+/// The five flat channel layouts of a walk log.
 recorder::MessageSpec sensors_spec();
 recorder::MessageSpec command_spec();
 recorder::MessageSpec telemetry_spec();
-recorder::MessageSpec truth_spec(std::size_t link_count);
+recorder::MessageSpec truth_spec();
 recorder::MessageSpec event_spec();
 
 }  // namespace biped::app

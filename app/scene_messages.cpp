@@ -1,6 +1,7 @@
 #include "app/scene_messages.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -134,7 +135,7 @@ void header(Ros1Buffer* b, std::uint64_t t_ns, const std::string& frame_id) {
 }
 
 void pose(Ros1Buffer* b, const Eigen::Isometry3d& X) {
-  const Eigen::Quaterniond q = Eigen::Quaterniond(X.rotation()).normalized();
+  const Eigen::Quaterniond q = Eigen::Quaterniond(X.linear()).normalized();  // an isometry: linear() is the rotation
   b->f64(X.translation().x());
   b->f64(X.translation().y());
   b->f64(X.translation().z());
@@ -146,17 +147,45 @@ void pose(Ros1Buffer* b, const Eigen::Isometry3d& X) {
 
 }  // namespace
 
-void encode_tf(const RobotModel& model, const std::vector<Eigen::Isometry3d>& X_W_links, std::uint64_t t_ns,
-               Ros1Buffer* out) {
+namespace {
+
+// One parent link -> child link transform of link l (world -> waist for the root).
+void link_transform(const RobotModel& model, const std::vector<Eigen::Isometry3d>& X_W_links, std::size_t l,
+                    std::uint64_t t_ns, Ros1Buffer* out) {
+  const int pj = model.links[l].parent_joint;
+  const int parent = pj < 0 ? -1 : model.joints[static_cast<std::size_t>(pj)].parent_link;
+  header(out, t_ns, parent < 0 ? SceneTopics::kWorldFrame : model.links[static_cast<std::size_t>(parent)].name);
+  out->str(model.links[l].name);
+  // Relative to the parent: nearly constant translations (the joint offsets), which compress.
+  pose(out, parent < 0 ? X_W_links[l] : X_W_links[static_cast<std::size_t>(parent)].inverse() * X_W_links[l]);
+}
+
+bool rigid(const std::vector<bool>& rigid_to_parent, std::size_t l) {
+  assert(rigid_to_parent.size() == 0 || l < rigid_to_parent.size());
+  return l > 0 && l < rigid_to_parent.size() && rigid_to_parent[l];
+}
+
+}  // namespace
+
+void encode_tf(const RobotModel& model, const std::vector<Eigen::Isometry3d>& X_W_links,
+               const std::vector<bool>& rigid_to_parent, std::uint64_t t_ns, Ros1Buffer* out) {
   out->clear();
-  out->u32(static_cast<std::uint32_t>(model.links.size() + model.frames.size()));
+  std::uint32_t n = 0;
+  for (std::size_t l = 0; l < model.links.size(); ++l) n += rigid(rigid_to_parent, l) ? 0 : 1;
+  out->u32(n);
   for (std::size_t l = 0; l < model.links.size(); ++l) {
-    const int pj = model.links[l].parent_joint;
-    const int parent = pj < 0 ? -1 : model.joints[static_cast<std::size_t>(pj)].parent_link;
-    header(out, t_ns, parent < 0 ? SceneTopics::kWorldFrame : model.links[static_cast<std::size_t>(parent)].name);
-    out->str(model.links[l].name);
-    // Relative to the parent: nearly constant translations (the joint offsets), which compress.
-    pose(out, parent < 0 ? X_W_links[l] : X_W_links[static_cast<std::size_t>(parent)].inverse() * X_W_links[l]);
+    if (!rigid(rigid_to_parent, l)) link_transform(model, X_W_links, l, t_ns, out);
+  }
+}
+
+void encode_tf_static(const RobotModel& model, const std::vector<Eigen::Isometry3d>& X_W_links,
+                      const std::vector<bool>& rigid_to_parent, std::uint64_t t_ns, Ros1Buffer* out) {
+  out->clear();
+  std::uint32_t n = static_cast<std::uint32_t>(model.frames.size());
+  for (std::size_t l = 0; l < model.links.size(); ++l) n += rigid(rigid_to_parent, l) ? 1 : 0;
+  out->u32(n);
+  for (std::size_t l = 0; l < model.links.size(); ++l) {
+    if (rigid(rigid_to_parent, l)) link_transform(model, X_W_links, l, t_ns, out);
   }
   for (const Frame& f : model.frames) {
     header(out, t_ns, model.links[static_cast<std::size_t>(f.link)].name);
@@ -328,24 +357,29 @@ void SceneRecorder::add_dynamic(const controller::Telemetry& tel) {
   const Eigen::Vector3d ref_zmp(tel.ref_zmp_m[0], tel.ref_zmp_m[1], ground_z(tel.ref_zmp_m[0], tel.ref_zmp_m[1]) + 0.003);
   const Eigen::Vector3d meas_zmp(tel.measured_zmp_m[0], tel.measured_zmp_m[1],
                                  ground_z(tel.measured_zmp_m[0], tel.measured_zmp_m[1]) + 0.003);
-  path_.push_back({ref_cog, meas_cog, ref_zmp, meas_zmp});
-  const std::size_t keep = static_cast<std::size_t>(params_.path_length_ns / params_.dynamic_period_ns) + 1;
-  while (path_.size() > keep) path_.pop_front();
+  const std::array<Eigen::Vector3d, 4> sample = {ref_cog, meas_cog, ref_zmp, meas_zmp};
+  // Path pieces: ids cycle so that a new piece replaces the one a path length older.
+  const std::uint64_t ring = params_.path_length_ns / params_.dynamic_period_ns + 1;
   const char* const names[4] = {"cog_reference", "cog_measured", "zmp_reference", "zmp_measured"};
   const std::array<float, 4> colors[4] = {kRefCog, kMeasCog, kRefZmp, kMeasZmp};
   const bool valid[4] = {true, true, true, tel.measured_zmp_valid != 0};
   for (int i = 0; i < 4; ++i) {
-    Marker s = sphere(names[i], path_.back()[static_cast<std::size_t>(i)], i < 2 ? 0.04 : 0.025, colors[i]);
+    const std::size_t q = static_cast<std::size_t>(i);
+    Marker s = sphere(names[i], sample[q], i < 2 ? 0.04 : 0.025, colors[i]);
     if (!valid[i]) s.action = Marker::kDelete;
     markers_.push_back(s);
+    if (samples_ == 0) continue;  // a piece needs the previous sample
     Marker p;
     p.ns = std::string(names[i]) + "_path";
+    p.id = static_cast<std::int32_t>(samples_ % ring);
     p.type = Marker::kLineStrip;
     p.scale = {0.004, 0.0, 0.0};
     p.rgba = colors[i];
-    for (const auto& sample : path_) p.points.push_back(sample[static_cast<std::size_t>(i)]);
+    p.points = {last_sample_[q], sample[q]};
     markers_.push_back(p);
   }
+  last_sample_ = sample;
+  ++samples_;
   Marker poly;
   poly.ns = "support_polygon";
   poly.type = Marker::kLineStrip;
@@ -376,18 +410,20 @@ void SceneRecorder::add_footprints(const std::vector<controller::Footprint>& pla
                                  planned[i].foot == kRight ? std::array<float, 4>{0.9f, 0.3f, 0.3f, 0.8f}
                                                            : std::array<float, 4>{0.3f, 0.5f, 0.95f, 0.8f}));
   }
+  markers_.insert(markers_.end(), actual_footprints_.begin(), actual_footprints_.end());
 }
 
-bool SceneRecorder::step(std::uint64_t t_ns, const controller::Telemetry& tel, const controller::Event* events,
-                         int event_count, const std::vector<controller::Footprint>& planned,
-                         const std::array<Eigen::Isometry3d, 2>& X_W_sole, Ros1Buffer* out) {
-  markers_.clear();
-  const bool full = t_ns >= next_static_ns_;
-  const bool dynamic = full || t_ns >= next_dynamic_ns_;
-  if (full) {
-    next_static_ns_ = t_ns + params_.static_period_ns;
-    markers_.insert(markers_.end(), static_markers_.begin(), static_markers_.end());
+SceneRecorder::Due SceneRecorder::step(std::uint64_t t_ns, const controller::Telemetry& tel,
+                                       const controller::Event* events, int event_count,
+                                       const std::vector<controller::Footprint>& planned,
+                                       const std::array<Eigen::Isometry3d, 2>& X_W_sole) {
+  Due due;
+  if (!started_) {
+    encode_marker_array(static_markers_, t_ns, &static_out_);
+    due.static_markers = true;
   }
+  markers_.clear();
+  const std::size_t actual_before = actual_footprints_.size();
   for (int e = 0; e < event_count; ++e) {
     const controller::Event& ev = events[e];
     const Eigen::Vector3d at(ev.position_m[0], ev.position_m[1], ev.position_m[2]);
@@ -396,7 +432,6 @@ bool SceneRecorder::step(std::uint64_t t_ns, const controller::Telemetry& tel, c
       actual_footprints_.push_back(footprint("footprints_actual", static_cast<std::int32_t>(actual_footprints_.size()),
                                              X_W_sole[static_cast<std::size_t>(ev.foot == kLeft ? 1 : 0)],
                                              params_.sole_size_m, {1.0f, 1.0f, 1.0f, 1.0f}));
-      if (!full) markers_.push_back(actual_footprints_.back());
     }
     if (ev.kind == static_cast<int>(controller::EventKind::kLiftOff)) continue;  // not a contact
     Marker dot = sphere("contact_events", at, 0.03, {1.0f, 0.1f, 0.6f, 1.0f});
@@ -416,15 +451,28 @@ bool SceneRecorder::step(std::uint64_t t_ns, const controller::Telemetry& tel, c
     markers_.push_back(dot);
     markers_.push_back(label);
   }
-  if (full || tel.replanned) add_footprints(planned);
-  if (full) markers_.insert(markers_.end(), actual_footprints_.begin(), actual_footprints_.end());
-  if (dynamic) {
+  if (!started_ || t_ns >= next_dynamic_ns_) {
     next_dynamic_ns_ = t_ns + params_.dynamic_period_ns;
     add_dynamic(tel);
   }
-  if (markers_.empty()) return false;
-  encode_marker_array(markers_, t_ns, out);
-  return true;
+  if (!markers_.empty()) {
+    encode_marker_array(markers_, t_ns, &scene_out_);
+    due.scene = true;
+  }
+  // The footprints: the whole set again whenever it changed (a seek shows the latest message).
+  bool changed = !started_ || actual_footprints_.size() != actual_before || planned.size() != planned_sent_.size();
+  for (std::size_t i = 0; !changed && i < planned.size(); ++i) {
+    changed = planned[i].foot != planned_sent_[i].foot || planned[i].sole_m != planned_sent_[i].sole_m;
+  }
+  if (changed) {
+    markers_.clear();
+    add_footprints(planned);
+    planned_sent_ = planned;
+    encode_marker_array(markers_, t_ns, &footprints_out_);
+    due.footprints = true;
+  }
+  started_ = true;
+  return due;
 }
 
 }  // namespace biped::app

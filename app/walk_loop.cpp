@@ -30,8 +30,7 @@ namespace {
 
 static_assert(kTruthRecordContacts == sim::kMaxTruthContacts, "the truth record holds every contact point");
 
-/// The ground truth flattened for logging into `out`, reusing its link_poses storage (no
-/// allocation once it has the size): for the per-tick recording.
+/// The ground truth flattened for logging into `out`.
 void make_truth_record(const sim::GroundTruth& t, TruthRecord* out) {
   TruthRecord& r = *out;
   r.tick = t.tick;
@@ -73,8 +72,6 @@ void make_truth_record(const sim::GroundTruth& t, TruthRecord* out) {
   r.zmp_m = {t.zmp_m.x(), t.zmp_m.y()};
   pose(r.right_sole_pose.data(), t.X_W_sole[0]);
   pose(r.left_sole_pose.data(), t.X_W_sole[1]);
-  r.link_poses.resize(7 * t.link_poses.size());
-  for (std::size_t i = 0; i < t.link_poses.size(); ++i) pose(&r.link_poses[7 * i], t.link_poses[i]);
 }
 
 
@@ -161,6 +158,10 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
   const controller::ControllerParams ctrl_params = bind_controller_params(params);
   const controller::WalkPlanParams plan = walk_plan(scenario);
   check_all_used(params);
+  if (options.truth_period_ticks < 1 || options.truth_period_ticks > 200) {
+    throw InputError("WalkOptions.truth_period_ticks = " + std::to_string(options.truth_period_ticks) +
+                     " (allowed [1, 200])");
+  }
   sim::Simulation sim(model, sim_setup(scenario, sim_params));
   controller::WalkingController ctrl(model, ctrl_params, plan);
 
@@ -169,10 +170,14 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
   std::unique_ptr<recorder::MessageBuilder> b_sensors, b_command, b_tel, b_truth, b_event;
   std::uint16_t ch_sensors = 0, ch_command = 0, ch_tel = 0, ch_truth = 0, ch_event = 0;
   TruthRecord truth_record;
-  // The 3D scene (Foxglove / RViz): /tf every tick, /scene at its own rates, the URDF once.
-  std::uint16_t ch_tf = 0, ch_scene = 0;
+  // The 3D scene (Foxglove / RViz): /tf with /truth, the fixed transforms once on /tf_static,
+  // the markers at their own rates, the URDF once.
+  std::uint16_t ch_tf = 0, ch_tf_static = 0, ch_scene = 0, ch_scene_footprints = 0, ch_scene_static = 0;
   std::unique_ptr<SceneRecorder> scene;
   Ros1Buffer scene_buffer;
+  std::vector<bool> rigid_to_parent(model.links.size(), false);
+  for (std::size_t l = 0; l < model.links.size(); ++l) rigid_to_parent[l] = sim.link_rigid_to_parent(l);
+  const auto truth_period = static_cast<std::uint64_t>(options.truth_period_ticks);
   if (!options.log_path.empty()) {
     recorder::McapWriterOptions wo;
     wo.profile = "";
@@ -181,7 +186,7 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
     log = std::make_unique<recorder::McapWriter>(wo);
     log->open(options.log_path);
     const recorder::MessageSpec specs[] = {sensors_spec(), command_spec(), telemetry_spec(),
-                                           truth_spec(model.links.size()), event_spec()};
+                                           truth_spec(), event_spec()};
     ch_sensors = log->add_channel(specs[0]);
     ch_command = log->add_channel(specs[1]);
     ch_tel = log->add_channel(specs[2]);
@@ -208,17 +213,21 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
                                             {"control_period_ns", std::to_string(kControlPeriod_ns)}});
     log->add_attachment(MetadataNames::kUrdfAttachment, "application/xml",
                         std::vector<std::uint8_t>(model.urdf_xml.begin(), model.urdf_xml.end()), 0);
-    ch_tf = log->add_channel(log->add_schema(SceneTopics::kTfSchema, "ros1msg", tf_message_definition()),
-                             SceneTopics::kTf, "ros1");
+    const std::uint16_t tf_schema = log->add_schema(SceneTopics::kTfSchema, "ros1msg", tf_message_definition());
+    ch_tf = log->add_channel(tf_schema, SceneTopics::kTf, "ros1");
+    ch_tf_static = log->add_channel(tf_schema, SceneTopics::kTfStatic, "ros1");
     const std::uint16_t ch_description = log->add_channel(
         log->add_schema(SceneTopics::kStringSchema, "ros1msg", string_definition()), SceneTopics::kRobotDescription, "ros1");
-    ch_scene = log->add_channel(log->add_schema(SceneTopics::kMarkerArraySchema, "ros1msg", marker_array_definition()),
-                                SceneTopics::kScene, "ros1");
+    const std::uint16_t marker_schema =
+        log->add_schema(SceneTopics::kMarkerArraySchema, "ros1msg", marker_array_definition());
+    ch_scene_static = log->add_channel(marker_schema, SceneTopics::kSceneStatic, "ros1");
+    ch_scene_footprints = log->add_channel(marker_schema, SceneTopics::kSceneFootprints, "ros1");
+    ch_scene = log->add_channel(marker_schema, SceneTopics::kScene, "ros1");
     encode_string(model.urdf_xml, &scene_buffer);
     log->write(ch_description, 0, 0, scene_buffer.bytes());
-    SceneParams sp;
-    sp.control_period_ns = kControlPeriod_ns;
-    scene = std::make_unique<SceneRecorder>(model, scenario.terrain.tiles, sp);
+    encode_tf_static(model, sim.truth().link_poses, rigid_to_parent, 0, &scene_buffer);
+    log->write(ch_tf_static, 0, 0, scene_buffer.bytes());
+    scene = std::make_unique<SceneRecorder>(model, scenario.terrain.tiles, SceneParams{});
   }
 
   WalkSummary s;
@@ -248,17 +257,22 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
       log->write(ch_sensors, t_ns, t_ns, encode(*b_sensors, frame, visit_sensors));
       log->write(ch_command, t_ns, t_ns, encode(*b_command, out.command, visit_command));
       log->write(ch_tel, t_ns, t_ns, encode(*b_tel, out.telemetry, visit_telemetry));
-      make_truth_record(sim.truth(), &truth_record);  // reuses the record's storage
-      log->write(ch_truth, t_ns, t_ns, encode(*b_truth, truth_record, visit_truth));
+      if (k % truth_period == 0) {
+        make_truth_record(sim.truth(), &truth_record);
+        log->write(ch_truth, t_ns, t_ns, encode(*b_truth, truth_record, visit_truth));
+      }
       for (int e = 0; e < out.event_count; ++e) {
         log->write(ch_event, t_ns, t_ns, encode(*b_event, out.events[static_cast<std::size_t>(e)], visit_event));
       }
-      encode_tf(model, sim.truth().link_poses, t_ns, &scene_buffer);
-      log->write(ch_tf, t_ns, t_ns, scene_buffer.bytes());
-      if (scene->step(t_ns, out.telemetry, out.events.data(), out.event_count, ctrl.footprints(), sim.truth().X_W_sole,
-                      &scene_buffer)) {
-        log->write(ch_scene, t_ns, t_ns, scene_buffer.bytes());
+      if (k % truth_period == 0) {
+        encode_tf(model, sim.truth().link_poses, rigid_to_parent, t_ns, &scene_buffer);
+        log->write(ch_tf, t_ns, t_ns, scene_buffer.bytes());
       }
+      const SceneRecorder::Due due = scene->step(t_ns, out.telemetry, out.events.data(), out.event_count,
+                                                 ctrl.footprints(), sim.truth().X_W_sole);
+      if (due.static_markers) log->write(ch_scene_static, t_ns, t_ns, scene->static_message());
+      if (due.footprints) log->write(ch_scene_footprints, t_ns, t_ns, scene->footprints_message());
+      if (due.scene) log->write(ch_scene, t_ns, t_ns, scene->scene_message());
     }
     for (int e = 0; e < out.event_count; ++e) {
       const controller::Event& ev = out.events[static_cast<std::size_t>(e)];

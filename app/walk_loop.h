@@ -19,6 +19,10 @@ struct WalkOptions {
   std::string log_path;          ///< MCAP log to write; empty: no log
   bool progress = false;         ///< print progress (simulated time, phase) to stderr
   bool stop_on_fall = true;      ///< end the run at the first fall
+  /// The log's /truth and /tf every this many control ticks, from tick 0 [1, 200]: 4 is 50 Hz,
+  /// which Foxglove's 3D panel interpolates between and plots and videos do not tell from the
+  /// control rate. /sensors, /command and /controller (what replay needs) are every tick.
+  int truth_period_ticks = 4;
 };
 
 /// One controller event, for summary.json.

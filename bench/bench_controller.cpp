@@ -5,9 +5,10 @@
 //     time, which excludes the time other processes took the core). The run with the lowest
 //     99th percentile of N is printed.
 //  2. Closed-loop real-time factor of flat.yaml through app::run_walk, without recording and
-//     with recording to a temporary MCAP file, in both upper-body modes (best of N runs):
-//     the recorder overhead in % of the recording run's wall time, and the log size per
-//     simulated second.
+//     with recording to a temporary MCAP file, in both upper-body modes (best of N runs of each,
+//     alternated in this one process): the recorder overhead in % of the recording run's wall
+//     time and thread CPU time, and the log size per simulated second (what `biped walk` writes
+//     without --no-record).
 //
 //   bench_controller [--repeats 3] [--set key=value ...]   (--set as for `biped walk`)
 #include <unistd.h>
@@ -154,10 +155,10 @@ int main(int argc, char** argv) {
                   last.fell ? "FELL" : (last.walk_completed ? "walk completed" : "not completed"));
       std::printf("%-8s %12.2f %12.2f %11.1f   (per CPU s of the thread, recording included in the run's)\n", "  cpu",
                   sim_s / cpu_plain, sim_s / cpu_log, overhead_cpu);
-      std::printf("RESULT walk_rtf model=%s no_log=%.2f log=%.2f overhead_pct=%.1f cpu_no_log=%.2f cpu_log=%.2f "
-                  "cpu_overhead_pct=%.1f log_kB_per_sim_s=%.1f\n", mode, sim_s / wall_plain, sim_s / wall_log,
-                  overhead, sim_s / cpu_plain, sim_s / cpu_log, overhead_cpu,
-                  static_cast<double>(log_bytes) / 1e3 / sim_s);
+      std::printf("RESULT walk_rtf model=%s no_log=%.2f log=%.2f cpu_no_log=%.2f cpu_log=%.2f\n", mode,
+                  sim_s / wall_plain, sim_s / wall_log, sim_s / cpu_plain, sim_s / cpu_log);
+      std::printf("RESULT recorder model=%s log_kB_per_sim_s=%.1f overhead_pct=%.1f cpu_overhead_pct=%.1f\n", mode,
+                  static_cast<double>(log_bytes) / 1e3 / sim_s, overhead, overhead_cpu);
     }
     std::printf("(load average at the end %.2f)\n", bench::load_average_1min());
   } catch (const biped::InputError& e) {

@@ -12,7 +12,7 @@ quick=0
 [[ "${1:-}" == "--quick" ]] && quick=1
 
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build_dir" -j2 --target bench_sim bench_controller bench_replay bench_memory bench_sweep
+cmake --build "$build_dir" -j2 --target biped bench_sim bench_controller bench_replay bench_memory bench_sweep bench_log_size
 
 out="$build_dir/bench-results.txt"
 : >"$out"
@@ -28,6 +28,9 @@ run() {  # run NAME ARGS...: runs one benchmark, shows its output, collects its 
 run bench_sim --seconds 10 --repeats 3
 run bench_controller --repeats 3
 run bench_replay --repeats 3
+# The flat walk's log written again with other zstd levels (what the recorder's options would give).
+"$build_dir/app/biped" walk --scenario data/scenarios/flat.yaml --out "$build_dir/bench-flat" --no-plots >/dev/null
+run bench_log_size "$build_dir/bench-flat/walk.mcap" --levels 1,3,19 --repeats 3
 run bench_sweep --suite data/suites/smoke.yaml --jobs 2
 ((quick)) || run bench_memory
 
@@ -39,9 +42,11 @@ awk -F'\t' 'BEGIN {
   title["sim_rtf"] = "simulation speed standing, sim s per wall s"
   title["tick_us"] = "controller tick, us"
   title["walk_rtf"] = "flat walk closed loop, real-time factor"
+  title["recorder"] = "flat walk log size (kB per simulated s) and recorder overhead (% of wall / CPU time)"
   title["replay"] = "replay of a flat walk, sim s per wall s"
   title["memory"] = "recording a 10-min walk"
   title["sweep_throughput"] = "sweep throughput, --jobs N against --jobs 1"
+  title["log_options"] = "flat walk log written again (kB per simulated s, writer CPU ms per simulated s)"
 }
 {
   cmd = substr($1, 5); n = split($2, w, " "); fig = w[1]; tags = ""; vals = ""

@@ -33,7 +33,8 @@ void add_log_commands(CLI::App& cli, int& rc) {
     o.required_metadata = {MetadataNames::kParams, MetadataNames::kScenario};
     o.required_attachments = {MetadataNames::kUrdfAttachment};
     o.required_topics = {Topics::kSensors, Topics::kCommand, Topics::kController};
-    // Written every control tick; /events and the 3D scene's /scene are written when things happen.
+    // Written at a fixed period (the control tick; /truth and /tf every few ticks); /events and the
+    // 3D scene's markers are written when things happen.
     o.periodic_topics = {Topics::kSensors, Topics::kCommand, Topics::kController, Topics::kTruth, SceneTopics::kTf};
     const recorder::DoctorReport r = recorder::doctor(log_a, o);
     std::fputs(recorder::format_doctor(r).c_str(), stdout);

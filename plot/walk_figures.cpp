@@ -626,20 +626,18 @@ void draw_terrain_side(Axes& ax, const WalkLog& run, const ChannelData& tr, doub
 std::vector<Figure> snapshot_figures(const std::vector<WalkLog>& runs, const WalkFigureOptions& options) {
   if (runs.empty()) throw InputError("plot: snapshot_figures needs at least one run");
   std::vector<RobotShape> shapes;
+  std::vector<RobotModel> models;
+  models.reserve(runs.size());
+  std::vector<LinkPoses> poses;
+  poses.reserve(runs.size());
   for (const WalkLog& r : runs) {
     require(r, [&] {
-      r.channel("/truth").field("link_poses");
       r.channel("/truth").field("waist_position_m");
       if (!r.urdf_xml) throw MissingData("attachment robot.urdf");
     });
-    const ChannelData& tr = r.channel("/truth");
-    const RobotModel m = parse_urdf(*r.urdf_xml, r.path + " (robot.urdf attachment)");
-    if (tr.field("link_poses").width != 7 * m.links.size()) {
-      throw MissingData("link_poses for the " + std::to_string(m.links.size()) + " links of robot.urdf (channel /truth has " +
-                            std::to_string(tr.field("link_poses").width / 7) + ")",
-                        r.label);
-    }
-    shapes.push_back(robot_shape(m));
+    models.push_back(parse_urdf(*r.urdf_xml, r.path + " (robot.urdf attachment)"));
+    require(r, [&] { poses.emplace_back(r, models.back()); });
+    shapes.push_back(robot_shape(models.back()));
   }
   const Range t = time_range(runs, "/truth");
   // Snapshot times: every interval_s, the shortest of a few round intervals over which the
@@ -677,7 +675,7 @@ std::vector<Figure> snapshot_figures(const std::vector<WalkLog>& runs, const Wal
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, z1 = 0.0;
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const ChannelData& tr = runs[r].channel("/truth");
-    for (double ts : times) robot_extent(robot_at(shapes[r], tr, tr.nearest(ts)), x0, x1, z1);
+    for (double ts : times) robot_extent(robot_at(shapes[r], poses[r], tr.t_s[tr.nearest(ts)]), x0, x1, z1);
   }
   x0 -= 0.15;
   x1 += 0.15;
@@ -705,7 +703,7 @@ std::vector<Figure> snapshot_figures(const std::vector<WalkLog>& runs, const Wal
     for (std::size_t k = 0; k < times.size(); ++k) {
       const std::size_t row = tr.nearest(times[k]);
       const double wy = tr.at("waist_position_m", row, 1);
-      const auto shapes_now = robot_at(shapes[r], tr, row);
+      const auto shapes_now = robot_at(shapes[r], poses[r], tr.t_s[row]);
       draw_robot(ax, shapes_now, wy, static_cast<int>(k % 2), false, {30, 30, 30}, k == 0, "");
       const double wx = tr.at("waist_position_m", row, 0);
       ax.text(wx - 0.08, k % 2 ? z_bottom + 0.015 : z_bottom + 0.055, fmt(tr.t_s[row], 1) + " s");
@@ -763,7 +761,7 @@ std::vector<Figure> snapshot_figures(const std::vector<WalkLog>& runs, const Wal
       for (std::size_t r = 0; r < runs.size(); ++r) {
         const ChannelData& tr = runs[r].channel("/truth");
         const std::size_t row = tr.nearest(e.t_s);
-        const auto shapes_now = robot_at(shapes[r], tr, row);
+        const auto shapes_now = robot_at(shapes[r], poses[r], tr.t_s[row]);
         if (r == 0) {
           draw_robot(ax, shapes_now, tr.at("waist_position_m", row, 1), 0, false, {30, 30, 30}, false, "");
         } else {

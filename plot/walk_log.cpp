@@ -8,6 +8,7 @@
 
 #include "recorder/mcap_reader.h"
 #include "recorder/message.h"
+#include "recorder/ros1_tf.h"
 #include "robot/input_error.h"
 
 namespace biped::plot {
@@ -89,6 +90,20 @@ std::optional<std::string> WalkLog::meta(const std::string& record, const std::s
   return k->second;
 }
 
+int TfLog::frame_index(const std::string& frame) const {
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    if (frames[i] == frame) return static_cast<int>(i);
+  return -1;
+}
+
+std::size_t TfLog::nearest(double t) const {
+  const auto it = std::lower_bound(t_s.begin(), t_s.end(), t);
+  if (it == t_s.begin()) return 0;
+  if (it == t_s.end()) return t_s.size() - 1;
+  const std::size_t i = static_cast<std::size_t>(it - t_s.begin());
+  return (t_s[i] - t < t - t_s[i - 1]) ? i : i - 1;
+}
+
 const std::vector<std::string>& plotted_topics() {
   static const std::vector<std::string> kTopics{"/sensors", "/controller", "/truth", "/events"};
   return kTopics;
@@ -104,7 +119,14 @@ WalkLog read_walk_log(const std::string& path) {
   std::map<std::uint16_t, std::unique_ptr<recorder::MessageDecoder>> decoders;
   std::map<std::uint16_t, ChannelData*> target;
   const std::set<std::string> wanted(plotted_topics().begin(), plotted_topics().end());
+  std::map<std::uint16_t, bool> tf_channels;  // channel id -> is /tf_static
   for (const auto& [id, ch] : reader.channels()) {
+    const recorder::SchemaInfo* tf_schema = reader.schema_of(id);
+    if ((ch.topic == "/tf" || ch.topic == "/tf_static") && tf_schema != nullptr &&
+        tf_schema->name == recorder::kTfMessageSchema && ch.message_encoding == "ros1") {
+      tf_channels[id] = ch.topic == "/tf_static";
+      continue;
+    }
     if (wanted.count(ch.topic) == 0) continue;
     const recorder::SchemaInfo* schema = reader.schema_of(id);
     if (schema == nullptr) throw InputError(path + ": channel " + ch.topic + " has no schema");
@@ -121,7 +143,46 @@ WalkLog read_walk_log(const std::string& path) {
     decoders[id] = std::move(dec);
     target[id] = &cd;
   }
+  TfLog& tf = log.tf;
+  auto frame_of = [&tf](const recorder::TfTransform& x) {
+    int f = tf.frame_index(x.child);
+    if (f < 0) {
+      f = static_cast<int>(tf.frames.size());
+      tf.frames.push_back(x.child);
+      tf.parents.push_back(x.parent);
+      tf.static_pose.push_back({});
+      tf.has_static.push_back(false);
+    }
+    tf.parents[static_cast<std::size_t>(f)] = x.parent;
+    return static_cast<std::size_t>(f);
+  };
   reader.read_messages([&](const recorder::MessageView& m) {
+    const auto tfc = tf_channels.find(m.channel_id);
+    if (tfc != tf_channels.end()) {
+      std::vector<recorder::TfTransform> ts;
+      try {
+        ts = recorder::decode_tf_message(m.data, m.size);
+      } catch (const InputError& e) {
+        throw InputError(path + ": channel " + (tfc->second ? "/tf_static" : "/tf") + ", message at " +
+                         std::to_string(m.log_time_ns) + " ns: " + e.what());
+      }
+      if (!tfc->second) {
+        tf.t_s.push_back(static_cast<double>(m.log_time_ns) * 1e-9);
+        tf.poses.emplace_back();
+      }
+      for (const recorder::TfTransform& x : ts) {
+        const std::size_t f = frame_of(x);
+        const std::array<double, 7> p = {x.translation_m[0], x.translation_m[1], x.translation_m[2], x.rotation_xyzw[0],
+                                         x.rotation_xyzw[1], x.rotation_xyzw[2], x.rotation_xyzw[3]};
+        if (tfc->second) {
+          tf.static_pose[f] = p;
+          tf.has_static[f] = true;
+        } else {
+          tf.poses.back().emplace_back(f, p);
+        }
+      }
+      return;
+    }
     const auto d = decoders.find(m.channel_id);
     if (d == decoders.end()) return;
     ChannelData& cd = *target[m.channel_id];

@@ -75,6 +75,24 @@ struct LoggedEvent {
 /// Event kind names, indexed by LoggedEvent::kind ("unknown" outside 0..5).
 const char* event_kind_label(int kind);
 
+/// The transforms of a log's /tf_static and /tf channels (tf2_msgs/TFMessage), as logged: each
+/// frame's pose in its parent frame (x y z, quaternion x y z w).
+struct TfLog {
+  std::vector<std::string> frames;   ///< every child frame, in the order first seen
+  std::vector<std::string> parents;  ///< the parent frame of each (the last one seen)
+  /// /tf_static: the latest pose of each frame (`has_static` false when it has none).
+  std::vector<std::array<double, 7>> static_pose;
+  std::vector<bool> has_static;
+  std::vector<double> t_s;  ///< log time of each /tf message, s, in order
+  /// Per /tf message: (index in frames, pose) of each transform it holds.
+  std::vector<std::vector<std::pair<std::size_t, std::array<double, 7>>>> poses;
+
+  /// Index of `frame` in frames, -1 when absent.
+  int frame_index(const std::string& frame) const;
+  /// Index of the /tf message whose time is nearest t_s (the earlier on a tie); requires t_s not empty.
+  std::size_t nearest(double t) const;
+};
+
 /// A walk log in memory.
 struct WalkLog {
   std::string path;   ///< the file read
@@ -82,6 +100,7 @@ struct WalkLog {
   std::map<std::string, ChannelData> channels;                          ///< by topic
   std::map<std::string, std::map<std::string, std::string>> metadata;  ///< by record name
   std::optional<std::string> urdf_xml;  ///< the "robot.urdf" attachment, if present
+  TfLog tf;                             ///< /tf and /tf_static (empty when the log has neither)
   std::vector<std::string> warnings;    ///< reader warnings (truncated tail, ...)
 
   /// The channel on `topic`; throws MissingData("channel TOPIC") when the log lacks it or it
@@ -96,7 +115,8 @@ struct WalkLog {
   std::optional<std::string> meta(const std::string& record, const std::string& key) const;
 };
 
-/// Topics decoded by read_walk_log (the others, e.g. /command, are not needed by any figure).
+/// Flat topics decoded by read_walk_log into `channels` (the others, e.g. /command, are not
+/// needed by any figure); /tf and /tf_static go to `tf`.
 const std::vector<std::string>& plotted_topics();
 
 /// Reads `path`. Throws biped::InputError naming the path for a missing file, a file that is not

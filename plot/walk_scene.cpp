@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <set>
 
@@ -216,18 +217,117 @@ RobotShape robot_shape(const RobotModel& m) {
 }
 
 
-std::vector<Eigen::Isometry3d> truth_link_poses(const ChannelData& truth, std::size_t row) {
-  const FieldColumn& lp = truth.field("link_poses");
-  std::vector<Eigen::Isometry3d> X(lp.width / 7, Eigen::Isometry3d::Identity());
-  for (std::size_t l = 0; l < X.size(); ++l) {
-    const double* p = &lp.values[row * lp.width + 7 * l];
-    if (!std::isfinite(p[0])) {
-      X[l].translation().setConstant(std::numeric_limits<double>::quiet_NaN());
-      continue;
-    }
-    X[l].translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-    X[l].linear() = Eigen::Quaterniond(p[3], p[4], p[5], p[6]).normalized().toRotationMatrix();
+namespace {
+
+Eigen::Isometry3d pose_xyz_wxyz(const double* p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  X.linear() = Eigen::Quaterniond(p[3], p[4], p[5], p[6]).normalized().toRotationMatrix();
+  return X;
+}
+
+Eigen::Isometry3d pose_xyz_xyzw(const std::array<double, 7>& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  X.linear() = Eigen::Quaterniond(p[6], p[3], p[4], p[5]).normalized().toRotationMatrix();
+  return X;
+}
+
+Eigen::Isometry3d unknown_pose() {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation().setConstant(std::numeric_limits<double>::quiet_NaN());
+  return X;
+}
+
+}  // namespace
+
+LinkPoses::LinkPoses(const WalkLog& log, const RobotModel& model) : log_(log), model_(model) {
+  const ChannelData* truth = log.has_channel("/truth") ? &log.channel("/truth") : nullptr;
+  if (truth && truth->has("link_poses") && truth->field("link_poses").width == 7 * model.links.size()) {
+    source_ = Source::kTruth;
+    return;
   }
+  if (!log.tf.t_s.empty()) {
+    tf_frame_of_link_.resize(model.links.size());
+    bool all = true;
+    for (std::size_t l = 0; l < model.links.size(); ++l) {
+      tf_frame_of_link_[l] = log.tf.frame_index(model.links[l].name);
+      all = all && tf_frame_of_link_[l] >= 0;
+    }
+    if (all) {
+      source_ = Source::kTf;
+      return;
+    }
+  }
+  if (truth && truth->has("waist_position_m") && truth->has("waist_orientation_wxyz") && log.has_channel("/sensors") &&
+      log.channel("/sensors").has("q_rad") && log.channel("/sensors").field("q_rad").width == kNumJoints) {
+    source_ = Source::kKinematics;
+    return;
+  }
+  throw MissingData("link poses for the " + std::to_string(model.links.size()) +
+                        " links of robot.urdf (channel /tf with every link, field 'link_poses' of channel /truth, or "
+                        "joint angles: field 'q_rad' of channel /sensors with the waist pose of /truth)",
+                    log.label);
+}
+
+const char* LinkPoses::source() const {
+  switch (source_) {
+    case Source::kTruth: return "/truth link_poses";
+    case Source::kTf: return "/tf";
+    case Source::kKinematics: return "joint angles";
+  }
+  return "";
+}
+
+std::vector<Eigen::Isometry3d> LinkPoses::at(double t_s) const {
+  std::vector<Eigen::Isometry3d> X(model_.links.size(), Eigen::Isometry3d::Identity());
+  if (source_ == Source::kTruth) {
+    const ChannelData& truth = log_.channel("/truth");
+    const FieldColumn& lp = truth.field("link_poses");
+    const std::size_t row = truth.nearest(t_s);
+    for (std::size_t l = 0; l < X.size(); ++l) {
+      const double* p = &lp.values[row * lp.width + 7 * l];
+      X[l] = std::isfinite(p[0]) ? pose_xyz_wxyz(p) : unknown_pose();
+    }
+    return X;
+  }
+  if (source_ == Source::kKinematics) {
+    const ChannelData& truth = log_.channel("/truth");
+    const ChannelData& sensors = log_.channel("/sensors");
+    const std::size_t row = truth.nearest(t_s), srow = sensors.nearest(t_s);
+    const double p[7] = {truth.at("waist_position_m", row, 0),       truth.at("waist_position_m", row, 1),
+                         truth.at("waist_position_m", row, 2),       truth.at("waist_orientation_wxyz", row, 0),
+                         truth.at("waist_orientation_wxyz", row, 1), truth.at("waist_orientation_wxyz", row, 2),
+                         truth.at("waist_orientation_wxyz", row, 3)};
+    std::array<double, kNumJoints> q{};
+    for (std::size_t j = 0; j < q.size(); ++j) q[j] = sensors.at("q_rad", srow, j);
+    return link_poses(model_, pose_xyz_wxyz(p), q);
+  }
+  // /tf: each frame's pose in its parent from the nearest /tf message, else from /tf_static,
+  // chained up to a frame that is nobody's child (the fixed frame, "world").
+  const TfLog& tf = log_.tf;
+  const std::size_t row = tf.nearest(t_s);
+  const std::size_t n = tf.frames.size();
+  std::vector<const std::array<double, 7>*> local(n, nullptr);
+  for (std::size_t f = 0; f < n; ++f)
+    if (tf.has_static[f]) local[f] = &tf.static_pose[f];
+  for (const auto& [f, p] : tf.poses[row]) local[f] = &p;
+  std::vector<Eigen::Isometry3d> world(n);
+  std::vector<int> state(n, 0);  // 0 not done, 1 in progress (a cycle), 2 done
+  std::function<const Eigen::Isometry3d&(std::size_t)> resolve = [&](std::size_t f) -> const Eigen::Isometry3d& {
+    if (state[f] == 2) return world[f];
+    if (state[f] == 1 || local[f] == nullptr) {
+      world[f] = unknown_pose();
+    } else {
+      state[f] = 1;
+      const int parent = tf.frame_index(tf.parents[f]);
+      const Eigen::Isometry3d X_parent = parent < 0 ? Eigen::Isometry3d::Identity() : resolve(static_cast<std::size_t>(parent));
+      world[f] = X_parent * pose_xyz_xyzw(*local[f]);
+    }
+    state[f] = 2;
+    return world[f];
+  };
+  for (std::size_t l = 0; l < X.size(); ++l) X[l] = resolve(static_cast<std::size_t>(tf_frame_of_link_[l]));
   return X;
 }
 
@@ -261,8 +361,8 @@ std::vector<ShapeView> robot_views(const RobotShape& shape, const std::vector<Ei
   return out;
 }
 
-std::vector<ShapeView> robot_at(const RobotShape& shape, const ChannelData& truth, std::size_t row) {
-  return robot_views(shape, truth_link_poses(truth, row), View::kSide);
+std::vector<ShapeView> robot_at(const RobotShape& shape, const LinkPoses& poses, double t_s) {
+  return robot_views(shape, poses.at(t_s), View::kSide);
 }
 
 /// Draws the robot: near side (right, y below the waist) dark, far side light, middle between.

@@ -101,14 +101,31 @@ enum class View {
   kTop,   ///< x-y, seen from +z
 };
 
-/// World poses of every link at /truth message `row` (field link_poses, 7 numbers per link);
-/// a link whose pose is not finite gets a NaN translation.
-std::vector<Eigen::Isometry3d> truth_link_poses(const ChannelData& truth, std::size_t row);
+/// The world pose of every link of a run (index as RobotModel::links) at any time, from the
+/// first of: /truth's field link_poses (the logs before /tf carried the link poses), the
+/// transforms of /tf and /tf_static chained from the fixed frame, the forward kinematics of
+/// /sensors' joint angles at /truth's waist pose. Each at its sample nearest the time asked; a
+/// link whose pose is unknown gets a NaN translation.
+class LinkPoses {
+ public:
+  /// Throws MissingData naming what the log lacks for all three.
+  LinkPoses(const WalkLog& log, const RobotModel& model);
+  std::vector<Eigen::Isometry3d> at(double t_s) const;
+  /// "/truth link_poses", "/tf" or "joint angles": where the poses come from.
+  const char* source() const;
+
+ private:
+  enum class Source { kTruth, kTf, kKinematics };
+  const WalkLog& log_;
+  const RobotModel& model_;
+  Source source_ = Source::kTf;
+  std::vector<int> tf_frame_of_link_;  ///< index in log.tf.frames of each link
+};
 /// Every shape of the robot at link poses X_WL (index as RobotModel::links), sorted far to near
 /// (side: larger y first; top: lower z first); links with a NaN translation are left out.
 std::vector<ShapeView> robot_views(const RobotShape& shape, const std::vector<Eigen::Isometry3d>& X_WL, View view);
-/// Side view of the robot at /truth message `row`.
-std::vector<ShapeView> robot_at(const RobotShape& shape, const ChannelData& truth, std::size_t row);
+/// Side view of the robot at time t_s.
+std::vector<ShapeView> robot_at(const RobotShape& shape, const LinkPoses& poses, double t_s);
 
 /// Draws a side view of the robot: near side (right, y below waist_y - 3 cm) dark, far side
 /// light, middle between; `tint` 0 or 1 (two palettes for alternate snapshots); outline_only

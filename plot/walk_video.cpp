@@ -93,8 +93,7 @@ struct WalkVideo::Impl {
   RobotShape shape;
   const ChannelData* truth = nullptr;
   const ChannelData* tel = nullptr;
-  const ChannelData* sensors = nullptr;  // joint angles when /truth has no link poses
-  bool have_link_poses = false;
+  std::optional<LinkPoses> poses;
   std::vector<LoggedEvent> events;
   std::optional<app::Terrain> terrain;
   std::string terrain_why;
@@ -106,22 +105,7 @@ struct WalkVideo::Impl {
 
   Impl(const WalkLog& l, const VideoOptions& o) : log(l), opt(o) {}
 
-  std::vector<Eigen::Isometry3d> links_at(std::size_t row) const {
-    if (have_link_poses) return truth_link_poses(*truth, row);
-    Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-    X_WB.translation() = Eigen::Vector3d(truth->at("waist_position_m", row, 0), truth->at("waist_position_m", row, 1),
-                                         truth->at("waist_position_m", row, 2));
-    X_WB.linear() = Eigen::Quaterniond(truth->at("waist_orientation_wxyz", row, 0),
-                                       truth->at("waist_orientation_wxyz", row, 1),
-                                       truth->at("waist_orientation_wxyz", row, 2),
-                                       truth->at("waist_orientation_wxyz", row, 3))
-                        .normalized()
-                        .toRotationMatrix();
-    std::array<double, kNumJoints> q{};
-    const std::size_t srow = sensors->nearest(truth->t_s[row]);
-    for (std::size_t j = 0; j < q.size(); ++j) q[j] = sensors->at("q_rad", srow, j);
-    return link_poses(model, X_WB, q);
-  }
+  std::vector<Eigen::Isometry3d> links_at(std::size_t row) const { return poses->at(truth->t_s[row]); }
 
   Figure build(double t, bool for_layout) const;
 };
@@ -138,16 +122,7 @@ WalkVideo::WalkVideo(const WalkLog& log, const VideoOptions& options) : impl_(st
   if (!log.urdf_xml) throw MissingData("attachment robot.urdf");
   m.model = parse_urdf(*log.urdf_xml, log.path + " (robot.urdf attachment)");
   m.shape = robot_shape(m.model);
-  m.have_link_poses = m.truth->has("link_poses") && m.truth->field("link_poses").width == 7 * m.model.links.size();
-  if (!m.have_link_poses) {
-    // Forward kinematics of the logged joint angles at the true waist pose.
-    if (!m.truth->has("waist_orientation_wxyz") || !log.has_channel("/sensors") || !log.channel("/sensors").has("q_rad") ||
-        log.channel("/sensors").field("q_rad").width != kNumJoints) {
-      throw MissingData("link_poses of channel /truth for the " + std::to_string(m.model.links.size()) +
-                        " links of robot.urdf, nor joint angles (field 'q_rad' of channel /sensors) and the waist pose");
-    }
-    m.sensors = &log.channel("/sensors");
-  }
+  m.poses.emplace(log, m.model);
   m.terrain = terrain_of(log, &m.terrain_why);
   std::tie(m.hl, m.hw) = sole_half_size(log);
 

@@ -12,5 +12,5 @@ else()
 endif()
 find_package(nlohmann_json 3 REQUIRED)
 
-biped_library(recorder SOURCES message.cpp mcap_format.cpp mcap_writer.cpp mcap_reader.cpp mcap_doctor.cpp log_tools.cpp
+biped_library(recorder SOURCES message.cpp ros1_tf.cpp mcap_format.cpp mcap_writer.cpp mcap_reader.cpp mcap_doctor.cpp log_tools.cpp
               LIBS ${BIPED_ZSTD} nlohmann_json::nlohmann_json)

@@ -191,6 +191,13 @@ Simulation::~Simulation() {
   dThreadingFreeImplementation(threading_);
 }
 
+bool Simulation::link_rigid_to_parent(std::size_t link) const {
+  const int pj = model_.links.at(link).parent_joint;
+  if (pj < 0) return false;
+  const int parent = model_.joints[static_cast<std::size_t>(pj)].parent_link;
+  return body_of_link_[link] == body_of_link_[static_cast<std::size_t>(parent)];
+}
+
 double Simulation::time_s() const {
   return static_cast<double>(tick_ * kControlPeriod_ns) * 1e-9;
 }

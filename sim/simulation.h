@@ -80,6 +80,10 @@ class Simulation {
   const SensorFrame& sensors() const { return sensors_; }
   const GroundTruth& truth() const { return truth_; }
   const RobotModel& model() const { return model_; }
+  /// True when link `link` (RobotModel::links index) is simulated as one rigid body with its
+  /// parent link (the upper body when it is locked): its pose relative to the parent never
+  /// changes. False for the root and for every link whose joint moves.
+  bool link_rigid_to_parent(std::size_t link) const;
   double time_s() const;
   std::uint64_t tick() const { return tick_; }
   int physics_steps_per_tick() const { return substeps_; }

@@ -1,7 +1,9 @@
-// The 3D scene channels (/tf, /robot_description, /scene) of a real walk log, decoded by the
-// reference ROS 1 readers (tests/recorder/node/read_scene.js: @mcap/core, @foxglove/rosmsg,
+// The 3D scene channels (/tf, /tf_static, /robot_description, /scene, /scene/footprints,
+// /scene/static) of a real walk log, decoded by the reference ROS 1 readers
+// (tests/recorder/node/read_scene.js: @mcap/core, @foxglove/rosmsg,
 // @foxglove/rosmsg-serialization), and the link poses rebuilt from /tf checked against the
-// kinematics of the logged joint angles.
+// truth and the kinematics of the logged joint angles; the recorder's own /tf reader against the
+// encoder.
 #include "app/scene_messages.h"
 
 #include <gtest/gtest.h>
@@ -11,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -22,6 +25,8 @@
 #include "app/params.h"
 #include "app/walk_loop.h"
 #include "recorder/mcap_reader.h"
+#include "recorder/ros1_tf.h"
+#include "robot/input_error.h"
 #include "robot/urdf_loader.h"
 
 namespace biped::app {
@@ -49,24 +54,85 @@ TEST(SceneSchemas, CarryEveryDependentType) {
   EXPECT_EQ(string_definition(), "string data\n");
 }
 
-TEST(SceneMessages, TfHasOneTransformPerUrdfLink) {
+// The links the locked upper body fuses with their parent (chest and below: what the simulator
+// reports as rigid).
+std::vector<bool> locked_upper_body(const RobotModel& model) {
+  std::vector<bool> rigid(model.links.size(), false);
+  for (std::size_t l = 1; l < model.links.size(); ++l) {
+    const int actuated = model.joints[static_cast<std::size_t>(model.links[l].parent_joint)].actuated_index;
+    rigid[l] = actuated >= JointIndex::kChest;
+  }
+  return rigid;
+}
+
+TEST(SceneMessages, TfAndTfStaticHoldOneTransformPerUrdfLink) {
   const RobotModel model = load_urdf_file("data/hrp2/hrp2.urdf");
   const std::vector<Eigen::Isometry3d> X = link_poses(model, Eigen::Isometry3d::Identity(), half_sitting_posture());
-  Ros1Buffer b;
-  encode_tf(model, X, 1'500'000'000ull, &b);
-  std::uint32_t n = 0;
-  std::memcpy(&n, b.bytes().data(), 4);
-  EXPECT_EQ(n, model.links.size() + model.frames.size());
-  EXPECT_EQ(n, 36u);  // every <link> of the URDF
-  // Per transform: seq, stamp (8), frame id, child id, 7 float64.
-  std::size_t expected = 4;
-  for (std::size_t l = 0; l < model.links.size(); ++l) {
-    const int pj = model.links[l].parent_joint;
-    const std::string parent = pj < 0 ? "world" : model.links[static_cast<std::size_t>(model.joints[static_cast<std::size_t>(pj)].parent_link)].name;
-    expected += 4 + 8 + 4 + parent.size() + 4 + model.links[l].name.size() + 56;
+  for (const std::vector<bool>& rigid : {std::vector<bool>(model.links.size(), false), locked_upper_body(model)}) {
+    std::size_t n_rigid = 0;
+    for (bool r : rigid) n_rigid += r;
+    Ros1Buffer b, st;
+    encode_tf(model, X, rigid, 1'500'000'000ull, &b);
+    encode_tf_static(model, X, rigid, 0, &st);
+    std::uint32_t n = 0, n_static = 0;
+    std::memcpy(&n, b.bytes().data(), 4);
+    std::memcpy(&n_static, st.bytes().data(), 4);
+    EXPECT_EQ(n, model.links.size() - n_rigid);
+    EXPECT_EQ(n_static, n_rigid + model.frames.size());
+    EXPECT_EQ(n + n_static, 36u);  // every <link> of the URDF
+    // Per transform: seq, stamp (8), frame id, child id, 7 float64.
+    std::size_t expected = 4, expected_static = 4;
+    for (std::size_t l = 0; l < model.links.size(); ++l) {
+      const int pj = model.links[l].parent_joint;
+      const std::string parent = pj < 0 ? "world" : model.links[static_cast<std::size_t>(model.joints[static_cast<std::size_t>(pj)].parent_link)].name;
+      (rigid[l] ? expected_static : expected) += 4 + 8 + 4 + parent.size() + 4 + model.links[l].name.size() + 56;
+    }
+    for (const Frame& f : model.frames) expected_static += 4 + 8 + 4 + model.links[static_cast<std::size_t>(f.link)].name.size() + 4 + f.name.size() + 56;
+    EXPECT_EQ(b.bytes().size(), expected);
+    EXPECT_EQ(st.bytes().size(), expected_static);
   }
-  for (const Frame& f : model.frames) expected += 4 + 8 + 4 + model.links[static_cast<std::size_t>(f.link)].name.size() + 4 + f.name.size() + 56;
-  EXPECT_EQ(b.bytes().size(), expected);
+}
+
+// The recorder's /tf reader (what the plots use) decodes what the encoder wrote: chained from
+// "world", /tf and /tf_static give back every link's pose.
+TEST(SceneMessages, RecorderTfReaderRebuildsTheLinkPoses) {
+  const RobotModel model = load_urdf_file("data/hrp2/hrp2.urdf");
+  Eigen::Isometry3d X_WB = Eigen::Translation3d(0.3, -0.1, 0.62) * Eigen::AngleAxisd(0.2, Eigen::Vector3d(0.1, 0.3, 1.0).normalized());
+  std::array<double, kNumJoints> q = half_sitting_posture();
+  for (std::size_t j = 0; j < q.size(); ++j) q[j] += 0.01 * static_cast<double>(j % 7);
+  const std::vector<Eigen::Isometry3d> X = link_poses(model, X_WB, q);
+  const std::vector<bool> rigid = locked_upper_body(model);
+  Ros1Buffer b, st;
+  encode_tf(model, X, rigid, 2'005'000'000ull, &b);
+  encode_tf_static(model, X, rigid, 0, &st);
+  std::map<std::string, recorder::TfTransform> by_child;
+  for (const auto* bytes : {&st.bytes(), &b.bytes()}) {
+    for (const recorder::TfTransform& t : recorder::decode_tf_message(bytes->data(), bytes->size())) by_child[t.child] = t;
+  }
+  EXPECT_EQ(by_child.size(), 36u);
+  EXPECT_EQ(by_child[model.links[1].name].stamp_ns, rigid[1] ? 0u : 2'005'000'000ull);
+  std::function<Eigen::Isometry3d(const std::string&)> world = [&](const std::string& f) -> Eigen::Isometry3d {
+    if (f == SceneTopics::kWorldFrame) return Eigen::Isometry3d::Identity();
+    const recorder::TfTransform& t = by_child.at(f);
+    const auto& r = t.rotation_xyzw;
+    return world(t.parent) * Eigen::Translation3d(t.translation_m[0], t.translation_m[1], t.translation_m[2]) *
+           Eigen::Quaterniond(r[3], r[0], r[1], r[2]);
+  };
+  for (std::size_t l = 0; l < model.links.size(); ++l) {
+    const Eigen::Isometry3d Y = world(model.links[l].name);
+    EXPECT_LT((Y.matrix() - X[l].matrix()).cwiseAbs().maxCoeff(), 1e-12) << model.links[l].name;
+  }
+  const Frame& sole = model.frame(FrameNames::kRightSole);
+  EXPECT_LT((world(sole.name).matrix() - (X[static_cast<std::size_t>(sole.link)] * sole.X_LF).matrix()).cwiseAbs().maxCoeff(), 1e-12);
+  // Damaged bytes are named, not read past.
+  std::vector<std::uint8_t> cut(b.bytes().begin(), b.bytes().end() - 3);
+  EXPECT_THROW(recorder::decode_tf_message(cut.data(), cut.size()), InputError);
+  std::vector<std::uint8_t> longer = b.bytes();
+  longer.push_back(0);
+  EXPECT_THROW(recorder::decode_tf_message(longer.data(), longer.size()), InputError);
+  std::vector<std::uint8_t> huge = b.bytes();
+  huge[3] = 0x7f;  // a transform count far beyond the bytes
+  EXPECT_THROW(recorder::decode_tf_message(huge.data(), huge.size()), InputError);
 }
 
 TEST(SceneMessages, LinkShapesCoverEveryCollisionGeometry) {
@@ -97,7 +163,10 @@ TEST(FoxgloveLayout, PathsNameLoggedFields) {
     if (id.rfind("3D!", 0) == 0) {
       has_3d = true;
       EXPECT_EQ(panel["followTf"], SceneTopics::kWorldFrame);
-      EXPECT_TRUE(panel["topics"][SceneTopics::kScene]["visible"].get<bool>());
+      for (const char* t : {SceneTopics::kScene, SceneTopics::kSceneFootprints, SceneTopics::kSceneStatic,
+                            SceneTopics::kTf, SceneTopics::kTfStatic}) {
+        EXPECT_TRUE(panel["topics"][t]["visible"].get<bool>()) << t;
+      }
     }
     if (!panel.contains("paths")) continue;
     for (const auto& p : panel["paths"]) {
@@ -164,13 +233,21 @@ TEST(SceneLog, ReferenceReadersDecodeEveryMessageAndTfMatchesTheKinematics) {
     EXPECT_EQ(j["channels"][topic]["decoded"].get<std::uint64_t>(), n) << topic;
   }
   EXPECT_EQ(j["channels"]["/tf"]["schema_name"], "tf2_msgs/TFMessage");
-  EXPECT_EQ(j["channels"]["/scene"]["schema_name"], "visualization_msgs/MarkerArray");
+  EXPECT_EQ(j["channels"]["/tf_static"]["schema_name"], "tf2_msgs/TFMessage");
+  for (const char* t : {SceneTopics::kScene, SceneTopics::kSceneFootprints, SceneTopics::kSceneStatic}) {
+    EXPECT_EQ(j["channels"][t]["schema_name"], "visualization_msgs/MarkerArray") << t;
+  }
   EXPECT_EQ(j["channels"]["/robot_description"]["schema_name"], "std_msgs/String");
-  EXPECT_EQ(counts["/tf"], s.ticks);  // the control rate
+  // /tf with /truth every truth_period_ticks from tick 0; the fixed transforms once.
+  const std::uint64_t period = static_cast<std::uint64_t>(opt.truth_period_ticks);
+  EXPECT_EQ(period, 4u);
+  EXPECT_EQ(counts["/tf"], (s.ticks + period - 1) / period);
+  EXPECT_EQ(counts["/truth"], counts["/tf"]);
+  EXPECT_EQ(counts["/tf_static"], 1u);
   EXPECT_EQ(counts["/robot_description"], 1u);
   EXPECT_EQ(j["robot_description"].get<std::string>(), model.urdf_xml);
 
-  // /scene: what the 3D view shows, in frames /tf defines.
+  // The markers: what the 3D view shows, in frames /tf and /tf_static define.
   const nlohmann::json& sc = j["scene"];
   EXPECT_TRUE(sc["constants_ok"].get<bool>());
   EXPECT_TRUE(sc["unknown_frames"].empty()) << sc["unknown_frames"].dump();
@@ -182,19 +259,29 @@ TEST(SceneLog, ReferenceReadersDecodeEveryMessageAndTfMatchesTheKinematics) {
   bool horizontal_label = false;
   for (const auto& l : sc["labels"]) horizontal_label = horizontal_label || l.get<std::string>().find("right horizontal_contact x") == 0;
   EXPECT_TRUE(horizontal_label) << sc["labels"].dump();
-  // About 20 Hz plus the events: far fewer than the control ticks.
+  // /scene about 20 Hz plus the events: far fewer than the control ticks. The link shapes and
+  // the terrain once; the footprints at the start, at the landings and when the plan changes.
   EXPECT_LT(counts["/scene"], s.ticks / 8);
+  EXPECT_EQ(counts["/scene/static"], 1u);
+  std::size_t landings = 0;
+  for (const controller::Event& e : s.events) landings += e.kind == static_cast<int>(controller::EventKind::kLanding);
+  EXPECT_GT(counts["/scene/footprints"], landings);
+  EXPECT_LT(counts["/scene/footprints"], s.ticks / 8);
 
-  // /tf frames: every URDF link, chained to "world" through the waist.
+  // /tf frames: every URDF link and frame, chained to "world" through the waist; on /tf only
+  // the waist and the links that move against their parent (the legs: the upper body is locked).
   const nlohmann::json& tf = j["tf"];
   std::vector<std::string> frames = tf["frames"].get<std::vector<std::string>>();
   ASSERT_EQ(frames.size(), model.links.size() + model.frames.size());
   EXPECT_EQ(frames[0], model.links[0].name);
   EXPECT_EQ(tf["parents"][0], "world");
+  EXPECT_EQ(tf["static_frames"].size(), model.frames.size() + (kNumJoints - JointIndex::kChest));
+  std::map<std::string, std::size_t> frame_index;
+  for (std::size_t f = 0; f < frames.size(); ++f) frame_index[frames[f]] = f;
 
-  // The logged joint angles (/sensors, encoders) and the truth (/truth) at each tick.
+  // The logged joint angles (/sensors, encoders) and the truth (/truth) at each /tf stamp.
   const InChannel in_s = open_channel(reader, opt.log_path, Topics::kSensors, nullptr, true);
-  const recorder::MessageSpec tspec = truth_spec(model.links.size());
+  const recorder::MessageSpec tspec = truth_spec();
   const InChannel in_t = open_channel(reader, opt.log_path, Topics::kTruth, &tspec, true);
   std::map<std::uint64_t, SensorFrame> sensors;
   std::map<std::uint64_t, TruthRecord> truth;
@@ -202,38 +289,46 @@ TEST(SceneLog, ReferenceReadersDecodeEveryMessageAndTfMatchesTheKinematics) {
     if (m.channel_id == in_s.id) {
       decode_message_into(in_s, m, visit_sensors, opt.log_path, sensors[m.log_time_ns]);
     } else if (m.channel_id == in_t.id) {
-      TruthRecord& r = truth[m.log_time_ns];
-      r.link_poses.assign(7 * model.links.size(), 0.0);
-      decode_message_into(in_t, m, visit_truth, opt.log_path, r);
+      decode_message_into(in_t, m, visit_truth, opt.log_path, truth[m.log_time_ns]);
     }
   });
 
-  double max_truth_dp = 0, max_truth_da = 0;   // /tf rebuilt against /truth's link poses
+  double max_truth_dp = 0, max_truth_da = 0;   // /tf rebuilt against /truth's waist and sole poses
   double max_fk_dp = 0, max_fk_da = 0;         // /tf rebuilt against FK of the encoder angles
   std::string worst_link;
-  const std::size_t n_ticks = tf["poses"].size();
-  ASSERT_EQ(n_ticks, s.ticks);
-  for (std::size_t k = 0; k < n_ticks; ++k) {
+  const std::size_t n_stamps = tf["poses"].size();
+  ASSERT_EQ(n_stamps, counts["/tf"]);
+  auto tf_pose = [&](std::size_t k, std::size_t f) {
+    const auto& p = tf["poses"][k][f];
+    return std::make_pair(Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>()),
+                          Eigen::Quaterniond(p[6].get<double>(), p[3].get<double>(), p[4].get<double>(), p[5].get<double>()));
+  };
+  auto truth_check = [&](const std::pair<Eigen::Vector3d, Eigen::Quaterniond>& a, const double* p, const double* q_wxyz) {
+    max_truth_dp = std::max(max_truth_dp, (a.first - Eigen::Vector3d(p[0], p[1], p[2])).norm());
+    max_truth_da = std::max(max_truth_da, angle_between(a.second, Eigen::Quaterniond(q_wxyz[0], q_wxyz[1], q_wxyz[2], q_wxyz[3])));
+  };
+  for (std::size_t k = 0; k < n_stamps; ++k) {
     const std::uint64_t t_ns = tf["stamps"][k].get<std::uint64_t>();
-    ASSERT_EQ(t_ns, k * 5'000'000ull);
+    ASSERT_EQ(t_ns, k * period * 5'000'000ull);
     ASSERT_TRUE(sensors.count(t_ns) && truth.count(t_ns)) << t_ns;
     const TruthRecord& tr = truth[t_ns];
     const auto& w = tr.waist_position_m;
     const auto& qw = tr.waist_orientation_wxyz;
+    truth_check(tf_pose(k, 0), w.data(), qw.data());
+    for (const auto* sole : {&tr.right_sole_pose, &tr.left_sole_pose}) {
+      const char* name = sole == &tr.right_sole_pose ? FrameNames::kRightSole : FrameNames::kLeftSole;
+      truth_check(tf_pose(k, frame_index.at(name)), sole->data(), sole->data() + 3);
+    }
     const Eigen::Isometry3d X_WB = Eigen::Translation3d(w[0], w[1], w[2]) * Eigen::Quaterniond(qw[0], qw[1], qw[2], qw[3]);
     const std::vector<Eigen::Isometry3d> fk = link_poses(model, X_WB, sensors[t_ns].q_rad);
     for (std::size_t f = 0; f < frames.size(); ++f) {
-      const auto& p = tf["poses"][k][f];
-      const Eigen::Vector3d pos(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
-      const Eigen::Quaterniond q(p[6].get<double>(), p[3].get<double>(), p[4].get<double>(), p[5].get<double>());
+      const auto [pos, q] = tf_pose(k, f);
       Eigen::Isometry3d X_fk;
-      if (f < model.links.size()) {
-        const double* lp = &tr.link_poses[7 * f];
-        max_truth_dp = std::max(max_truth_dp, (pos - Eigen::Vector3d(lp[0], lp[1], lp[2])).norm());
-        max_truth_da = std::max(max_truth_da, angle_between(q, Eigen::Quaterniond(lp[3], lp[4], lp[5], lp[6])));
-        X_fk = fk[f];
+      const int link = model.link_index(frames[f]);
+      if (link >= 0) {
+        X_fk = fk[static_cast<std::size_t>(link)];
       } else {
-        const Frame& fr = model.frames[f - model.links.size()];
+        const Frame& fr = model.frame(frames[f]);
         X_fk = fk[static_cast<std::size_t>(fr.link)] * fr.X_LF;
       }
       const double dp = (pos - X_fk.translation()).norm();
@@ -244,7 +339,8 @@ TEST(SceneLog, ReferenceReadersDecodeEveryMessageAndTfMatchesTheKinematics) {
   }
   std::printf("tf vs truth: %.3g m, %.3g rad; tf vs FK(encoders): %.3g m (%s), %.3g deg\n", max_truth_dp, max_truth_da,
               max_fk_dp, worst_link.c_str(), max_fk_da * 180.0 / M_PI);
-  // /tf chains the truth's own poses: equal up to the rounding of the relative transforms.
+  // /tf chains the truth's own poses (the waist's, and through the feet the soles'): equal up to
+  // the rounding of the relative transforms.
   EXPECT_LT(max_truth_dp, 1e-9);
   EXPECT_LT(max_truth_da, 1e-9);
   // Against the kinematics of the encoder angles from the truth waist pose, the difference is the

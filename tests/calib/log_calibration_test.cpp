@@ -142,13 +142,23 @@ TEST(LogCalibration, SwingLabelsHaveNoContactInTheGroundTruth) {
     auto norm = [](const std::array<double, 3>& f) { return std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]); };
     contact_n[m.log_time_ns] = {norm(t.right_contact_force_n), norm(t.left_contact_force_n)};
   });
+  // /truth is logged every WalkOptions::truth_period_ticks: the samples at those ticks.
+  const std::uint64_t period_ns = static_cast<std::uint64_t>(app::WalkOptions{}.truth_period_ticks) * kControlPeriod_ns;
   for (int f = 0; f < 2; ++f) {
     ASSERT_FALSE(s.time_s[static_cast<std::size_t>(f)].empty());
+    std::size_t checked = 0;
     for (double t : s.time_s[static_cast<std::size_t>(f)]) {
-      const auto it = contact_n.find(static_cast<std::uint64_t>(std::llround(t * 1e9)));
+      const auto t_ns = static_cast<std::uint64_t>(std::llround(t * 1e9));
+      const auto it = contact_n.find(t_ns);
+      if (t_ns % period_ns != 0) {
+        EXPECT_EQ(it, contact_n.end()) << t;
+        continue;
+      }
       ASSERT_NE(it, contact_n.end()) << t;
       EXPECT_EQ(it->second[static_cast<std::size_t>(f)], 0.0) << foot_name(f) << " foot touches at " << t << " s";
+      ++checked;
     }
+    EXPECT_GE(4 * checked + 4, s.time_s[static_cast<std::size_t>(f)].size());
   }
 }
 

@@ -55,6 +55,22 @@ TEST(WalkFigures, AllWrittenAndByteIdentical) {
   }
 }
 
+// A log from before /tf (the link poses in /truth) gives the same figures as one with /tf: the
+// link poses chained from /tf equal the legacy ones up to rounding, which moves the antialiasing
+// of an edge pixel now and then (at most 1 pixel in 10,000 differs).
+TEST(WalkFigures, LegacyLogWithTruthLinkPosesGivesTheSameFigures) {
+  const std::string log = temp_path("tf.mcap"), legacy = temp_path("legacy.mcap");
+  testing::write_synthetic_log(log);
+  testing::SyntheticLog o;
+  o.legacy_link_poses = true;
+  testing::write_synthetic_log(legacy, o);
+  for (const std::string& f : walk_figure_files()) {
+    const Image ia = render_walk_figure(f, one_run(log)), ib = render_walk_figure(f, one_run(legacy));
+    ASSERT_EQ(ia.rgb.size(), ib.rgb.size()) << f;
+    EXPECT_LE(testing::differing_pixels(ia, ib), ia.rgb.size() / 3 / 10000) << f;
+  }
+}
+
 TEST(WalkFigures, MissingSensorsSkipsOnlyContact) {
   const std::string log = temp_path("no_sensors.mcap");
   testing::SyntheticLog o;

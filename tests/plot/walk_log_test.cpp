@@ -6,7 +6,9 @@
 
 #include <fstream>
 
+#include "plot/walk_scene.h"
 #include "robot/input_error.h"
+#include "robot/urdf_loader.h"
 #include "synthetic_log.h"
 
 namespace biped::plot {
@@ -39,6 +41,51 @@ TEST(WalkLog, ReadsColumnsEventsMetadataAndUrdf) {
   ASSERT_TRUE(log.urdf_xml.has_value());
   EXPECT_NE(log.urdf_xml->find("R_SOLE"), std::string::npos);
   EXPECT_EQ(log.channels.count("/command"), 0u);  // not plotted, not decoded
+}
+
+// The link poses of a log from /tf and /tf_static, of a log from before /tf (/truth's
+// link_poses) and of a log with neither (the kinematics of /sensors' joint angles, here zero, at
+// /truth's waist pose): the first two agree.
+TEST(WalkLog, LinkPosesFromTfMatchTheLegacyTruthField) {
+  const std::string tf_path = temp_path("tf.mcap"), legacy_path = temp_path("legacy.mcap"), none_path = temp_path("none.mcap");
+  testing::write_synthetic_log(tf_path);
+  testing::SyntheticLog legacy;
+  legacy.legacy_link_poses = true;
+  testing::write_synthetic_log(legacy_path, legacy);
+  testing::SyntheticLog none;
+  none.omit = {"/tf"};
+  testing::write_synthetic_log(none_path, none);
+  const WalkLog a = read_walk_log(tf_path), b = read_walk_log(legacy_path), c = read_walk_log(none_path);
+  EXPECT_EQ(a.tf.t_s.size(), 800u);
+  EXPECT_TRUE(b.tf.t_s.empty());
+  EXPECT_FALSE(a.channel("/truth").has("link_poses"));
+  EXPECT_TRUE(b.channel("/truth").has("link_poses"));
+  const RobotModel model = parse_urdf(*a.urdf_xml, "robot.urdf");
+  const scene::LinkPoses pa(a, model), pb(b, model), pc(c, model);
+  EXPECT_STREQ(pa.source(), "/tf");
+  EXPECT_STREQ(pb.source(), "/truth link_poses");
+  EXPECT_STREQ(pc.source(), "joint angles");
+  for (double t : {0.0, 1.2345, 3.995}) {
+    const std::vector<Eigen::Isometry3d> xa = pa.at(t), xb = pb.at(t), xc = pc.at(t);
+    ASSERT_EQ(xa.size(), model.links.size());
+    for (std::size_t l = 0; l < xa.size(); ++l) {
+      EXPECT_LT((xa[l].matrix() - xb[l].matrix()).cwiseAbs().maxCoeff(), 1e-12) << model.links[l].name << " at " << t;
+      EXPECT_TRUE(xc[l].translation().allFinite());
+    }
+    EXPECT_NEAR(xa[0].translation().x(), 0.1 * t, 0.0026);  // the nearest 5-ms sample
+  }
+  // Neither the link poses nor the joint angles: named.
+  testing::SyntheticLog bare;
+  bare.omit = {"/tf", "/sensors"};
+  const std::string bare_path = temp_path("bare.mcap");
+  testing::write_synthetic_log(bare_path, bare);
+  const WalkLog d = read_walk_log(bare_path);
+  try {
+    scene::LinkPoses pd(d, model);
+    FAIL() << "no MissingData";
+  } catch (const MissingData& e) {
+    EXPECT_NE(e.missing().find("channel /tf"), std::string::npos) << e.missing();
+  }
 }
 
 TEST(WalkLog, NearestSample) {

@@ -110,6 +110,23 @@ TEST(WalkVideo, DeterministicFrames) {
   EXPECT_NE(a.frame(0).rgb, a.frame(12).rgb);
 }
 
+// A log from before /tf (the link poses in /truth) gives the same frames (up to rounding at edge
+// pixels, as the figures: at most 1 pixel in 10,000 differs).
+TEST(WalkVideo, LegacyLogWithTruthLinkPosesGivesTheSameFrames) {
+  testing::SyntheticLog legacy;
+  legacy.legacy_link_poses = true;
+  const WalkLog a = synthetic("tf.mcap"), b = synthetic("legacy.mcap", legacy);
+  VideoOptions o;
+  o.fps = 5;
+  const WalkVideo va(a, o), vb(b, o);
+  ASSERT_EQ(va.frame_count(), vb.frame_count());
+  for (int k : {0, 12}) {
+    const Image ia = va.frame(k), ib = vb.frame(k);
+    ASSERT_EQ(ia.rgb.size(), ib.rgb.size());
+    EXPECT_LE(testing::differing_pixels(ia, ib), ia.rgb.size() / 3 / 10000) << "frame " << k;
+  }
+}
+
 TEST(WalkVideo, LogWithoutTruthIsNamed) {
   testing::SyntheticLog s;
   s.omit = {"/truth"};

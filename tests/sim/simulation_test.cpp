@@ -154,6 +154,35 @@ TEST(Sensors, EncodersReadTheInitialPosture) {
   for (int a = 0; a < kNumJoints; ++a) EXPECT_NEAR(sim.sensors().q_rad[static_cast<std::size_t>(a)], q0[static_cast<std::size_t>(a)], 1e-9) << kJointNames[static_cast<std::size_t>(a)];
 }
 
+// The links the simulation fuses with their parent (the locked upper body) keep their pose
+// relative to it; every other link has a joint of its own that moves.
+TEST(Truth, RigidLinksAreTheLockedUpperBodyAndKeepTheirRelativePose) {
+  for (UpperBody mode : {UpperBody::kLocked, UpperBody::kFull}) {
+    Simulation sim(model(), standing_setup(mode));
+    const auto relative = [&](std::size_t l) {
+      const int pj = model().links[l].parent_joint;
+      const std::size_t parent = static_cast<std::size_t>(model().joints[static_cast<std::size_t>(pj)].parent_link);
+      return Eigen::Isometry3d(sim.truth().link_poses[parent].inverse() * sim.truth().link_poses[l]);
+    };
+    std::vector<Eigen::Isometry3d> X0(model().links.size());
+    std::size_t rigid = 0;
+    EXPECT_FALSE(sim.link_rigid_to_parent(0));
+    for (std::size_t l = 1; l < model().links.size(); ++l) {
+      const int actuated = model().joints[static_cast<std::size_t>(model().links[l].parent_joint)].actuated_index;
+      EXPECT_EQ(sim.link_rigid_to_parent(l), mode == UpperBody::kLocked && actuated >= JointIndex::kChest) << model().links[l].name;
+      rigid += sim.link_rigid_to_parent(l);
+      X0[l] = relative(l);
+    }
+    EXPECT_EQ(rigid, mode == UpperBody::kLocked ? static_cast<std::size_t>(kNumJoints - JointIndex::kChest) : 0u);
+    const JointCommand c = hold();
+    for (int k = 0; k < 200; ++k) sim.step(c);
+    for (std::size_t l = 1; l < model().links.size(); ++l) {
+      if (!sim.link_rigid_to_parent(l)) continue;
+      EXPECT_LT((relative(l).matrix() - X0[l].matrix()).cwiseAbs().maxCoeff(), 1e-12) << model().links[l].name;
+    }
+  }
+}
+
 TEST(Sensors, PushOnTheWaistShowsInAnkleForcesAndTorques) {
   Simulation sim(model(), standing_setup(UpperBody::kLocked));
   const JointCommand c = hold();

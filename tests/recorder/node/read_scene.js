@@ -3,9 +3,12 @@
 //  - per channel: topic, schema name, how many messages decoded (every message of every ros1
 //    channel is decoded; the first failure ends the script with exit 1);
 //  - /tf: for every message, the world pose of every frame rebuilt by chaining the transforms
-//    from "world" (x y z qx qy qz qw per frame), and the parent of each frame;
-//  - /scene: markers per namespace, the frame ids used, the texts of labels, every frame id
-//    checked against the /tf frames (unknown frames are listed);
+//    of that message and of /tf_static from "world" (x y z qx qy qz qw per frame; the frames of
+//    /tf first, then those only /tf_static has), and the parent of each frame;
+//  - /scene, /scene/footprints, /scene/static (every visualization_msgs/MarkerArray channel):
+//    markers per namespace over all of them and messages per topic, the frame ids used, the
+//    texts of labels, every frame id checked against the /tf and /tf_static frames (unknown
+//    frames are listed);
 //  - /robot_description: the text of its first message.
 // Usage: node read_scene.js FILE
 "use strict";
@@ -32,30 +35,40 @@ async function main() {
   const handle = await fs.open(path, "r");
   const reader = await McapIndexedReader.Initialize({
     readable: new FileHandleReadable(handle), decompressHandlers: await loadDecompressHandlers() });
-  const out = { channels: {}, tf: { frames: null, parents: null, stamps: [], poses: [] },
-                scene: { messages: 0, namespaces: {}, frame_ids: [], unknown_frames: [], labels: [],
-                         max_markers: 0, constants_ok: false },
+  const out = { channels: {}, tf: { frames: null, parents: null, stamps: [], poses: [], static_frames: [] },
+                scene: { messages: 0, messages_by_topic: {}, namespaces: {}, frame_ids: [], unknown_frames: [],
+                         labels: [], max_markers: 0, constants_ok: false },
                 robot_description: null };
   const decoders = new Map();
   for (const [id, ch] of reader.channelsById) {
     const schema = reader.schemasById.get(ch.schemaId);
     const defs = parse(new TextDecoder().decode(schema.data));
-    decoders.set(id, { topic: ch.topic, reader: new MessageReader(defs) });
+    decoders.set(id, { topic: ch.topic, schema: schema.name, reader: new MessageReader(defs) });
     out.channels[ch.topic] = { schema_name: schema.name, encoding: ch.messageEncoding, decoded: 0,
                                types: defs.length };
-    if (ch.topic === "/scene") {
+    if (schema.name === "visualization_msgs/MarkerArray") {
       const marker = defs.find((d) => d.name === "visualization_msgs/Marker");
       const c = Object.fromEntries(marker.definitions.filter((f) => f.isConstant).map((f) => [f.name, f.value]));
       out.scene.constants_ok = c.CUBE === 1 && c.TEXT_VIEW_FACING === 9 && c.TRIANGLE_LIST === 11 && c.DELETE === 2;
     }
   }
   const frameIds = new Set(), sceneFrames = new Set();
+  const staticParent = {}, staticLocal = {};
   for await (const msg of reader.readMessages({ validateCrcs: true })) {
     const d = decoders.get(msg.channelId);
     const value = d.reader.readMessage(msg.data);
     out.channels[d.topic].decoded++;
-    if (d.topic === "/tf") {
-      const parent = {}, local = {};
+    if (d.topic === "/tf_static") {
+      for (const t of value.transforms) {
+        const tr = t.transform.translation, r = t.transform.rotation;
+        staticParent[t.child_frame_id] = t.header.frame_id;
+        staticLocal[t.child_frame_id] = { p: [tr.x, tr.y, tr.z], q: [r.x, r.y, r.z, r.w] };
+        frameIds.add(t.child_frame_id);
+        frameIds.add(t.header.frame_id);
+        if (!out.tf.static_frames.includes(t.child_frame_id)) out.tf.static_frames.push(t.child_frame_id);
+      }
+    } else if (d.topic === "/tf") {
+      const parent = { ...staticParent }, local = { ...staticLocal };
       for (const t of value.transforms) {
         const tr = t.transform.translation, r = t.transform.rotation;
         parent[t.child_frame_id] = t.header.frame_id;
@@ -64,8 +77,9 @@ async function main() {
         frameIds.add(t.header.frame_id);
       }
       if (out.tf.frames === null) {
-        out.tf.frames = value.transforms.map((t) => t.child_frame_id);
-        out.tf.parents = value.transforms.map((t) => t.header.frame_id);
+        const own = value.transforms.map((t) => t.child_frame_id);
+        out.tf.frames = own.concat(Object.keys(staticParent).filter((f) => !own.includes(f)));
+        out.tf.parents = out.tf.frames.map((f) => parent[f]);
       }
       const world = { world: { p: [0, 0, 0], q: [0, 0, 0, 1] } };
       const resolve = (f, depth) => {
@@ -77,8 +91,9 @@ async function main() {
       };
       out.tf.stamps.push(value.transforms[0].header.stamp.sec * 1e9 + value.transforms[0].header.stamp.nsec);
       out.tf.poses.push(out.tf.frames.map((f) => { const w = resolve(f, 0); return [...w.p, ...w.q]; }));
-    } else if (d.topic === "/scene") {
+    } else if (d.schema === "visualization_msgs/MarkerArray") {
       out.scene.messages++;
+      out.scene.messages_by_topic[d.topic] = (out.scene.messages_by_topic[d.topic] || 0) + 1;
       out.scene.max_markers = Math.max(out.scene.max_markers, value.markers.length);
       for (const m of value.markers) {
         out.scene.namespaces[m.ns] = (out.scene.namespaces[m.ns] || 0) + 1;
