@@ -395,22 +395,28 @@ void SceneRecorder::add_dynamic(const controller::Telemetry& tel) {
   markers_.push_back(poly);
 }
 
-void SceneRecorder::add_footprints(const std::vector<controller::Footprint>& planned) {
-  for (std::size_t i = planned.size(); i < planned_count_; ++i) {  // a replan may drop footprints
-    Marker gone;
-    gone.ns = "footprints_planned";
-    gone.id = static_cast<std::int32_t>(i);
-    gone.action = Marker::kDelete;
-    markers_.push_back(gone);
+std::pair<std::size_t, std::size_t> SceneRecorder::planned_window(std::size_t planned_count,
+                                                                  std::size_t steps_completed) const {
+  const std::size_t first = std::min(steps_completed, planned_count);
+  return {first, std::min(planned_count, first + 2 + params_.footprints_ahead)};
+}
+
+void SceneRecorder::add_footprints(const std::vector<controller::Footprint>& planned,
+                                   std::pair<std::size_t, std::size_t> window) {
+  for (const char* ns : {"footprints_planned", "footprints_actual"}) {
+    Marker clear;
+    clear.ns = ns;
+    clear.action = Marker::kDeleteAll;
+    markers_.push_back(clear);
   }
-  planned_count_ = planned.size();
-  for (std::size_t i = 0; i < planned.size(); ++i) {
+  for (std::size_t i = window.first; i < window.second; ++i) {
     const Eigen::Isometry3d X(Eigen::Translation3d(planned[i].sole_m));
     markers_.push_back(footprint("footprints_planned", static_cast<std::int32_t>(i), X, params_.sole_size_m,
                                  planned[i].foot == kRight ? std::array<float, 4>{0.9f, 0.3f, 0.3f, 0.8f}
                                                            : std::array<float, 4>{0.3f, 0.5f, 0.95f, 0.8f}));
   }
-  markers_.insert(markers_.end(), actual_footprints_.begin(), actual_footprints_.end());
+  const std::size_t shown = std::min(actual_footprints_.size(), params_.landings_shown);
+  markers_.insert(markers_.end(), actual_footprints_.end() - static_cast<std::ptrdiff_t>(shown), actual_footprints_.end());
 }
 
 SceneRecorder::Due SceneRecorder::step(std::uint64_t t_ns, const controller::Telemetry& tel,
@@ -459,15 +465,18 @@ SceneRecorder::Due SceneRecorder::step(std::uint64_t t_ns, const controller::Tel
     encode_marker_array(markers_, t_ns, &scene_out_);
     due.scene = true;
   }
-  // The footprints: the whole set again whenever it changed (a seek shows the latest message).
-  bool changed = !started_ || actual_footprints_.size() != actual_before || planned.size() != planned_sent_.size();
-  for (std::size_t i = 0; !changed && i < planned.size(); ++i) {
+  // The footprints shown, again whenever they changed (a seek shows the latest message).
+  const std::pair<std::size_t, std::size_t> window =
+      planned_window(planned.size(), static_cast<std::size_t>(std::max(0, tel.step_index)));
+  bool changed = !started_ || actual_footprints_.size() != actual_before || window != window_sent_;
+  for (std::size_t i = window.first; !changed && i < window.second; ++i) {
     changed = planned[i].foot != planned_sent_[i].foot || planned[i].sole_m != planned_sent_[i].sole_m;
   }
   if (changed) {
     markers_.clear();
-    add_footprints(planned);
+    add_footprints(planned, window);
     planned_sent_ = planned;
+    window_sent_ = window;
     encode_marker_array(markers_, t_ns, &footprints_out_);
     due.footprints = true;
   }

@@ -11,8 +11,8 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
-#include <deque>
 #include <string>
 #include <vector>
 
@@ -117,6 +117,10 @@ struct SceneParams {
   std::uint64_t path_length_ns = 2'000'000'000;    ///< the recent path shown
   std::uint64_t event_lifetime_ns = 3'000'000'000; ///< how long a contact-event label stays
   std::array<double, 2> sole_size_m{0.2172, 0.138};  ///< footprint rectangle (x, y)
+  /// Planned footprints shown: the two the robot stands on or last stood on and this many
+  /// after them (a long walk's whole plan would make each message as long as the walk).
+  std::size_t footprints_ahead = 8;
+  std::size_t landings_shown = 10;  ///< actual footprints shown: the latest landings
 };
 
 /// Builds the scene marker messages of a walk, tick by tick: /scene/static once, /scene/footprints
@@ -138,9 +142,13 @@ class SceneRecorder {
   /// are drawn piece by piece, one line segment per quantity and period whose id cycles through
   /// path_length / dynamic_period + 1 values, so that each piece replaces the one a path length
   /// older. /scene/footprints is due at the first step, at each landing (the truth sole pose at
-  /// its detection) and when the plan changes.
+  /// its detection) and when the footprints shown change; each message deletes the footprints
+  /// shown before and adds those shown now. `steps_completed` counts the landings so far (the
+  /// planned footprints start with the two of the initial stance).
   Due step(std::uint64_t t_ns, const controller::Telemetry& tel, const controller::Event* events, int event_count,
            const std::vector<controller::Footprint>& planned, const std::array<Eigen::Isometry3d, 2>& X_W_sole);
+  /// The planned footprints shown when `steps_completed` landings are done: [first, last).
+  std::pair<std::size_t, std::size_t> planned_window(std::size_t planned_count, std::size_t steps_completed) const;
 
   const std::vector<std::uint8_t>& static_message() const { return static_out_.bytes(); }
   const std::vector<std::uint8_t>& footprints_message() const { return footprints_out_.bytes(); }
@@ -148,20 +156,22 @@ class SceneRecorder {
 
  private:
   void add_dynamic(const controller::Telemetry& tel);
-  void add_footprints(const std::vector<controller::Footprint>& planned);
+  void add_footprints(const std::vector<controller::Footprint>& planned, std::pair<std::size_t, std::size_t> window);
   double ground_z(double x, double y) const;
 
   SceneParams params_;
   std::vector<TerrainTile> tiles_;
   std::vector<Marker> static_markers_;        ///< link shapes and terrain
   std::vector<Marker> actual_footprints_;     ///< one per detected landing, truth sole pose
-  std::array<Eigen::Vector3d, 4> last_sample_;  ///< ref COG, measured COG, ref ZMP, measured ZMP at the last period
+  /// Ref COG, measured COG, ref ZMP, measured ZMP at the last dynamic period.
+  std::array<Eigen::Vector3d, 4> last_sample_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                              Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::uint64_t samples_ = 0;                 ///< dynamic periods so far
   bool started_ = false;
   std::uint64_t next_dynamic_ns_ = 0;
   std::int32_t event_id_ = 0;
-  std::size_t planned_count_ = 0;  ///< planned footprints last sent
   std::vector<controller::Footprint> planned_sent_;  ///< the planned footprints last sent
+  std::pair<std::size_t, std::size_t> window_sent_{0, 0};  ///< their indices
   std::vector<Marker> markers_;  ///< the message being built (reused)
   Ros1Buffer static_out_, footprints_out_, scene_out_;
 };

@@ -182,7 +182,9 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
     recorder::McapWriterOptions wo;
     wo.profile = "";
     wo.library = std::string("biped ") + BIPED_VERSION;
-    wo.zstd_level = 1;  // level 3 cost ~4 % of a walk's CPU time for 2 % smaller logs
+    // Level 3 makes the flat walk's log 1.7 % smaller for 1.1 ms more CPU per simulated second
+    // (1.5 % of the walk's, a third of the recorder's budget): not worth it.
+    wo.zstd_level = 1;
     log = std::make_unique<recorder::McapWriter>(wo);
     log->open(options.log_path);
     const recorder::MessageSpec specs[] = {sensors_spec(), command_spec(), telemetry_spec(),

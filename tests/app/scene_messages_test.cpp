@@ -148,6 +148,19 @@ TEST(SceneMessages, LinkShapesCoverEveryCollisionGeometry) {
   }
 }
 
+// The footprints shown: the two of the current stance and footprints_ahead more, never past the plan.
+TEST(SceneMessages, FootprintWindowFollowsTheSteps) {
+  const RobotModel model = load_urdf_file("data/hrp2/hrp2.urdf");
+  SceneParams p;
+  p.footprints_ahead = 8;
+  const SceneRecorder r(model, {}, p);
+  using W = std::pair<std::size_t, std::size_t>;
+  EXPECT_EQ(r.planned_window(30, 0), W(0, 10));
+  EXPECT_EQ(r.planned_window(30, 5), W(5, 15));
+  EXPECT_EQ(r.planned_window(30, 25), W(25, 30));
+  EXPECT_EQ(r.planned_window(3, 5), W(3, 3));
+}
+
 // Every message path of the Foxglove layout names a field of this build's log (a renamed field
 // would leave a panel empty without an error).
 TEST(FoxgloveLayout, PathsNameLoggedFields) {
