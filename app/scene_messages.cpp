@@ -416,7 +416,8 @@ void SceneRecorder::add_footprints(const std::vector<controller::Footprint>& pla
                                                            : std::array<float, 4>{0.3f, 0.5f, 0.95f, 0.8f}));
   }
   const std::size_t shown = std::min(actual_footprints_.size(), params_.landings_shown);
-  markers_.insert(markers_.end(), actual_footprints_.end() - static_cast<std::ptrdiff_t>(shown), actual_footprints_.end());
+  markers_.insert(markers_.end(), actual_footprints_.end() - static_cast<std::ptrdiff_t>(shown),
+                  actual_footprints_.end());
 }
 
 SceneRecorder::Due SceneRecorder::step(std::uint64_t t_ns, const controller::Telemetry& tel,

@@ -2,7 +2,7 @@
 // read: /tf and /tf_static (tf2_msgs/TFMessage: every link and frame of the simulated robot; the
 // transforms that never change once on /tf_static), /robot_description (std_msgs/String, the
 // URDF) and the visualization_msgs/MarkerArray topics /scene/static (link shapes, terrain: once),
-// /scene/footprints (planned and actual footprints: the whole set whenever it changes) and /scene
+// /scene/footprints (the planned and actual footprints shown: all again whenever they change) and /scene
 // (COG / ZMP and their paths, the support polygon, contact events). A viewer that seeks is given
 // the latest message of each topic, so every topic but /scene carries a complete state in each
 // message. The schemas are the full ROS 1 definitions with their dependencies (the `MSG:`

@@ -321,7 +321,8 @@ std::vector<Eigen::Isometry3d> LinkPoses::at(double t_s) const {
     } else {
       state[f] = 1;
       const int parent = tf.frame_index(tf.parents[f]);
-      const Eigen::Isometry3d X_parent = parent < 0 ? Eigen::Isometry3d::Identity() : resolve(static_cast<std::size_t>(parent));
+      const Eigen::Isometry3d X_parent =
+          parent < 0 ? Eigen::Isometry3d::Identity() : resolve(static_cast<std::size_t>(parent));
       world[f] = X_parent * pose_xyz_xyzw(*local[f]);
     }
     state[f] = 2;

@@ -33,8 +33,8 @@ class Cursor {
  private:
   const std::uint8_t* take(std::size_t n) {
     if (n > size_ - pos_) {
-      throw InputError("tf2_msgs/TFMessage: " + std::to_string(size_) + " bytes end at byte " + std::to_string(pos_) +
-                       " inside a field of " + std::to_string(n) + " bytes");
+      throw InputError("tf2_msgs/TFMessage: " + std::to_string(size_) + " bytes end at byte " +
+                       std::to_string(pos_) + " inside a field of " + std::to_string(n) + " bytes");
     }
     const std::uint8_t* p = data_ + pos_;
     pos_ += n;
@@ -51,8 +51,8 @@ std::vector<TfTransform> decode_tf_message(const std::uint8_t* data, std::size_t
   const std::uint32_t n = c.u32();
   // Each transform takes at least 4 + 8 + 4 + 4 + 56 bytes: a count beyond that is damage.
   if (n > c.left() / 76) {
-    throw InputError("tf2_msgs/TFMessage: " + std::to_string(n) + " transforms cannot fit in " + std::to_string(size) +
-                     " bytes");
+    throw InputError("tf2_msgs/TFMessage: " + std::to_string(n) + " transforms cannot fit in " +
+                     std::to_string(size) + " bytes");
   }
   std::vector<TfTransform> out(n);
   for (TfTransform& t : out) {
@@ -66,8 +66,8 @@ std::vector<TfTransform> decode_tf_message(const std::uint8_t* data, std::size_t
     for (double& v : t.rotation_xyzw) v = c.f64();
   }
   if (c.left() != 0) {
-    throw InputError("tf2_msgs/TFMessage: " + std::to_string(c.left()) + " bytes left after " + std::to_string(n) +
-                     " transforms");
+    throw InputError("tf2_msgs/TFMessage: " + std::to_string(c.left()) + " bytes left after " +
+                     std::to_string(n) + " transforms");
   }
   return out;
 }
