@@ -9,5 +9,5 @@ biped_test(plot_walk_figures_test SOURCES walk_figures_test.cpp LIBS biped::plot
 find_package(OpenCV REQUIRED COMPONENTS core videoio)
 biped_test(plot_walk_video_test SOURCES walk_video_test.cpp LIBS biped::plot_figures biped::app ${OpenCV_LIBS} TIMEOUT 120)
 target_include_directories(plot_walk_video_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-biped_test(plot_cmd_plot_test SOURCES cmd_plot_test.cpp LIBS biped::app TIMEOUT 120)
+biped_test(plot_cmd_plot_test SOURCES cmd_plot_test.cpp LIBS biped::plot_figures biped::app TIMEOUT 120)
 add_dependencies(plot_cmd_plot_test biped)
