@@ -519,6 +519,12 @@ std::string describe_value_type(ParamKind kind, const std::vector<ParamKind>& it
 
 }  // namespace
 
+void ParamSet::rename(const std::string& from, const std::string& to, const std::string& note) {
+  const Value v = find(from);
+  values_.erase(from);
+  add(to, v.text, v.source + " " + note);
+}
+
 void ParamSet::override(const std::string& key, const std::string& value_text,
                         const std::string& source) {
   auto found = values_.find(key);

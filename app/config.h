@@ -69,6 +69,10 @@ class ParamSet {
   /// override() for each entry, in order.
   void apply(const std::vector<ParamEntry>& overrides);
 
+  /// Moves the value of `from` to the new key `to` (absent so far), its source followed by
+  /// `note`. Throws InputError when `from` is absent.
+  void rename(const std::string& from, const std::string& to, const std::string& note);
+
   /// True when the key is defined.
   bool has(const std::string& key) const { return values_.count(key) != 0; }
   /// Number of keys.

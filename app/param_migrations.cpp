@@ -41,10 +41,65 @@ const std::vector<ParamMigration>& param_migrations() {
            {"controller.reactive.off_plan_ground_follow_cop_fraction", 0.0, "inherit",
             "the stabilizer's ground_follow_cop_fraction"},
            {"controller.reactive.tilted_damping_nms_rad", 0.0, "inherit", "off_plan_damping_nms_rad"},
+       },
+       {}},
+      {1,
+       "the additions beyond the paper left controller.reactive and controller.stabilizer for groups of their "
+       "own (release, clearance, landing, off_plan, ground_follow), each with its switch, and "
+       "controller.additions selects them; the values are the same",
+       {},
+       {},
+       {
+           {"controller.reactive.release_min_time_to_landing_s", "controller.release.min_time_to_landing_s"},
+           {"controller.reactive.retreat_at_release_deadline", "controller.release.retreat_at_deadline"},
+           {"controller.reactive.retreat_m", "controller.release.retreat_m"},
+           {"controller.reactive.release_delay_max_s", "controller.release.delay_max_s"},
+           {"controller.reactive.release_capture_gain", "controller.release.capture_gain"},
+           {"controller.reactive.release_capture_max_m", "controller.release.capture_max_m"},
+           {"controller.reactive.landing_height_from_feet", "controller.clearance.landing_height_from_feet"},
+           {"controller.reactive.rise_to_stance_height", "controller.clearance.rise_to_stance_height"},
+           {"controller.reactive.rise_to_stance_margin_m", "controller.clearance.rise_to_stance_margin_m"},
+           {"controller.reactive.rise_wait_max_extension", "controller.clearance.rise_wait_max_extension"},
+           {"controller.reactive.obstacle_clearance_m", "controller.clearance.obstacle_clearance_m"},
+           {"controller.reactive.landing_compliance_s", "controller.landing.compliance_s"},
+           {"controller.reactive.landing_flat_fraction", "controller.landing.flat_fraction"},
+           {"controller.reactive.landing_edge_damping_nms_rad", "controller.landing.edge_damping_nms_rad"},
+           {"controller.reactive.landing_edge_rate_limit_rad_s", "controller.landing.edge_rate_limit_rad_s"},
+           {"controller.reactive.landing_hold_angle", "controller.landing.hold_angle"},
+           {"controller.reactive.landing_edge_pivot", "controller.landing.edge_pivot"},
+           {"controller.reactive.landing_edge_reference_at_sole_only", "controller.landing.edge_reference_at_sole_only"},
+           {"controller.reactive.landing_settle_in_landing_phase", "controller.landing.settle_in_landing_phase"},
+           {"controller.reactive.landing_settle_speed_m_s", "controller.landing.settle_speed_m_s"},
+           {"controller.reactive.landing_settle_force_n", "controller.landing.settle_force_n"},
+           {"controller.reactive.landing_settle_delay_s", "controller.landing.settle_delay_s"},
+           {"controller.reactive.off_plan_damping_nms_rad", "controller.off_plan.damping_nms_rad"},
+           {"controller.reactive.off_plan_force_difference_damping_ns_m", "controller.off_plan.force_difference_damping_ns_m"},
+           {"controller.reactive.off_plan_ground_follow_cop_fraction", "controller.off_plan.ground_follow_cop_fraction"},
+           {"controller.reactive.off_plan_lead_at_rim", "controller.off_plan.lead_at_rim"},
+           {"controller.reactive.off_plan_tilt_rad", "controller.off_plan.tilt_rad"},
+           {"controller.reactive.off_plan_tilt_window_s", "controller.off_plan.tilt_window_s"},
+           {"controller.reactive.tilted_damping_nms_rad", "controller.off_plan.tilted_damping_nms_rad"},
+           {"controller.stabilizer.ground_follow_gain_1_s", "controller.ground_follow.gain_1_s"},
+           {"controller.stabilizer.ground_follow_dead_band_rad", "controller.ground_follow.dead_band_rad"},
+           {"controller.stabilizer.ground_follow_lead", "controller.ground_follow.lead"},
+           {"controller.stabilizer.ground_follow_min_load", "controller.ground_follow.min_load"},
+           {"controller.stabilizer.ground_follow_cop_fraction", "controller.ground_follow.cop_fraction"}
        }},
   };
   return steps;
 }
+
+namespace {
+// The name `key` of an older schema has in this build's (after every later rename).
+std::string current_name(std::string key) {
+  for (const ParamMigration& step : param_migrations()) {
+    for (const KeyRenamed& r : step.renamed) {
+      if (r.from == key) key = r.to;
+    }
+  }
+  return key;
+}
+}  // namespace
 
 std::vector<std::string> migrate_params(ParamSet& params, int version, const std::string& log_path) {
   if (version < 0 || version > kParamSchemaVersion) {
@@ -60,6 +115,10 @@ std::vector<std::string> migrate_params(ParamSet& params, int version, const std
   for (const ParamMigration& step : param_migrations()) {
     if (step.from < version) continue;
     const std::string to = std::to_string(step.from + 1);
+    for (const KeyRenamed& r : step.renamed) {
+      if (!params.has(r.from) || params.has(r.to)) continue;
+      params.rename(r.from, r.to, "(parameter schema version " + to + ": was " + r.from + ")");  // same value: no note
+    }
     for (const ValueRewritten& r : step.rewritten) {
       if (!params.has(r.key) || params.kind(r.key) != ParamKind::kNumber) continue;
       const std::string old_text = params.value_text(r.key);
@@ -76,7 +135,7 @@ std::vector<std::string> migrate_params(ParamSet& params, int version, const std
                  "the value before " + a.key + " existed (parameter schema version " + to + "), " + from_log);
       std::string now = "?";
       for (const params::Description& d : declared_params()) {
-        if (d.key == a.key) now = d.value_text;
+        if (d.key == current_name(a.key)) now = d.value_text;
       }
       notes.push_back(log_path + ": parameter " + a.key +
                       " is not in the log (an older build wrote it): " + a.value +

@@ -19,7 +19,7 @@ namespace biped::app {
 /// how its build read it: a key added whose default changes what the controller does, a
 /// default changed, a key renamed or removed, a value whose meaning changes. A key added with a
 /// default that keeps the older behaviour needs no step: a log without it gets the default.
-inline constexpr int kParamSchemaVersion = 1;
+inline constexpr int kParamSchemaVersion = 2;
 
 /// A key a version added (or whose default it changed): a log of an older version without it
 /// gets `value`, the setting that reproduces what the older builds did.
@@ -37,12 +37,20 @@ struct ValueRewritten {
   std::string meant;      ///< what the old value meant, for the note
 };
 
+/// A key a version renamed (moved to another group): an older log's `from` is read as `to`, with
+/// the same value (no note).
+struct KeyRenamed {
+  std::string from;
+  std::string to;
+};
+
 /// The step from parameter schema version `from` to `from + 1`.
 struct ParamMigration {
   int from = 0;
   std::string summary;          ///< what the version changed
   std::vector<KeyAdded> added;  ///< in the order they were added
   std::vector<ValueRewritten> rewritten;
+  std::vector<KeyRenamed> renamed;  ///< applied first
 };
 
 /// Every step, in order: param_migrations()[i].from == i, the last one ends at
@@ -50,8 +58,8 @@ struct ParamMigration {
 const std::vector<ParamMigration>& param_migrations();
 
 /// Brings the parameters of a log of schema version `version` to this build's: every step from
-/// `version` on in order (its rewritten values replaced, its added keys the log lacks added with
-/// their value), then every declared `controller.*` key the log still lacks gets its declared
+/// `version` on in order (its renamed keys moved, its rewritten values replaced, its added keys the
+/// log lacks added with their value), then every declared `controller.*` key the log still lacks gets its declared
 /// default (a key added with a default that keeps the older behaviour; the simulator's keys are
 /// not added: the simulator does not run in a replay). Returns one note per change, in that
 /// order: "LOG_PATH: parameter KEY ...". Throws InputError naming `log_path` when `version` is

@@ -35,9 +35,11 @@ const char* foot_mode_name(FootMode m) {
   return "unknown";
 }
 
-ReactiveSwing::ReactiveSwing(const ReactiveParams& params, const SwingParams& swing, const FootGeometry& geometry,
-                             double gravity_m_s2, double com_height_m)
+ReactiveSwing::ReactiveSwing(const ReactiveParams& params, const ReleaseParams& release, const ClearanceParams& clearance,
+                             const SwingParams& swing, const FootGeometry& geometry, double gravity_m_s2, double com_height_m)
     : params_(params),
+      release_(release),
+      clearance_(clearance),
       swing_params_(swing),
       geometry_(geometry),
       gravity_m_s2_(gravity_m_s2),
@@ -63,21 +65,22 @@ void ReactiveSwing::start_swing(int foot, const Eigen::Vector3d& start_m, const 
   st.target_m = target_m;
   // Where the feet have found the ground, not where the plan put it (the plan's height stays
   // the reference of the off-plan test at landing).
-  if (params_.landing_height_from_feet) st.target_m.z() = 0.5 * (st.start_m.z() + stance_z_m);
+  const ClearanceParams& cl = clearance_;
+  if (cl.enabled && cl.landing_height_from_feet) st.target_m.z() = 0.5 * (st.start_m.z() + stance_z_m);
   st.lift_off_s = t_s;
   st.landing_s = t_s + ticks * kControlPeriod_s;
   // The stance foot's height is ground the swing crosses: the apex clears it too, and a foot
   // that stands lower first rises to about that height before it moves forward.
-  if (params_.rise_to_stance_height) {
+  if (cl.enabled && cl.rise_to_stance_height) {
     st.min_apex_m = std::max(st.min_apex_m, stance_z_m + swing_params_.swing_height_m);
-    if (stance_z_m - params_.rise_to_stance_margin_m > st.start_m.z()) {
-      st.horizontal_start_height_m = stance_z_m - params_.rise_to_stance_margin_m;
+    if (stance_z_m - cl.rise_to_stance_margin_m > st.start_m.z()) {
+      st.horizontal_start_height_m = stance_z_m - cl.rise_to_stance_margin_m;
     }
   }
   Foot& ft = feet_[static_cast<std::size_t>(foot)];
   Obstacle& ob = ft.obstacle;
-  if (ob.valid && (ob.at_m - st.start_m.head<2>()).norm() < kObstacleRecall_m) {
-    st.min_apex_m = ob.top_m + params_.obstacle_clearance_m;
+  if (cl.enabled && ob.valid && (ob.at_m - st.start_m.head<2>()).norm() < kObstacleRecall_m) {
+    st.min_apex_m = ob.top_m + cl.obstacle_clearance_m;
     st.horizontal_start_height_m = ob.top_m;
   }
   ob.valid = false;
@@ -159,8 +162,9 @@ void ReactiveSwing::retreat_at_deadline(const Tick& k, WalkSchedule& schedule, R
   // on: a foot still held retreats now (retreat_m behind where it touched) instead of waiting for
   // a release that may not come while its toe scrapes along the obstacle's top edge.
   const ReactiveParams& rp = params_;
-  if (!(rp.swing_replan && rp.retreat_at_release_deadline && record_.collided && !record_.release_acted &&
-        k.phase_end_s - k.t_s < rp.release_min_time_to_landing_s)) {
+  const ReleaseParams& rl = release_;
+  if (!(rp.swing_replan && rl.enabled && rl.retreat_at_deadline && record_.collided && !record_.release_acted &&
+        k.phase_end_s - k.t_s < rl.min_time_to_landing_s)) {
     return;
   }
   for (int axis = 0; axis < 2; ++axis) {
@@ -177,7 +181,7 @@ void ReactiveSwing::retreat_behind_contact(int axis, double t_s, WalkSchedule& s
   swing_.on_horizontal_release(axis, t_s);
   Eigen::Vector3d target = swing_.target_m();
   const AxisContact& c = axis_contact_[static_cast<std::size_t>(axis)];
-  target[axis] = c.position_m - c.direction * params_.retreat_m;
+  target[axis] = c.position_m - c.direction * release_.retreat_m;
   swing_.set_target(target);
   schedule.landing_footprint().sole_m.head<2>() = target.head<2>();
   r.replan = true;
@@ -208,7 +212,8 @@ void ReactiveSwing::horizontal_detected(const Tick& k, int axis, double value, c
 void ReactiveSwing::horizontal_released(const Tick& k, int axis, double value, const ReactiveInput& in,
                                         WalkSchedule& schedule, Reaction& r, const EventSink& events) {
   const ReactiveParams& rp = params_;
-  if (rp.swing_replan && k.phase_end_s - k.t_s < rp.release_min_time_to_landing_s) {
+  const ReleaseParams& rl = release_;
+  if (rp.swing_replan && rl.enabled && k.phase_end_s - k.t_s < rl.min_time_to_landing_s) {
     // Too close to the planned landing to carry the foot over what it hit: it is not released
     // and lands where it is (the paper's 3 cm case). It has sprung forward as the contact force
     // vanished (the obstacle is now below it): bring it back to where it touched, a little
@@ -222,14 +227,14 @@ void ReactiveSwing::horizontal_released(const Tick& k, int axis, double value, c
     // that it has passed what it hit before it comes down; then eq. (14): new landing target
     // under the speed limit. Both to the pattern generator at once.
     const double held_s = k.t_s - axis_contact_[static_cast<std::size_t>(axis)].time_s;
-    const int delay = to_ticks(std::min(rp.release_delay_max_s, held_s));
+    const int delay = rl.enabled ? to_ticks(std::min(rl.delay_max_s, held_s)) : 0;
     if (delay > 0 && rp.update_timing) {
       schedule.delay_landing(delay);
       swing_.delay_landing(delay * kControlPeriod_s);
     }
     record_.release_acted = true;
     Eigen::Vector3d target = swing_.on_horizontal_release(axis, k.t_s);
-    if (delay > 0 && rp.update_timing && rp.release_capture_gain > 0.0) capture_shift(k, delay, in, schedule, target);
+    if (delay > 0 && rp.update_timing && rl.capture_gain > 0.0) capture_shift(k, delay, in, schedule, target);
     schedule.landing_footprint().sole_m.head<2>() = target.head<2>();
     r.replan = true;
   }
@@ -238,7 +243,7 @@ void ReactiveSwing::horizontal_released(const Tick& k, int axis, double value, c
 
 void ReactiveSwing::capture_shift(const Tick& k, int delay_ticks, const ReactiveInput& in, const WalkSchedule& schedule,
                                   Eigen::Vector3d& target) {
-  const ReactiveParams& rp = params_;
+  const ReleaseParams& rl = release_;
   const Estimate& est = *in.estimate;
   const double w = std::sqrt(gravity_m_s2_ / com_height_m_);
   const double p_y = in.planned_soles_m[static_cast<std::size_t>(1 - k.foot)].y();
@@ -247,7 +252,7 @@ void ReactiveSwing::capture_shift(const Tick& k, int delay_ticks, const Reactive
   const double t_old = std::max(0.0, t_new - delay_ticks * kControlPeriod_s);
   const double drift = (xi_y - p_y) * (std::exp(w * t_new) - std::exp(w * t_old));
   if (drift * (target.y() - p_y) <= 0.0) return;  // outward only
-  const double shift = std::clamp(rp.release_capture_gain * drift, -rp.release_capture_max_m, rp.release_capture_max_m);
+  const double shift = std::clamp(rl.capture_gain * drift, -rl.capture_max_m, rl.capture_max_m);
   target.y() += shift;
   capture_shift_y_m_ += shift;
   swing_.set_target(target);

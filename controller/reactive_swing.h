@@ -4,8 +4,9 @@
 // (the stop position goes to the pattern generator at once), a release retargets it under the
 // speed limit (eq. (14)), a vertical contact ends the single support (eq. (15)) and sizes the next
 // double support (eq. (16)): key component 2, landing position and timing updated at once. The
-// additions beyond the paper (release deadline and retreat, release delay and capture shift,
-// obstacle memory, rise to the stance height) are switched by their ReactiveParams keys.
+// additions beyond the paper are their own groups: ReleaseParams (release deadline and retreat,
+// release delay and capture shift) and ClearanceParams (landing height from the feet, rise to
+// the stance height, obstacle memory).
 #pragma once
 
 #include <array>
@@ -50,8 +51,8 @@ struct Reaction {
 
 class ReactiveSwing {
  public:
-  ReactiveSwing(const ReactiveParams& params, const SwingParams& swing, const FootGeometry& geometry, double gravity_m_s2,
-                double com_height_m);
+  ReactiveSwing(const ReactiveParams& params, const ReleaseParams& release, const ClearanceParams& clearance,
+                const SwingParams& swing, const FootGeometry& geometry, double gravity_m_s2, double com_height_m);
 
   /// Lift-off of `foot` at `t_s` from `start_m` toward `target_m`, landing after `ticks`, the
   /// other sole at height `stance_z_m`.
@@ -129,6 +130,8 @@ class ReactiveSwing {
                          const EventSink& events);
 
   ReactiveParams params_;
+  ReleaseParams release_;
+  ClearanceParams clearance_;
   SwingParams swing_params_;
   FootGeometry geometry_;
   double gravity_m_s2_;

@@ -5,8 +5,9 @@
 // softer damping gains until its lift-off (phase-dependent gains, key component 1); a loaded
 // sole resting flat follows the ground's orientation (ground following); the foot that landed
 // last reaches down when it should carry weight and does not touch. The stabilizer calls these
-// at fixed points of its foot damping control; with phase_gains off and ground following's gain
-// 0 none of them changes anything.
+// at fixed points of its foot damping control. Each part is its own parameter group
+// (LandingParams, OffPlanParams, GroundFollowParams) with its switch; with phase_gains off only
+// the ground following acts.
 #pragma once
 
 #include <array>
@@ -25,7 +26,8 @@ using RollPitch = std::array<double, 2>;
 
 class TerrainAdaptation {
  public:
-  TerrainAdaptation(const ReactiveParams& reactive, const StabilizerParams& stabilizer, const FootGeometry& geometry);
+  TerrainAdaptation(const ReactiveParams& reactive, const LandingParams& landing, const OffPlanParams& off_plan,
+                    const GroundFollowParams& ground_follow, const StabilizerParams& stabilizer, const FootGeometry& geometry);
 
   /// `foot` touched down at `t_s`; `unexpected`: off the planned height or time (beyond the
   /// landing tolerances). Returns whether it landed off the plan (needs phase_gains).
@@ -84,7 +86,13 @@ class TerrainAdaptation {
     std::int64_t follow_tick = -2;
   };
 
+  /// The off-plan gains apply to this foot.
+  bool off_plan_gains(const Foot& ft) const { return off_plan_.enabled && ft.off_plan; }
+
   ReactiveParams rp_;
+  LandingParams landing_;
+  OffPlanParams off_plan_;
+  GroundFollowParams gf_;
   StabilizerParams sp_;
   FootGeometry geometry_;
   std::array<Foot, 2> feet_{};

@@ -58,18 +58,19 @@ WaistForComOptions waist_options(const ControllerParams& p) {
 WalkingController::WalkingController(const RobotModel& model, const ControllerParams& params,
                                      const WalkPlanParams& walk)
     : model_(model),
-      params_(validated(params, walk)),
+      params_(validated(params, walk).with_additions_applied()),
       walk_(walk),
       kin_(model),
       kin_state_(kin_.make_state()),
       geometry_(FootGeometry::of(model)),
-      waist_options_(waist_options(params)),
-      estimator_(estimator_params(params), kin_, geometry_),
-      pattern_(planner_params(params, geometry_)),
-      reactive_(params.reactive, params.swing, geometry_, params.pattern.gravity_m_s2, params.com_height_m),
-      terrain_(params.reactive, params.stabilizer, geometry_),
-      stabilizer_(params.stabilizer, geometry_, params.pattern.gravity_m_s2),
-      rolling_(params.rolling, geometry_.sole_half_length_m) {}
+      waist_options_(waist_options(params_)),
+      estimator_(estimator_params(params_), kin_, geometry_),
+      pattern_(planner_params(params_, geometry_)),
+      reactive_(params_.reactive, params_.release, params_.clearance, params_.swing, geometry_, params_.pattern.gravity_m_s2,
+                params_.com_height_m),
+      terrain_(params_.reactive, params_.landing, params_.off_plan, params_.ground_follow, params_.stabilizer, geometry_),
+      stabilizer_(params_.stabilizer, geometry_, params_.pattern.gravity_m_s2),
+      rolling_(params_.rolling, geometry_.sole_half_length_m) {}
 
 FootMode WalkingController::foot_mode(int foot) const {
   if (schedule_.swing_foot() == foot) return reactive_.swing_mode();
@@ -204,8 +205,8 @@ std::array<Eigen::Isometry3d, 2> WalkingController::sole_targets(double t_s) {
     const std::size_t fi = static_cast<std::size_t>(f);
     Eigen::Vector3d p = planned_soles_m_[fi];
     if (schedule_.swing_foot() == f && reactive_.swing_mode() != FootMode::kTouchdown) {
-      const double max_extension = params_.reactive.rise_wait_max_extension;
-      if (reactive_.swing().waiting_to_rise() && max_extension < 1.0) {
+      const double max_extension = params_.clearance.rise_wait_max_extension;
+      if (params_.clearance.enabled && reactive_.swing().waiting_to_rise() && max_extension < 1.0) {
         // A foot rising out of a hole waits to move forward only while its leg can still reach.
         Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
         X_WB.linear() = roll_pitch(posture[0], posture[1]);

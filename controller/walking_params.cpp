@@ -82,8 +82,7 @@ SupportTimingParams ReactiveParams::timing(double control_period_s) const {
   t.min_late_double_support_s = min_late_double_support_s;
   // A contact one tick early is early. A late one counts from landing_time_tolerance_s on, as
   // for the landing phase: a landing a few ticks late (a held foot, a small retreat) keeps the
-  // planned double support (measured: shortening it by 10 ms after a landing 2 ticks late made
-  // paper_3cm fall with replan_min_step_m = -0.04).
+  // planned double support (docs/experiments.md).
   t.early_tolerance_s = 0.5 * control_period_s;
   t.late_tolerance_s = landing_time_tolerance_s;
   return t;
@@ -98,6 +97,17 @@ void ControllerParams::validate() const {
   attitude.validate();
   stabilizer.validate();
   reactive.validate();
+}
+
+ControllerParams ControllerParams::with_additions_applied() const {
+  ControllerParams p = *this;
+  auto keep = [&](const char* name, bool& enabled) { enabled = enabled && (additions == "all" || additions == name); };
+  keep("release", p.release.enabled);
+  keep("clearance", p.clearance.enabled);
+  keep("landing", p.landing.enabled);
+  keep("off_plan", p.off_plan.enabled);
+  keep("ground_follow", p.ground_follow.enabled);
+  return p;
 }
 
 }  // namespace biped::controller

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "controller/attitude_estimator.h"
@@ -32,8 +33,7 @@ struct WalkPlanParams {
 };
 
 /// Stabilizer after the paper's Fig. 7 (Kajita et al. 2010; notes/pattern-generator.md 4): ZMP
-/// feedback, foot damping (eq. (18)), foot force difference control, body posture control, and
-/// ground following (docs/controller.md).
+/// feedback, foot damping (eq. (18)), foot force difference control, body posture control.
 struct StabilizerParams {
   bool enabled = true;
   double cog_position_gain = 1.41;
@@ -50,11 +50,6 @@ struct StabilizerParams {
   double posture_gain_1_s = 0.5;
   double posture_time_constant_s = 1.0;
   double posture_limit_rad = 0.1;
-  double ground_follow_gain_1_s = 40.0;
-  double ground_follow_dead_band_rad = 0.003;
-  double ground_follow_lead = 1.0;
-  double ground_follow_min_load = 0.3;
-  double ground_follow_cop_fraction = 0.6;
 
   void validate() const;
 
@@ -85,23 +80,13 @@ struct StabilizerParams {
     v("posture_gain_1_s", p.posture_gain_1_s, {0.0, 50.0}, "body posture control: waist roll / pitch correction rate from the IMU");
     v("posture_time_constant_s", p.posture_time_constant_s, {0.01, 100.0}, "body posture control: time constant");
     v("posture_limit_rad", p.posture_limit_rad, {0.0, 0.5}, "body posture control: limit on the correction");
-    v("ground_follow_gain_1_s", p.ground_follow_gain_1_s, {0.0, 200.0},
-      "ground following: a loaded stance sole's held angle moves toward its angle from IMU + encoders this fast; 0: off");
-    v("ground_follow_dead_band_rad", p.ground_follow_dead_band_rad, {0.0, 0.1},
-      "ground following: only on the difference beyond this");
-    v("ground_follow_lead", p.ground_follow_lead, {0.0, 5.0},
-      "ground following: the command also turns by this times the sole's own rotation while it tips away; 0: no lead");
-    v("ground_follow_min_load", p.ground_follow_min_load, {0.0, 1.0},
-      "ground following: while the sole carries this fraction of the robot's weight", Unit{"fraction of the weight"});
-    v("ground_follow_cop_fraction", p.ground_follow_cop_fraction, {0.0, 1.0},
-      "ground following: while its centre of pressure is within this fraction of the sole's half length and width",
-      Unit{"fraction of the sole"});
   }
 };
 
-/// The paper's reactive swing-foot control (Sections III-IV), its ablation switches, and the
-/// terrain adaptations after it. Which admittance gains are on in which phase, and why:
-/// docs/controller.md.
+/// The paper's reactive swing-foot control (Sections III-IV) and its ablation switches: the
+/// admittance of eq. (17) with its phase-dependent gains, detection (eqs. (22)-(23)), stop /
+/// release / replan, the timing update (eqs. (15)-(16)). Which admittance gains are on in which
+/// phase, and why: docs/controller.md. The additions beyond the paper are the groups below.
 struct ReactiveParams {
   bool phase_gains = true;
   bool swing_replan = true;
@@ -114,19 +99,8 @@ struct ReactiveParams {
   double max_displacement_m = 0.04;
   double horizontal_detect_m = 0.012;
   double horizontal_release_m = 0.006;
-  double release_min_time_to_landing_s = 0.3;
-  bool retreat_at_release_deadline = true;
-  bool landing_height_from_feet = true;
-  bool rise_to_stance_height = true;
-  double rise_to_stance_margin_m = 0.003;
-  double rise_wait_max_extension = 0.95;
-  double retreat_m = 0.02;
-  double obstacle_clearance_m = 0.02;
   bool replan_on_contact = true;
   double replan_min_step_m = -0.05;
-  double release_delay_max_s = 0.1;
-  double release_capture_gain = 0.3;
-  double release_capture_max_m = 0.04;
   int horizontal_release_ticks = 6;
   double vertical_detect_n = 60.0;
   double vertical_release_n = 25.0;
@@ -134,27 +108,8 @@ struct ReactiveParams {
   double min_next_double_support_s = 0.1;
   double min_late_double_support_s = 0.01;
   double max_extension_s = 0.25;
-  double landing_compliance_s = 0.25;
-  double landing_flat_fraction = 0.7;
-  double landing_edge_damping_nms_rad = 10.0;
-  double landing_edge_rate_limit_rad_s = 1.5;
   double landing_height_tolerance_m = 0.005;
   double landing_time_tolerance_s = 0.03;
-  bool landing_hold_angle = true;
-  bool landing_edge_pivot = true;
-  bool landing_edge_reference_at_sole_only = true;
-  bool landing_settle_in_landing_phase = true;
-  double landing_settle_speed_m_s = 0.03;
-  double landing_settle_force_n = 100.0;
-  double landing_settle_delay_s = 0.03;
-  /// The off-plan gains: empty (`inherit`) takes the value named in the declaration below.
-  std::optional<double> off_plan_damping_nms_rad = 400.0;
-  std::optional<double> off_plan_force_difference_damping_ns_m = 50000.0;
-  std::optional<double> off_plan_ground_follow_cop_fraction = 0.7;
-  bool off_plan_lead_at_rim = true;
-  double off_plan_tilt_rad = 0.015;
-  double off_plan_tilt_window_s = 0.3;
-  std::optional<double> tilted_damping_nms_rad = 200.0;
 
   void validate() const;
   FootAdmittanceGains swing_gains() const;
@@ -171,8 +126,6 @@ struct ReactiveParams {
   void visit(V& v) const { visit_fields(*this, v); }
   template <class P, class V>
   static void visit_fields(P& p, V& v) {
-    using params::Inherits;
-    using params::Range;
     using params::Unit;
     v("phase_gains", p.phase_gains,
       "ablation switch (key component 1): phase-dependent foot admittance; false: the stance gains in every phase");
@@ -190,30 +143,10 @@ struct ReactiveParams {
     v("horizontal_release_m", p.horizontal_release_m, {0.0, 0.2},
       "released below this |x_c| (hysteresis; at most horizontal_detect_m)");
     v("horizontal_release_ticks", p.horizontal_release_ticks, {1, 200}, "ticks below horizontal_release_m that confirm a release");
-    v("release_min_time_to_landing_s", p.release_min_time_to_landing_s, {0.0, 5.0},
-      "a release later than this before the planned landing is not acted on: the foot lands where it stopped");
-    v("retreat_at_release_deadline", p.retreat_at_release_deadline,
-      "from then on a foot still held retreats at once and lands in front of the obstacle; false: it waits");
-    v("landing_height_from_feet", p.landing_height_from_feet,
-      "a swing comes down to the mean height both feet stood at when it lifted off; false: the plan's height");
-    v("rise_to_stance_height", p.rise_to_stance_height,
-      "the apex clears the stance foot too, and a lower foot rises to it before moving forward; false: forward at once");
-    v("rise_to_stance_margin_m", p.rise_to_stance_margin_m, {0.0, 0.1}, "that rise only for a foot more than this below the stance foot");
-    v("rise_wait_max_extension", p.rise_wait_max_extension, {0.5, 1.0},
-      "that rise waits only while the swing leg's extension (hip-ankle distance / reach) is below this; 1: no limit",
-      Unit{"fraction of reach"});
-    v("release_delay_max_s", p.release_delay_max_s, {0.0, 1.0},
-      "on a release the landing comes later by the time the foot was held, at most this (needs update_timing)");
-    v("release_capture_gain", p.release_capture_gain, {0.0, 2.0},
-      "... and its target moves outward by this fraction of the lateral DCM drift the delay adds; 0: no shift");
-    v("release_capture_max_m", p.release_capture_max_m, {0.0, 0.2}, "... at most this far");
     v("replan_on_contact", p.replan_on_contact,
       "key component 2 at detection: the stop position goes to the pattern generator at once; false: at release or landing");
     v("replan_min_step_m", p.replan_min_step_m, {-0.5, 0.5},
       "... but at least this far along the swing from the stance foot (negative: behind it)");
-    v("retreat_m", p.retreat_m, {0.0, 0.2}, "a foot not released lands this far behind where it touched");
-    v("obstacle_clearance_m", p.obstacle_clearance_m, {0.0, 0.2},
-      "after landing in front of an obstacle, the next swing rises to where it let go and its apex is this much higher");
     v("vertical_detect_n", p.vertical_detect_n, {1.0, 2000.0}, "F_z contact of eq. (23): a landing above this vertical force");
     v("vertical_release_n", p.vertical_release_n, {0.0, 2000.0},
       "loss of contact below this vertical force (hysteresis; at most vertical_detect_n)");
@@ -223,41 +156,188 @@ struct ReactiveParams {
     v("min_late_double_support_s", p.min_late_double_support_s, {0.0, 2.0},
       "after a landing later than landing_time_tolerance_s the double support shrinks by twice the delay, to this");
     v("max_extension_s", p.max_extension_s, {0.0, 2.0}, "a late landing is forced after single support was extended this long");
-    v("landing_compliance_s", p.landing_compliance_s, {0.0, 2.0},
-      "landing phase after a landing off the planned ground: the sole turns flat on its loaded rim this long");
-    v("landing_flat_fraction", p.landing_flat_fraction, {0.0, 1.0},
-      "landing phase: a centre of pressure beyond this fraction of the sole turns it toward that edge", Unit{"fraction of the sole"});
-    v("landing_edge_damping_nms_rad", p.landing_edge_damping_nms_rad, {0.1, 1e5}, "... at (excess x F_z) / this");
-    v("landing_edge_rate_limit_rad_s", p.landing_edge_rate_limit_rad_s, {0.0, 20.0}, "... at most this fast");
-    v("landing_hold_angle", p.landing_hold_angle, "the angle found in the landing phase stays the sole's reference while it supports");
-    v("landing_edge_pivot", p.landing_edge_pivot, "the landing phase turns the sole about the rim point it rests on; false: about its centre");
-    v("landing_edge_reference_at_sole_only", p.landing_edge_reference_at_sole_only,
-      "a rim reference excuses a rim centre of pressure only while the desired ZMP is on this sole");
-    v("landing_settle_in_landing_phase", p.landing_settle_in_landing_phase,
-      "a foot in its landing phase reaches down whatever its share of the weight");
     v("landing_height_tolerance_m", p.landing_height_tolerance_m, {0.0, 0.5},
       "off the planned ground: a landing this far above or below the planned height ...");
     v("landing_time_tolerance_s", p.landing_time_tolerance_s, {0.0, 1.0}, "... or this far off the planned time");
-    v("landing_settle_speed_m_s", p.landing_settle_speed_m_s, {0.0, 1.0},
+  }
+};
+
+/// Addition beyond the paper: what a held foot does besides eq. (14). A release too close to the
+/// planned landing is not acted on (the foot retreats behind where it touched and lands there);
+/// a foot still held at that deadline retreats at once; a release delays the landing by the time
+/// the foot was held, with a sideways capture shift of the landing for the extra drift.
+struct ReleaseParams {
+  bool enabled = true;
+  double min_time_to_landing_s = 0.3;
+  bool retreat_at_deadline = true;
+  double retreat_m = 0.02;
+  double delay_max_s = 0.1;
+  double capture_gain = 0.3;
+  double capture_max_m = 0.04;
+
+  template <class V>
+  void visit(V& v) { visit_fields(*this, v); }
+  template <class V>
+  void visit(V& v) const { visit_fields(*this, v); }
+  template <class P, class V>
+  static void visit_fields(P& p, V& v) {
+    v("enabled", p.enabled, "this group on; false: every release retargets by eq. (14), the landing keeps its time");
+    v("min_time_to_landing_s", p.min_time_to_landing_s, {0.0, 5.0},
+      "a release later than this before the planned landing is not acted on: the foot lands where it stopped");
+    v("retreat_at_deadline", p.retreat_at_deadline,
+      "from then on a foot still held retreats at once and lands in front of the obstacle; false: it waits");
+    v("retreat_m", p.retreat_m, {0.0, 0.2}, "a foot not released lands this far behind where it touched");
+    v("delay_max_s", p.delay_max_s, {0.0, 1.0},
+      "on a release the landing comes later by the time the foot was held, at most this (needs update_timing)");
+    v("capture_gain", p.capture_gain, {0.0, 2.0},
+      "... and its target moves outward by this fraction of the lateral DCM drift the delay adds; 0: no shift");
+    v("capture_max_m", p.capture_max_m, {0.0, 0.2}, "... at most this far");
+  }
+};
+
+/// Addition beyond the paper: the swing clears what the feet stand on. A swing comes down to
+/// where the feet found the ground, its apex clears the stance foot and a lower foot rises to
+/// that height before it moves forward (while its leg can reach), and a foot that landed in front
+/// of an obstacle clears it on its next swing.
+struct ClearanceParams {
+  bool enabled = true;
+  bool landing_height_from_feet = true;
+  bool rise_to_stance_height = true;
+  double rise_to_stance_margin_m = 0.003;
+  double rise_wait_max_extension = 0.95;
+  double obstacle_clearance_m = 0.02;
+
+  template <class V>
+  void visit(V& v) { visit_fields(*this, v); }
+  template <class V>
+  void visit(V& v) const { visit_fields(*this, v); }
+  template <class P, class V>
+  static void visit_fields(P& p, V& v) {
+    using params::Unit;
+    v("enabled", p.enabled, "this group on; false: every swing as planned, toward the plan's height");
+    v("landing_height_from_feet", p.landing_height_from_feet,
+      "a swing comes down to the mean height both feet stood at when it lifted off; false: the plan's height");
+    v("rise_to_stance_height", p.rise_to_stance_height,
+      "the apex clears the stance foot too, and a lower foot rises to it before moving forward; false: forward at once");
+    v("rise_to_stance_margin_m", p.rise_to_stance_margin_m, {0.0, 0.1}, "that rise only for a foot more than this below the stance foot");
+    v("rise_wait_max_extension", p.rise_wait_max_extension, {0.5, 1.0},
+      "that rise waits only while the swing leg's extension (hip-ankle distance / reach) is below this; 1: no limit",
+      Unit{"fraction of reach"});
+    v("obstacle_clearance_m", p.obstacle_clearance_m, {0.0, 0.2},
+      "after landing in front of an obstacle, the next swing rises to where it let go and its apex is this much higher "
+      "(with swing_replan)");
+  }
+};
+
+/// Addition beyond the paper: the landing phase after a landing off the planned ground (beyond
+/// the reactive landing tolerances): the sole turns flat on the rim it rests on, about that rim,
+/// and keeps the angle it settles at; the foot that landed last reaches down when it should carry
+/// weight and does not touch. Needs phase_gains.
+struct LandingParams {
+  bool enabled = true;
+  double compliance_s = 0.25;
+  double flat_fraction = 0.7;
+  double edge_damping_nms_rad = 10.0;
+  double edge_rate_limit_rad_s = 1.5;
+  bool hold_angle = true;
+  bool edge_pivot = true;
+  bool edge_reference_at_sole_only = true;
+  bool settle_in_landing_phase = true;
+  double settle_speed_m_s = 0.03;
+  double settle_force_n = 100.0;
+  double settle_delay_s = 0.03;
+
+  template <class V>
+  void visit(V& v) { visit_fields(*this, v); }
+  template <class V>
+  void visit(V& v) const { visit_fields(*this, v); }
+  template <class P, class V>
+  static void visit_fields(P& p, V& v) {
+    using params::Unit;
+    v("enabled", p.enabled, "this group on; false: no landing phase, no reaching down");
+    v("compliance_s", p.compliance_s, {0.0, 2.0},
+      "landing phase after a landing off the planned ground: the sole turns flat on its loaded rim this long");
+    v("flat_fraction", p.flat_fraction, {0.0, 1.0},
+      "landing phase: a centre of pressure beyond this fraction of the sole turns it toward that edge", Unit{"fraction of the sole"});
+    v("edge_damping_nms_rad", p.edge_damping_nms_rad, {0.1, 1e5}, "... at (excess x F_z) / this");
+    v("edge_rate_limit_rad_s", p.edge_rate_limit_rad_s, {0.0, 20.0}, "... at most this fast");
+    v("hold_angle", p.hold_angle, "the angle found in the landing phase stays the sole's reference while it supports");
+    v("edge_pivot", p.edge_pivot, "the landing phase turns the sole about the rim point it rests on; false: about its centre");
+    v("edge_reference_at_sole_only", p.edge_reference_at_sole_only,
+      "a rim reference excuses a rim centre of pressure only while the desired ZMP is on this sole");
+    v("settle_in_landing_phase", p.settle_in_landing_phase, "a foot in its landing phase reaches down whatever its share of the weight");
+    v("settle_speed_m_s", p.settle_speed_m_s, {0.0, 1.0},
       "a supporting foot not touching the ground while it should carry weight reaches down this fast ...");
-    v("landing_settle_force_n", p.landing_settle_force_n, {0.0, 2000.0}, "... when it is expected to carry more than this ...");
-    v("landing_settle_delay_s", p.landing_settle_delay_s, {0.0, 2.0}, "... and has not touched for this long");
-    v("off_plan_damping_nms_rad", p.off_plan_damping_nms_rad, {1.0, 1e5},
-      "foot damping D_R of a foot that landed off the plan, until its lift-off (with phase_gains)",
+    v("settle_force_n", p.settle_force_n, {0.0, 2000.0}, "... when it is expected to carry more than this ...");
+    v("settle_delay_s", p.settle_delay_s, {0.0, 2.0}, "... and has not touched for this long");
+  }
+};
+
+/// Addition beyond the paper: phase-dependent stabilizer gains for a foot that landed off the
+/// plan (or whose on-plan landing then tilted), until its lift-off: softer foot damping and force
+/// difference control, wider ground following. Needs phase_gains.
+struct OffPlanParams {
+  bool enabled = true;
+  /// Empty (`inherit`): the value of the key named in the declaration.
+  std::optional<double> damping_nms_rad = 400.0;
+  std::optional<double> force_difference_damping_ns_m = 50000.0;
+  std::optional<double> ground_follow_cop_fraction = 0.7;
+  bool lead_at_rim = true;
+  double tilt_rad = 0.015;
+  double tilt_window_s = 0.3;
+  std::optional<double> tilted_damping_nms_rad = 200.0;
+
+  template <class V>
+  void visit(V& v) { visit_fields(*this, v); }
+  template <class V>
+  void visit(V& v) const { visit_fields(*this, v); }
+  template <class P, class V>
+  static void visit_fields(P& p, V& v) {
+    using params::Inherits;
+    using params::Range;
+    v("enabled", p.enabled, "this group on; false: the stabilizer's gains for every foot");
+    v("damping_nms_rad", p.damping_nms_rad, {1.0, 1e5}, "foot damping D_R of a foot that landed off the plan, until its lift-off",
       Inherits{"controller.stabilizer.damping_nms_rad"});
-    v("off_plan_force_difference_damping_ns_m", p.off_plan_force_difference_damping_ns_m, {10.0, 1e7},
-      "force difference D_z in a double support with such a foot (with phase_gains)",
-      Inherits{"controller.stabilizer.force_difference_damping_ns_m"});
-    v("off_plan_ground_follow_cop_fraction", p.off_plan_ground_follow_cop_fraction, Range::above(0.0, 1.0),
-      "such a foot's ground following out to this fraction of its sole",
-      Inherits{"controller.stabilizer.ground_follow_cop_fraction"});
-    v("off_plan_lead_at_rim", p.off_plan_lead_at_rim,
-      "... and its lead beyond that fraction too (a sole pivoting on its rim turns without the body)");
-    v("off_plan_tilt_rad", p.off_plan_tilt_rad, {0.0, 0.5},
-      "a foot landed on the plan whose loaded sole tilts beyond this counts as off the plan; 0: off (with phase_gains)");
-    v("off_plan_tilt_window_s", p.off_plan_tilt_window_s, {0.0, 2.0}, "... when it tilts within this of its touch-down ...");
+    v("force_difference_damping_ns_m", p.force_difference_damping_ns_m, {10.0, 1e7},
+      "force difference D_z in a double support with such a foot", Inherits{"controller.stabilizer.force_difference_damping_ns_m"});
+    v("ground_follow_cop_fraction", p.ground_follow_cop_fraction, Range::above(0.0, 1.0),
+      "such a foot's ground following out to this fraction of its sole", Inherits{"controller.ground_follow.cop_fraction"});
+    v("lead_at_rim", p.lead_at_rim, "... and its lead beyond that fraction too (a sole pivoting on its rim turns without the body)");
+    v("tilt_rad", p.tilt_rad, {0.0, 0.5}, "a foot landed on the plan whose loaded sole tilts beyond this counts as off the plan; 0: off");
+    v("tilt_window_s", p.tilt_window_s, {0.0, 2.0}, "... when it tilts within this of its touch-down ...");
     v("tilted_damping_nms_rad", p.tilted_damping_nms_rad, {1.0, 1e5}, "... with this foot damping D_R until its lift-off",
-      Inherits{"controller.reactive.off_plan_damping_nms_rad"});
+      Inherits{"controller.off_plan.damping_nms_rad"});
+  }
+};
+
+/// Addition beyond the paper: ground following. A loaded stance sole whose centre of pressure is
+/// well inside it rests on the ground there: the angle its damping holds moves toward its roll
+/// and pitch from the IMU and the encoders (and leads while it tips), so the ankle turns and the
+/// body stays upright.
+struct GroundFollowParams {
+  bool enabled = true;
+  double gain_1_s = 40.0;
+  double dead_band_rad = 0.003;
+  double lead = 1.0;
+  double min_load = 0.3;
+  double cop_fraction = 0.6;
+
+  template <class V>
+  void visit(V& v) { visit_fields(*this, v); }
+  template <class V>
+  void visit(V& v) const { visit_fields(*this, v); }
+  template <class P, class V>
+  static void visit_fields(P& p, V& v) {
+    using params::Unit;
+    v("enabled", p.enabled, "this group on; false: the damping holds the angle found at landing");
+    v("gain_1_s", p.gain_1_s, {0.0, 200.0},
+      "a loaded stance sole's held angle moves toward its angle from IMU + encoders this fast; 0: off");
+    v("dead_band_rad", p.dead_band_rad, {0.0, 0.1}, "only on the difference beyond this");
+    v("lead", p.lead, {0.0, 5.0}, "the command also turns by this times the sole's own rotation while it tips away; 0: no lead");
+    v("min_load", p.min_load, {0.0, 1.0}, "while the sole carries this fraction of the robot's weight (also the tilt test's load)",
+      Unit{"fraction of the weight"});
+    v("cop_fraction", p.cop_fraction, {0.0, 1.0},
+      "while its centre of pressure is within this fraction of the sole's half length and width", Unit{"fraction of the sole"});
   }
 };
 
@@ -285,12 +365,23 @@ struct ControllerParams {
   SwingParams swing;
   StabilizerParams stabilizer;
   ReactiveParams reactive;
+  ReleaseParams release;
+  ClearanceParams clearance;
+  LandingParams landing;
+  OffPlanParams off_plan;
+  GroundFollowParams ground_follow;
+  /// Which of the additions beyond the paper act (each also by its own `enabled`): all, none
+  /// (the paper's method), or one of them (the paper's method plus it).
+  std::string additions = "all";
   RollingParams rolling;
   AttitudeEstimatorParams attitude;
 
   /// Every declared field against its declaration, then what involves several fields; throws
   /// biped::InputError naming the dotted key ("controller.reactive.horizontal_release_m").
   void validate() const;
+  /// These parameters with every addition that `additions` leaves out switched off (its
+  /// `enabled` false): what the controller runs with.
+  ControllerParams with_additions_applied() const;
 
   /// The parameter-file keys (controller.*), each declared once.
   template <class V>
@@ -321,7 +412,14 @@ struct ControllerParams {
     v.group("rolling", p.rolling, "foot rolling, eqs. (6)-(7); both 0: flat feet");
     v.group("attitude", p.attitude, "waist attitude for the estimate (controller/attitude_estimator.h)");
     v.group("stabilizer", p.stabilizer, "Kajita's stabilizer and ground following");
-    v.group("reactive", p.reactive, "the paper's reactive swing-foot control (Sections III-IV) and the terrain adaptations");
+    v.group("reactive", p.reactive, "the paper's reactive swing-foot control (Sections III-IV)");
+    v("additions", p.additions, params::OneOf{{"all", "none", "release", "clearance", "landing", "off_plan", "ground_follow"}},
+      "the additions beyond the paper that act: all, none (the paper's method) or one (the paper's method plus it)");
+    v.group("release", p.release, "addition: held feet, release deadline, retreat, release delay and capture");
+    v.group("clearance", p.clearance, "addition: the swing clears the stance foot's height and remembered obstacles");
+    v.group("landing", p.landing, "addition: the landing phase after an off-plan landing, reaching down");
+    v.group("off_plan", p.off_plan, "addition: softer stabilizer gains for a foot that landed off the plan");
+    v.group("ground_follow", p.ground_follow, "addition: a loaded stance sole follows the ground's orientation");
   }
 };
 

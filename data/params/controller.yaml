@@ -96,17 +96,7 @@ controller:
     posture_time_constant_s: 1.0
     # body posture control: limit on the correction  (rad, [0, 0.5])
     posture_limit_rad: 0.1
-    # ground following: a loaded stance sole's held angle moves toward its angle from IMU + encoders this fast; 0: off  (1/s, [0, 200])
-    ground_follow_gain_1_s: 40.0
-    # ground following: only on the difference beyond this  (rad, [0, 0.1])
-    ground_follow_dead_band_rad: 0.003
-    # ground following: the command also turns by this times the sole's own rotation while it tips away; 0: no lead  ([0, 5])
-    ground_follow_lead: 1.0
-    # ground following: while the sole carries this fraction of the robot's weight  (fraction of the weight, [0, 1])
-    ground_follow_min_load: 0.3
-    # ground following: while its centre of pressure is within this fraction of the sole's half length and width  (fraction of the sole, [0, 1])
-    ground_follow_cop_fraction: 0.6
-  reactive:  # the paper's reactive swing-foot control (Sections III-IV) and the terrain adaptations
+  reactive:  # the paper's reactive swing-foot control (Sections III-IV)
     # ablation switch (key component 1): phase-dependent foot admittance; false: the stance gains in every phase
     phase_gains: true
     # ablation switch: stop on a collision, retarget on its release (Section III-B)
@@ -131,32 +121,10 @@ controller:
     horizontal_release_m: 0.006
     # ticks below horizontal_release_m that confirm a release  (ticks, integer in [1, 200])
     horizontal_release_ticks: 6
-    # a release later than this before the planned landing is not acted on: the foot lands where it stopped  (s, [0, 5])
-    release_min_time_to_landing_s: 0.3
-    # from then on a foot still held retreats at once and lands in front of the obstacle; false: it waits
-    retreat_at_release_deadline: true
-    # a swing comes down to the mean height both feet stood at when it lifted off; false: the plan's height
-    landing_height_from_feet: true
-    # the apex clears the stance foot too, and a lower foot rises to it before moving forward; false: forward at once
-    rise_to_stance_height: true
-    # that rise only for a foot more than this below the stance foot  (m, [0, 0.1])
-    rise_to_stance_margin_m: 0.003
-    # that rise waits only while the swing leg's extension (hip-ankle distance / reach) is below this; 1: no limit  (fraction of reach, [0.5, 1])
-    rise_wait_max_extension: 0.95
-    # on a release the landing comes later by the time the foot was held, at most this (needs update_timing)  (s, [0, 1])
-    release_delay_max_s: 0.1
-    # ... and its target moves outward by this fraction of the lateral DCM drift the delay adds; 0: no shift  ([0, 2])
-    release_capture_gain: 0.3
-    # ... at most this far  (m, [0, 0.2])
-    release_capture_max_m: 0.04
     # key component 2 at detection: the stop position goes to the pattern generator at once; false: at release or landing
     replan_on_contact: true
     # ... but at least this far along the swing from the stance foot (negative: behind it)  (m, [-0.5, 0.5])
     replan_min_step_m: -0.05
-    # a foot not released lands this far behind where it touched  (m, [0, 0.2])
-    retreat_m: 0.02
-    # after landing in front of an obstacle, the next swing rises to where it let go and its apex is this much higher  (m, [0, 0.2])
-    obstacle_clearance_m: 0.02
     # F_z contact of eq. (23): a landing above this vertical force  (N, [1, 2000])
     vertical_detect_n: 60.0
     # loss of contact below this vertical force (hysteresis; at most vertical_detect_n)  (N, [0, 2000])
@@ -169,43 +137,92 @@ controller:
     min_late_double_support_s: 0.01
     # a late landing is forced after single support was extended this long  (s, [0, 2])
     max_extension_s: 0.25
-    # landing phase after a landing off the planned ground: the sole turns flat on its loaded rim this long  (s, [0, 2])
-    landing_compliance_s: 0.25
-    # landing phase: a centre of pressure beyond this fraction of the sole turns it toward that edge  (fraction of the sole, [0, 1])
-    landing_flat_fraction: 0.7
-    # ... at (excess x F_z) / this  (N m s/rad, [0.1, 100000])
-    landing_edge_damping_nms_rad: 10.0
-    # ... at most this fast  (rad/s, [0, 20])
-    landing_edge_rate_limit_rad_s: 1.5
-    # the angle found in the landing phase stays the sole's reference while it supports
-    landing_hold_angle: true
-    # the landing phase turns the sole about the rim point it rests on; false: about its centre
-    landing_edge_pivot: true
-    # a rim reference excuses a rim centre of pressure only while the desired ZMP is on this sole
-    landing_edge_reference_at_sole_only: true
-    # a foot in its landing phase reaches down whatever its share of the weight
-    landing_settle_in_landing_phase: true
     # off the planned ground: a landing this far above or below the planned height ...  (m, [0, 0.5])
     landing_height_tolerance_m: 0.005
     # ... or this far off the planned time  (s, [0, 1])
     landing_time_tolerance_s: 0.03
+  # the additions beyond the paper that act: all, none (the paper's method) or one (the paper's method plus it)  (one of all | none | release | clearance | landing | off_plan | ground_follow)
+  additions: all
+  release:  # addition: held feet, release deadline, retreat, release delay and capture
+    # this group on; false: every release retargets by eq. (14), the landing keeps its time
+    enabled: true
+    # a release later than this before the planned landing is not acted on: the foot lands where it stopped  (s, [0, 5])
+    min_time_to_landing_s: 0.3
+    # from then on a foot still held retreats at once and lands in front of the obstacle; false: it waits
+    retreat_at_deadline: true
+    # a foot not released lands this far behind where it touched  (m, [0, 0.2])
+    retreat_m: 0.02
+    # on a release the landing comes later by the time the foot was held, at most this (needs update_timing)  (s, [0, 1])
+    delay_max_s: 0.1
+    # ... and its target moves outward by this fraction of the lateral DCM drift the delay adds; 0: no shift  ([0, 2])
+    capture_gain: 0.3
+    # ... at most this far  (m, [0, 0.2])
+    capture_max_m: 0.04
+  clearance:  # addition: the swing clears the stance foot's height and remembered obstacles
+    # this group on; false: every swing as planned, toward the plan's height
+    enabled: true
+    # a swing comes down to the mean height both feet stood at when it lifted off; false: the plan's height
+    landing_height_from_feet: true
+    # the apex clears the stance foot too, and a lower foot rises to it before moving forward; false: forward at once
+    rise_to_stance_height: true
+    # that rise only for a foot more than this below the stance foot  (m, [0, 0.1])
+    rise_to_stance_margin_m: 0.003
+    # that rise waits only while the swing leg's extension (hip-ankle distance / reach) is below this; 1: no limit  (fraction of reach, [0.5, 1])
+    rise_wait_max_extension: 0.95
+    # after landing in front of an obstacle, the next swing rises to where it let go and its apex is this much higher (with swing_replan)  (m, [0, 0.2])
+    obstacle_clearance_m: 0.02
+  landing:  # addition: the landing phase after an off-plan landing, reaching down
+    # this group on; false: no landing phase, no reaching down
+    enabled: true
+    # landing phase after a landing off the planned ground: the sole turns flat on its loaded rim this long  (s, [0, 2])
+    compliance_s: 0.25
+    # landing phase: a centre of pressure beyond this fraction of the sole turns it toward that edge  (fraction of the sole, [0, 1])
+    flat_fraction: 0.7
+    # ... at (excess x F_z) / this  (N m s/rad, [0.1, 100000])
+    edge_damping_nms_rad: 10.0
+    # ... at most this fast  (rad/s, [0, 20])
+    edge_rate_limit_rad_s: 1.5
+    # the angle found in the landing phase stays the sole's reference while it supports
+    hold_angle: true
+    # the landing phase turns the sole about the rim point it rests on; false: about its centre
+    edge_pivot: true
+    # a rim reference excuses a rim centre of pressure only while the desired ZMP is on this sole
+    edge_reference_at_sole_only: true
+    # a foot in its landing phase reaches down whatever its share of the weight
+    settle_in_landing_phase: true
     # a supporting foot not touching the ground while it should carry weight reaches down this fast ...  (m/s, [0, 1])
-    landing_settle_speed_m_s: 0.03
+    settle_speed_m_s: 0.03
     # ... when it is expected to carry more than this ...  (N, [0, 2000])
-    landing_settle_force_n: 100.0
+    settle_force_n: 100.0
     # ... and has not touched for this long  (s, [0, 2])
-    landing_settle_delay_s: 0.03
-    # foot damping D_R of a foot that landed off the plan, until its lift-off (with phase_gains)  (N m s/rad, [1, 100000] or inherit (= controller.stabilizer.damping_nms_rad))
-    off_plan_damping_nms_rad: 400.0
-    # force difference D_z in a double support with such a foot (with phase_gains)  (N s/m, [10, 10000000] or inherit (= controller.stabilizer.force_difference_damping_ns_m))
-    off_plan_force_difference_damping_ns_m: 50000.0
-    # such a foot's ground following out to this fraction of its sole  ((0, 1] or inherit (= controller.stabilizer.ground_follow_cop_fraction))
-    off_plan_ground_follow_cop_fraction: 0.7
+    settle_delay_s: 0.03
+  off_plan:  # addition: softer stabilizer gains for a foot that landed off the plan
+    # this group on; false: the stabilizer's gains for every foot
+    enabled: true
+    # foot damping D_R of a foot that landed off the plan, until its lift-off  (N m s/rad, [1, 100000] or inherit (= controller.stabilizer.damping_nms_rad))
+    damping_nms_rad: 400.0
+    # force difference D_z in a double support with such a foot  (N s/m, [10, 10000000] or inherit (= controller.stabilizer.force_difference_damping_ns_m))
+    force_difference_damping_ns_m: 50000.0
+    # such a foot's ground following out to this fraction of its sole  ((0, 1] or inherit (= controller.ground_follow.cop_fraction))
+    ground_follow_cop_fraction: 0.7
     # ... and its lead beyond that fraction too (a sole pivoting on its rim turns without the body)
-    off_plan_lead_at_rim: true
-    # a foot landed on the plan whose loaded sole tilts beyond this counts as off the plan; 0: off (with phase_gains)  (rad, [0, 0.5])
-    off_plan_tilt_rad: 0.015
+    lead_at_rim: true
+    # a foot landed on the plan whose loaded sole tilts beyond this counts as off the plan; 0: off  (rad, [0, 0.5])
+    tilt_rad: 0.015
     # ... when it tilts within this of its touch-down ...  (s, [0, 2])
-    off_plan_tilt_window_s: 0.3
-    # ... with this foot damping D_R until its lift-off  (N m s/rad, [1, 100000] or inherit (= controller.reactive.off_plan_damping_nms_rad))
+    tilt_window_s: 0.3
+    # ... with this foot damping D_R until its lift-off  (N m s/rad, [1, 100000] or inherit (= controller.off_plan.damping_nms_rad))
     tilted_damping_nms_rad: 200.0
+  ground_follow:  # addition: a loaded stance sole follows the ground's orientation
+    # this group on; false: the damping holds the angle found at landing
+    enabled: true
+    # a loaded stance sole's held angle moves toward its angle from IMU + encoders this fast; 0: off  (1/s, [0, 200])
+    gain_1_s: 40.0
+    # only on the difference beyond this  (rad, [0, 0.1])
+    dead_band_rad: 0.003
+    # the command also turns by this times the sole's own rotation while it tips away; 0: no lead  ([0, 5])
+    lead: 1.0
+    # while the sole carries this fraction of the robot's weight (also the tilt test's load)  (fraction of the weight, [0, 1])
+    min_load: 0.3
+    # while its centre of pressure is within this fraction of the sole's half length and width  (fraction of the sole, [0, 1])
+    cop_fraction: 0.6

@@ -3,7 +3,7 @@
 # random_tiles.yaml: every tile its own four corner heights in 0-3 cm. Its stance soles come
 # to lie on tiles that fall away outward, the body leaning with them and the centre of pressure
 # 60-100 % out: walked with the wider ground following of a foot that landed off the plan
-# (controller.reactive.off_plan_ground_follow_cop_fraction 0.7); with the stabilizer's 0.6 for
+# (controller.off_plan.ground_follow_cop_fraction 0.7); with the stabilizer's 0.6 for
 # every foot the robot falls after its last step. The controller is told nothing of this terrain.
 name: outward_tiles
 duration_s: 16.0

@@ -3,7 +3,7 @@
 # tiles from x = 0.4 m to 3.7 m, every tile with its own four corner heights drawn in 0-3 cm, so
 # that the soles land on tilted and warped tiles and across steps of up to 3 cm between tiles;
 # the right foot's second swing hits the first row. Walked with the softer foot damping of a
-# foot that landed off the plan (controller.reactive.off_plan_damping_nms_rad); with the stance
+# foot that landed off the plan (controller.off_plan.damping_nms_rad); with the stance
 # value for every foot the robot falls at 5.9 s. The controller is told nothing of this terrain.
 name: random_tiles
 duration_s: 16.0

@@ -3,7 +3,7 @@
 # two 0.3 m tiles from x = 0.4 m to 3.7 m, every tile with its own four corner heights drawn in
 # 0-3 cm. The right foot's 4th landing (x = 2.0 m) comes down on a warped tile (one corner 2.9 cm, the others
 # under 0.6 cm); in its single support the sole rests on its outer rim and pivots there, and
-# without the lead at the rim (controller.reactive.off_plan_lead_at_rim=false) the body rolls
+# without the lead at the rim (controller.off_plan.lead_at_rim=false) the body rolls
 # with it, the lateral COG runs toward the swinging foot and the robot falls over the left foot
 # at 9.7 s. With it the ankle turns with the pivoting sole and every step is taken. The
 # controller is told nothing of this terrain.

@@ -2,7 +2,7 @@
 # x = 0.4 m to the end of the walk (faded in from the floor over the first two rows of tiles).
 # Every sole lands and stands on a 1.9 deg roll (the feet 0.7 cm apart in height), within the
 # landing tolerances, so no landing phase turns it: the body leans with the sole unless the
-# stance ankle follows the ground (controller.stabilizer.ground_follow_gain_1_s).
+# stance ankle follows the ground (controller.ground_follow.gain_1_s).
 # The controller is told nothing of this terrain.
 name: side_slope
 duration_s: 16.0

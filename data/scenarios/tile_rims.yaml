@@ -3,7 +3,7 @@
 # random_tiles.yaml: every tile its own four corner heights in 0-3 cm, steps of up to 3 cm
 # between tiles. Its feet come down on tilted tiles and rims, off the plan: walked with the
 # softer force difference control in a double support with such a foot
-# (controller.reactive.off_plan_force_difference_damping_ns_m); with the stabilizer's stiff value
+# (controller.off_plan.force_difference_damping_ns_m); with the stabilizer's stiff value
 # in every double support the body leans forward with the stance soles and the robot falls
 # forward after its last step. The controller is told nothing of this terrain.
 name: tile_rims

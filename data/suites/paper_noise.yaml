@@ -11,7 +11,7 @@ variants:
   - name: no_replan_at_detection
     set: {controller.reactive.replan_on_contact: false}
   - name: no_retreat_at_deadline
-    set: {controller.reactive.retreat_at_release_deadline: false}
+    set: {controller.release.retreat_at_deadline: false}
 cases:
   - generator: scenarios
     name: paper

@@ -11,21 +11,21 @@ seeds:
 variants:
   - name: method
   - name: no_ground_following
-    set: {controller.stabilizer.ground_follow_gain_1_s: 0}
+    set: {controller.ground_follow.gain_1_s: 0}
   - name: no_off_plan_ground_follow       # the stabilizer's 0.6 of the sole for every foot
-    set: {controller.reactive.off_plan_ground_follow_cop_fraction: inherit}
+    set: {controller.off_plan.ground_follow_cop_fraction: inherit}
   - name: zmp_under_ankle
     set: {controller.zmp_inward_offset_m: 0}
   - name: no_lead_at_rim
-    set: {controller.reactive.off_plan_lead_at_rim: false}
+    set: {controller.off_plan.lead_at_rim: false}
   - name: stiff_force_difference          # the stabilizer's force difference control in every double support
-    set: {controller.reactive.off_plan_force_difference_damping_ns_m: inherit}
+    set: {controller.off_plan.force_difference_damping_ns_m: inherit}
   - name: stance_damping_for_every_foot
-    set: {controller.reactive.off_plan_damping_nms_rad: inherit, controller.reactive.off_plan_tilt_rad: 0}
+    set: {controller.off_plan.damping_nms_rad: inherit, controller.off_plan.tilt_rad: 0}
   - name: centre_pivot                    # a landing sole turned about its centre, not where it rests
-    set: {controller.reactive.landing_edge_pivot: false}
+    set: {controller.landing.edge_pivot: false}
   - name: no_rise_wait_limit
-    set: {controller.reactive.rise_wait_max_extension: 1}
+    set: {controller.clearance.rise_wait_max_extension: 1}
   - name: no_ik_clamp
     set: {controller.ik_clamp_to_limits: false}
 cases:

@@ -10,7 +10,7 @@ variants:
   - name: no_phase_gains
     set: {controller.reactive.phase_gains: false}
   - name: no_ground_following
-    set: {controller.stabilizer.ground_follow_gain_1_s: 0}
+    set: {controller.ground_follow.gain_1_s: 0}
 cases:
   - generator: tile                 # a 0.26 m ramp under the left foot's first landing
     name: ramp

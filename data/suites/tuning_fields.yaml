@@ -7,7 +7,7 @@ seeds:
 variants:
   - name: method
   - name: stance_damping_for_every_foot
-    set: {controller.reactive.off_plan_damping_nms_rad: inherit, controller.reactive.off_plan_tilt_rad: 0}
+    set: {controller.off_plan.damping_nms_rad: inherit, controller.off_plan.tilt_rad: 0}
 cases:
   - generator: random_tiles
     name: tuning_fields

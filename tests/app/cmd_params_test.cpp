@@ -36,21 +36,21 @@ void expect_has(const std::string& text, std::initializer_list<const char*> need
 TEST(ParamsCommand, ListsEveryKeyWithItsDefaultUnitAllowedValuesAndDoc) {
   const Result r = run("params");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(lines(r.output), 1u + 99u + 20u);  // a header, the controller's keys, the simulator's
+  EXPECT_EQ(lines(r.output), 1u + 105u + 20u);  // a header, the controller's keys, the simulator's
   expect_has(r.output, {"controller.com_height_m", "0.79", "[0.5, 0.9]",
                         "COG height above the stance soles while walking",
-                        "controller.reactive.off_plan_damping_nms_rad", "N m s/rad",
+                        "controller.off_plan.damping_nms_rad", "N m s/rad",
                         "or inherit (= controller.stabilizer.damping_nms_rad)", "sim.stepper",
                         "one of world_step | quick_step"});
   EXPECT_EQ(run("params --list").output, r.output);
 }
 
 TEST(ParamsCommand, OneKeyInDetailAGroupAsAList) {
-  const Result k = run("params controller.reactive.tilted_damping_nms_rad");
+  const Result k = run("params controller.off_plan.tilted_damping_nms_rad");
   ASSERT_EQ(k.code, 0) << k.output;
-  expect_has(k.output, {"controller.reactive.tilted_damping_nms_rad\n", "default  200.0",
+  expect_has(k.output, {"controller.off_plan.tilted_damping_nms_rad\n", "default  200.0",
                         "unit     N m s/rad", "allowed  a number in [1, 100000] or inherit",
-                        "inherit: the value of controller.reactive.off_plan_damping_nms_rad"});
+                        "inherit: the value of controller.off_plan.damping_nms_rad"});
   const Result one = run("params --list controller.com_height_m");
   ASSERT_EQ(one.code, 0) << one.output;
   EXPECT_EQ(lines(one.output), 2u) << one.output;
@@ -78,7 +78,7 @@ TEST(ParamsCommand, ABadKeyIsNamedWithTheClosestOneAndExits2) {
   const Result r = run("params controller.reactive.tilted_damping_nm_rad");
   EXPECT_EQ(r.code, 2) << r.output;
   expect_has(r.output, {"unknown parameter 'controller.reactive.tilted_damping_nm_rad'",
-                        "did you mean 'controller.reactive.tilted_damping_nms_rad'"});
+                        "did you mean 'controller.off_plan.tilted_damping_nms_rad'"});
   const Result far = run("params walk.steps");
   EXPECT_EQ(far.code, 2) << far.output;
   expect_has(far.output, {"unknown parameter 'walk.steps'", "biped params"});

@@ -151,7 +151,7 @@ TEST(LogInput, TheParameterSchemaVersionComesFromItsRecordAndANewerOneIsRefused)
   EXPECT_FALSE(old_log.notes.empty());
   EXPECT_EQ(old_log.params.value_text("controller.com_height_m"), "0.79");
   EXPECT_EQ(old_log.params.source("controller.com_height_m"), "old.mcap (params metadata)");
-  EXPECT_EQ(old_log.params.value_text("controller.reactive.release_capture_gain"), "0");
+  EXPECT_EQ(old_log.params.value_text("controller.release.capture_gain"), "0");
   const LogParams new_log = read_log_params(md(&now), "new.mcap");
   EXPECT_FALSE(new_log.migrated);
   try {

@@ -19,11 +19,34 @@ namespace {
 
 ParamSet current() { return load_param_files(project_data_dir() + "/params"); }
 
-// The current parameter files without the given keys: a log written before they existed.
+// The name `key` of an older schema has now (after every later rename).
+std::string current_name(std::string key) {
+  for (const ParamMigration& step : param_migrations()) {
+    for (const KeyRenamed& r : step.renamed) {
+      if (r.from == key) key = r.to;
+    }
+  }
+  return key;
+}
+
+// The name a key of now had in parameter schema version 0 and 1 (before the renames of step 1).
+std::string version_0_name(const std::string& key) {
+  for (const KeyRenamed& r : param_migrations()[1].renamed) {
+    if (r.to == key) return r.from;
+  }
+  return key;
+}
+
+// The current parameter files without the given keys (named as now or as then), under the
+// names of parameter schema version 0: a log written before they existed.
 ParamSet without(const std::vector<std::string>& keys) {
   std::vector<ParamEntry> kept;
-  for (const ParamEntry& e : current().entries()) {
-    if (std::find(keys.begin(), keys.end(), e.key) == keys.end()) kept.push_back(e);
+  for (ParamEntry e : current().entries()) {
+    bool dropped = false;
+    for (const std::string& k : keys) dropped = dropped || current_name(k) == e.key;
+    if (dropped) continue;
+    e.key = version_0_name(e.key);
+    kept.push_back(e);
   }
   return from_entries(kept);
 }
@@ -42,24 +65,42 @@ TEST(ParamMigrations, AreConsecutiveStepsUpToThisBuildsVersionOnDeclaredKeys) {
     EXPECT_EQ(steps[i].from, static_cast<int>(i));
     EXPECT_FALSE(steps[i].summary.empty());
     for (const KeyAdded& a : steps[i].added) {
-      EXPECT_TRUE(is_declared(a.key)) << a.key;
+      EXPECT_TRUE(is_declared(current_name(a.key))) << a.key;
       // The value it gives binds: an older log lacking only this key is read without error.
       ParamSet old_log = without({a.key});
       EXPECT_EQ(migrate_params(old_log, steps[i].from, "old.mcap").size(), 1u) << a.key;
-      EXPECT_EQ(old_log.value_text(a.key), a.value);
+      EXPECT_EQ(old_log.value_text(current_name(a.key)), a.value);
       EXPECT_NO_THROW(bind_controller_params(old_log)) << a.key;
     }
-    for (const ValueRewritten& r : steps[i].rewritten) EXPECT_TRUE(is_declared(r.key)) << r.key;
+    for (const ValueRewritten& r : steps[i].rewritten) EXPECT_TRUE(is_declared(current_name(r.key))) << r.key;
+    for (const KeyRenamed& r : steps[i].renamed) {
+      EXPECT_TRUE(is_declared(r.to)) << r.to;
+      EXPECT_FALSE(is_declared(r.from)) << r.from;
+    }
   }
+}
+
+// A log of schema version 1 names the additions as they were then (controller.reactive.*,
+// controller.stabilizer.ground_follow_*): read under today's names, with the same values, and
+// walked with the same parameters.
+TEST(MigrateParams, AVersion1LogsKeysAreReadUnderTheirNewNames) {
+  ParamSet old_log = without({});
+  ASSERT_TRUE(old_log.has("controller.reactive.off_plan_damping_nms_rad"));
+  EXPECT_TRUE(migrate_params(old_log, 1, "v1.mcap").empty());
+  EXPECT_FALSE(old_log.has("controller.reactive.off_plan_damping_nms_rad"));
+  EXPECT_EQ(old_log.value_text("controller.off_plan.damping_nms_rad"), current().value_text("controller.off_plan.damping_nms_rad"));
+  EXPECT_EQ(old_log.value_text("controller.ground_follow.gain_1_s"), current().value_text("controller.ground_follow.gain_1_s"));
+  EXPECT_EQ(old_log.entries().size(), current().entries().size());
+  EXPECT_EQ(bind_controller_params(old_log).off_plan.damping_nms_rad, bind_controller_params(current()).off_plan.damping_nms_rad);
 }
 
 TEST(MigrateParams, AddsTheControllerKeysAnOlderLogLacks) {
   const ParamSet now = current();
   ParamSet old_log =
-      without({"controller.attitude.ideal", "controller.reactive.landing_edge_pivot", "sim.sensor_noise"});
+      without({"controller.attitude.ideal", "controller.landing.edge_pivot", "sim.sensor_noise"});
   const std::vector<std::string> notes = migrate_params(old_log, 0, "old.mcap");
   const std::vector<std::string> added = {"controller.attitude.ideal",
-                                          "controller.reactive.landing_edge_pivot"};
+                                          "controller.landing.edge_pivot"};
   ASSERT_EQ(notes.size(), added.size());
   for (std::size_t i = 0; i < added.size(); ++i) {
     const std::string& k = added[i];
@@ -81,17 +122,17 @@ TEST(MigrateParams, AddsTheControllerKeysAnOlderLogLacks) {
 // replay reproduces its walk), and the note says so and names the current default.
 TEST(MigrateParams, AKeyThatChangedTheBehaviourGetsTheValueBeforeIt) {
   const ParamSet now = current();
-  const std::string k = "controller.reactive.release_capture_gain";
+  const std::string k = "controller.release.capture_gain";
   ASSERT_NE(now.value_text(k), "0");
   ParamSet old_log = without({k});
   const std::vector<std::string> notes = migrate_params(old_log, 0, "old.mcap");
   ASSERT_EQ(notes.size(), 1u);
   EXPECT_EQ(old_log.value_text(k), "0");
-  EXPECT_EQ(notes[0], "old.mcap: parameter " + k +
+  EXPECT_EQ(notes[0], "old.mcap: parameter " + version_0_name(k) +
                           " is not in the log (an older build wrote it): 0, the behaviour before it "
                           "existed, is used (the current default is " +
                           now.value_text(k) + ")");
-  EXPECT_EQ(bind_controller_params(old_log).reactive.release_capture_gain, 0.0);
+  EXPECT_EQ(bind_controller_params(old_log).release.capture_gain, 0.0);
 }
 
 // A log written before ground following and the two landing changes were the default (they
@@ -99,20 +140,20 @@ TEST(MigrateParams, AKeyThatChangedTheBehaviourGetsTheValueBeforeIt) {
 // that reproduces the older walk.
 TEST(MigrateParams, ALogFromBeforeGroundFollowingGetsItOff) {
   const std::vector<std::string> keys = {
-      "controller.stabilizer.ground_follow_gain_1_s", "controller.stabilizer.ground_follow_dead_band_rad",
-      "controller.stabilizer.ground_follow_lead", "controller.reactive.landing_edge_reference_at_sole_only",
-      "controller.reactive.landing_settle_in_landing_phase"};
+      "controller.ground_follow.gain_1_s", "controller.ground_follow.dead_band_rad",
+      "controller.ground_follow.lead", "controller.landing.edge_reference_at_sole_only",
+      "controller.landing.settle_in_landing_phase"};
   ParamSet old_log = without(keys);
   EXPECT_EQ(migrate_params(old_log, 0, "old.mcap").size(), keys.size());
   const controller::ControllerParams c = bind_controller_params(old_log);
-  EXPECT_EQ(c.stabilizer.ground_follow_gain_1_s, 0.0);
-  EXPECT_EQ(c.stabilizer.ground_follow_dead_band_rad, 0.0);
-  EXPECT_EQ(c.stabilizer.ground_follow_lead, 0.0);
-  EXPECT_FALSE(c.reactive.landing_edge_reference_at_sole_only);
-  EXPECT_FALSE(c.reactive.landing_settle_in_landing_phase);
+  EXPECT_EQ(c.ground_follow.gain_1_s, 0.0);
+  EXPECT_EQ(c.ground_follow.dead_band_rad, 0.0);
+  EXPECT_EQ(c.ground_follow.lead, 0.0);
+  EXPECT_FALSE(c.landing.edge_reference_at_sole_only);
+  EXPECT_FALSE(c.landing.settle_in_landing_phase);
   const controller::ControllerParams now = bind_controller_params(current());
-  EXPECT_GT(now.stabilizer.ground_follow_gain_1_s, 0.0);
-  EXPECT_TRUE(now.reactive.landing_settle_in_landing_phase);
+  EXPECT_GT(now.ground_follow.gain_1_s, 0.0);
+  EXPECT_TRUE(now.landing.settle_in_landing_phase);
 }
 
 // The parameters a log (of no version) without `keys` replays with (each key gets its value from
@@ -129,71 +170,71 @@ ThenAndNow replayed_without(const std::vector<std::string>& keys) {
 // A log from before the softer damping of a foot that landed off the plan replays without it:
 // the stance value (inherit) for every foot.
 TEST(MigrateParams, ALogFromBeforeTheOffPlanDampingGetsTheStanceValue) {
-  const ThenAndNow c = replayed_without({"controller.reactive.off_plan_damping_nms_rad"});
-  EXPECT_FALSE(c.then.reactive.off_plan_damping_nms_rad.has_value());
-  EXPECT_GT(*c.now.reactive.off_plan_damping_nms_rad, 0.0);
+  const ThenAndNow c = replayed_without({"controller.off_plan.damping_nms_rad"});
+  EXPECT_FALSE(c.then.off_plan.damping_nms_rad.has_value());
+  EXPECT_GT(*c.now.off_plan.damping_nms_rad, 0.0);
 }
 
 // A log from before the softer force difference control off the plan replays with the
 // stabilizer's value in every double support.
 TEST(MigrateParams, ALogFromBeforeTheOffPlanForceDifferenceDampingGetsTheStabilizersValue) {
-  const ThenAndNow c = replayed_without({"controller.reactive.off_plan_force_difference_damping_ns_m"});
-  EXPECT_FALSE(c.then.reactive.off_plan_force_difference_damping_ns_m.has_value());
-  EXPECT_GT(*c.now.reactive.off_plan_force_difference_damping_ns_m, 0.0);
+  const ThenAndNow c = replayed_without({"controller.off_plan.force_difference_damping_ns_m"});
+  EXPECT_FALSE(c.then.off_plan.force_difference_damping_ns_m.has_value());
+  EXPECT_GT(*c.now.off_plan.force_difference_damping_ns_m, 0.0);
 }
 
 // A log from before the wider ground following off the plan replays with the stabilizer's
 // fraction for every foot.
 TEST(MigrateParams, ALogFromBeforeTheOffPlanGroundFollowingFractionGetsTheStabilizersFraction) {
-  const ThenAndNow c = replayed_without({"controller.reactive.off_plan_ground_follow_cop_fraction"});
-  EXPECT_FALSE(c.then.reactive.off_plan_ground_follow_cop_fraction.has_value());
-  EXPECT_GT(*c.now.reactive.off_plan_ground_follow_cop_fraction, 0.0);
+  const ThenAndNow c = replayed_without({"controller.off_plan.ground_follow_cop_fraction"});
+  EXPECT_FALSE(c.then.off_plan.ground_follow_cop_fraction.has_value());
+  EXPECT_GT(*c.now.off_plan.ground_follow_cop_fraction, 0.0);
 }
 
 // A log from before the lead at the rim off the plan replays with the lead only where the ground
 // following engages.
 TEST(MigrateParams, ALogFromBeforeTheLeadAtTheRimLeadsOnlyWhereTheGroundFollowingEngages) {
-  const ThenAndNow c = replayed_without({"controller.reactive.off_plan_lead_at_rim"});
-  EXPECT_FALSE(c.then.reactive.off_plan_lead_at_rim);
-  EXPECT_TRUE(c.now.reactive.off_plan_lead_at_rim);
+  const ThenAndNow c = replayed_without({"controller.off_plan.lead_at_rim"});
+  EXPECT_FALSE(c.then.off_plan.lead_at_rim);
+  EXPECT_TRUE(c.now.off_plan.lead_at_rim);
 }
 
 // A log from before the retreat at the release deadline replays with the held foot waiting.
 TEST(MigrateParams, ALogFromBeforeTheRetreatAtTheReleaseDeadlineWaits) {
-  const ThenAndNow c = replayed_without({"controller.reactive.retreat_at_release_deadline"});
-  EXPECT_FALSE(c.then.reactive.retreat_at_release_deadline);
-  EXPECT_TRUE(c.now.reactive.retreat_at_release_deadline);
+  const ThenAndNow c = replayed_without({"controller.release.retreat_at_deadline"});
+  EXPECT_FALSE(c.then.release.retreat_at_deadline);
+  EXPECT_TRUE(c.now.release.retreat_at_deadline);
 }
 
 // A log from before the landing height from the feet and the tilted sole's softer damping
 // replays with the plan's landing height and without the tilt test.
 TEST(MigrateParams, ALogFromBeforeTheFeetHeightAndTheTiltTestGetsNeither) {
   const ThenAndNow c = replayed_without(
-      {"controller.reactive.landing_height_from_feet", "controller.reactive.off_plan_tilt_rad",
-       "controller.reactive.off_plan_tilt_window_s", "controller.reactive.tilted_damping_nms_rad"});
-  EXPECT_FALSE(c.then.reactive.landing_height_from_feet);
-  EXPECT_EQ(c.then.reactive.off_plan_tilt_rad, 0.0);
-  EXPECT_TRUE(c.now.reactive.landing_height_from_feet);
-  EXPECT_GT(c.now.reactive.off_plan_tilt_rad, 0.0);
+      {"controller.clearance.landing_height_from_feet", "controller.off_plan.tilt_rad",
+       "controller.off_plan.tilt_window_s", "controller.off_plan.tilted_damping_nms_rad"});
+  EXPECT_FALSE(c.then.clearance.landing_height_from_feet);
+  EXPECT_EQ(c.then.off_plan.tilt_rad, 0.0);
+  EXPECT_TRUE(c.now.clearance.landing_height_from_feet);
+  EXPECT_GT(c.now.off_plan.tilt_rad, 0.0);
 }
 
 // A log from before the rise to the stance foot's height replays with the foot moving forward
 // from lift-off.
 TEST(MigrateParams, ALogFromBeforeTheRiseToTheStanceHeightMovesForwardAtOnce) {
   const ThenAndNow c = replayed_without(
-      {"controller.reactive.rise_to_stance_height", "controller.reactive.rise_to_stance_margin_m"});
-  EXPECT_FALSE(c.then.reactive.rise_to_stance_height);
-  EXPECT_TRUE(c.now.reactive.rise_to_stance_height);
+      {"controller.clearance.rise_to_stance_height", "controller.clearance.rise_to_stance_margin_m"});
+  EXPECT_FALSE(c.then.clearance.rise_to_stance_height);
+  EXPECT_TRUE(c.now.clearance.rise_to_stance_height);
 }
 
 // A log from before the leg-stretch limit on that rise and the clamped inverse kinematics
 // replays with neither.
 TEST(MigrateParams, ALogFromBeforeTheStretchLimitAndTheClampedIkGetsNeither) {
   const ThenAndNow c =
-      replayed_without({"controller.reactive.rise_wait_max_extension", "controller.ik_clamp_to_limits"});
-  EXPECT_EQ(c.then.reactive.rise_wait_max_extension, 1.0);
+      replayed_without({"controller.clearance.rise_wait_max_extension", "controller.ik_clamp_to_limits"});
+  EXPECT_EQ(c.then.clearance.rise_wait_max_extension, 1.0);
   EXPECT_FALSE(c.then.ik_clamp_to_limits);
-  EXPECT_LT(c.now.reactive.rise_wait_max_extension, 1.0);
+  EXPECT_LT(c.now.clearance.rise_wait_max_extension, 1.0);
   EXPECT_TRUE(c.now.ik_clamp_to_limits);
 }
 
@@ -207,33 +248,33 @@ TEST(MigrateParams, ALogFromBeforeTheReplanOnContactReplansAtReleaseOrLanding) {
 // Before version 1 an off-plan gain of 0 meant another key's value: it is read as `inherit`,
 // which means the same, whatever the number's spelling; other values stay.
 TEST(MigrateParams, AZeroThatMeantAnotherKeysValueIsReadAsInherit) {
-  const std::vector<std::string> keys = {"controller.reactive.off_plan_damping_nms_rad",
-                                         "controller.reactive.off_plan_force_difference_damping_ns_m",
-                                         "controller.reactive.off_plan_ground_follow_cop_fraction",
-                                         "controller.reactive.tilted_damping_nms_rad"};
-  ParamSet old_log = current();
-  old_log.override(keys[0], "0", "old.mcap (params metadata)");
-  old_log.override(keys[1], "0.0", "old.mcap (params metadata)");
-  old_log.override(keys[2], "0", "old.mcap (params metadata)");
-  old_log.override(keys[3], "0e0", "old.mcap (params metadata)");
+  const std::vector<std::string> keys = {"controller.off_plan.damping_nms_rad",
+                                         "controller.off_plan.force_difference_damping_ns_m",
+                                         "controller.off_plan.ground_follow_cop_fraction",
+                                         "controller.off_plan.tilted_damping_nms_rad"};
+  ParamSet old_log = without({});
+  old_log.override(version_0_name(keys[0]), "0", "old.mcap (params metadata)");
+  old_log.override(version_0_name(keys[1]), "0.0", "old.mcap (params metadata)");
+  old_log.override(version_0_name(keys[2]), "0", "old.mcap (params metadata)");
+  old_log.override(version_0_name(keys[3]), "0e0", "old.mcap (params metadata)");
   const std::vector<std::string> notes = migrate_params(old_log, 0, "old.mcap");
   ASSERT_EQ(notes.size(), keys.size());
   EXPECT_EQ(
       notes[0],
-      "old.mcap: parameter " + keys[0] +
+      "old.mcap: parameter " + version_0_name(keys[0]) +
           " = 0 meant the stabilizer's damping_nms_rad before parameter schema version 1: read as inherit");
   for (const std::string& k : keys) {
     EXPECT_EQ(old_log.value_text(k), "inherit") << k;
     EXPECT_NE(old_log.source(k).find("old.mcap (params metadata)"), std::string::npos) << old_log.source(k);
   }
   const controller::ControllerParams c = bind_controller_params(old_log);
-  EXPECT_FALSE(c.reactive.off_plan_damping_nms_rad.has_value());
-  EXPECT_FALSE(c.reactive.off_plan_force_difference_damping_ns_m.has_value());
-  EXPECT_FALSE(c.reactive.off_plan_ground_follow_cop_fraction.has_value());
-  EXPECT_FALSE(c.reactive.tilted_damping_nms_rad.has_value());
+  EXPECT_FALSE(c.off_plan.damping_nms_rad.has_value());
+  EXPECT_FALSE(c.off_plan.force_difference_damping_ns_m.has_value());
+  EXPECT_FALSE(c.off_plan.ground_follow_cop_fraction.has_value());
+  EXPECT_FALSE(c.off_plan.tilted_damping_nms_rad.has_value());
 
-  ParamSet kept = current();
-  kept.override(keys[0], "300", "old.mcap (params metadata)");
+  ParamSet kept = without({});
+  kept.override(version_0_name(keys[0]), "300", "old.mcap (params metadata)");
   EXPECT_TRUE(migrate_params(kept, 0, "old.mcap").empty());
   EXPECT_EQ(kept.value_text(keys[0]), "300");
 }
@@ -244,14 +285,21 @@ TEST(MigrateParams, ALogOfThisVersionIsLeftAsItIs) {
   EXPECT_TRUE(migrate_params(log, kParamSchemaVersion, "new.mcap").empty());
   EXPECT_EQ(log, before);
   // Its values mean what they say: a 0 of this version is not rewritten (and is out of range).
-  log.override("controller.reactive.off_plan_damping_nms_rad", "0", "new.mcap (params metadata)");
+  log.override("controller.off_plan.damping_nms_rad", "0", "new.mcap (params metadata)");
   EXPECT_TRUE(migrate_params(log, kParamSchemaVersion, "new.mcap").empty());
-  EXPECT_EQ(log.value_text("controller.reactive.off_plan_damping_nms_rad"), "0");
+  EXPECT_EQ(log.value_text("controller.off_plan.damping_nms_rad"), "0");
   EXPECT_THROW(bind_controller_params(log), InputError);
   // A key this version's log lacks still gets its default (one added since, keeping the behaviour).
-  ParamSet short_log = without({"controller.reactive.retreat_m"});
+  ParamSet short_log = current();
+  short_log = [&] {
+    std::vector<ParamEntry> kept;
+    for (const ParamEntry& e : short_log.entries()) {
+      if (e.key != "controller.release.retreat_m") kept.push_back(e);
+    }
+    return from_entries(kept);
+  }();
   EXPECT_EQ(migrate_params(short_log, kParamSchemaVersion, "new.mcap").size(), 1u);
-  EXPECT_TRUE(short_log.has("controller.reactive.retreat_m"));
+  EXPECT_TRUE(short_log.has("controller.release.retreat_m"));
 }
 
 TEST(MigrateParams, ANewerVersionIsRefusedNamingTheLog) {

@@ -125,21 +125,21 @@ TEST(Binding, BadValuesNameTheSourceTheKeyTheValueAndWhatTheDeclarationAccepts) 
   // A key the files lack.
   std::vector<ParamEntry> kept;
   for (const ParamEntry& e : defaults().entries()) {
-    if (e.key != "controller.reactive.retreat_m") kept.push_back(e);
+    if (e.key != "controller.release.retreat_m") kept.push_back(e);
   }
   EXPECT_NE(error_of([&] { (void)bind_controller_params(from_entries(kept)); })
-                .find("parameter 'controller.reactive.retreat_m' is not defined by the parameter files"),
+                .find("parameter 'controller.release.retreat_m' is not defined by the parameter files"),
             std::string::npos);
 }
 
 TEST(Binding, InheritIsTheOptionalGainsNoValueOfTheirOwn) {
   ParamSet p = defaults();
-  const std::string k = "controller.reactive.off_plan_damping_nms_rad";
-  EXPECT_EQ(*bind_controller_params(p).reactive.off_plan_damping_nms_rad, 400.0);
+  const std::string k = "controller.off_plan.damping_nms_rad";
+  EXPECT_EQ(*bind_controller_params(p).off_plan.damping_nms_rad, 400.0);
   p.override(k, "inherit", "--set");
-  EXPECT_FALSE(bind_controller_params(p).reactive.off_plan_damping_nms_rad.has_value());
+  EXPECT_FALSE(bind_controller_params(p).off_plan.damping_nms_rad.has_value());
   p.override(k, "300", "--set");  // and back to a number
-  EXPECT_EQ(*bind_controller_params(p).reactive.off_plan_damping_nms_rad, 300.0);
+  EXPECT_EQ(*bind_controller_params(p).off_plan.damping_nms_rad, 300.0);
   // 0 was "the stance value" once: now out of range, and the message says what to write.
   p.override(k, "0", "--set");
   EXPECT_EQ(error_of([&] { (void)bind_controller_params(p); }),
@@ -162,7 +162,7 @@ TEST(Declarations, CoverBothSectionsOnceWithTheirDocs) {
     EXPECT_TRUE(d.key.rfind("controller.", 0) == 0 || d.key.rfind("sim.", 0) == 0) << d.key;
   }
   EXPECT_TRUE(keys.count("sim.contact.stiffness_n_m"));
-  EXPECT_TRUE(keys.count("controller.reactive.tilted_damping_nms_rad"));
+  EXPECT_TRUE(keys.count("controller.off_plan.tilted_damping_nms_rad"));
   EXPECT_FALSE(keys.count("sim.servo.always_bounded"));  // a cross-check switch for tests, not a parameter
 }
 

@@ -33,7 +33,7 @@ WalkRun walk(const std::string& scenario_file, const std::vector<std::string>& s
 // with it the ablated variant walks too, and check the default on its own (measured: the
 // hole's, the sideways slope's tilt test, the ramp's centre pivot, outward_tiles', tile_rims'
 // and random_tiles').
-const std::string kLeadBefore = "controller.reactive.off_plan_lead_at_rim=false";
+const std::string kLeadBefore = "controller.off_plan.lead_at_rim=false";
 
 // No fall, and every planned step taken.
 void expect_every_step(const WalkSummary& s) {
@@ -257,7 +257,7 @@ TEST(Reactive, ADelayedReleaseMovesTheLandingOutward) {
     landing_y = land->position_m[1];
   };
   const WalkRun capture = walk("data/scenarios/paper_2cm.yaml", {});
-  const WalkRun plain = walk("data/scenarios/paper_2cm.yaml", {"controller.reactive.release_capture_gain=0"});
+  const WalkRun plain = walk("data/scenarios/paper_2cm.yaml", {"controller.release.capture_gain=0"});
   const double planned_y = events_of(plain.summary, kRight, EventKind::kLiftOff)[1].target_m[1];
   double y_capture = 0.0, land_capture = 0.0, y_plain = 0.0, land_plain = 0.0;
   release_and_landing_y(capture, y_capture, land_capture);
@@ -444,7 +444,7 @@ TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
   expect_walked_onto_a_slope(method.summary, 3.0, 0.01);  // the toe came down 1 cm up the ramp
   const WalkRun noisy = walk("data/scenarios/ramp_landing.yaml", {"sim.sensor_noise=true"});
   EXPECT_FALSE(noisy.summary.fell) << "fell at " << noisy.summary.fall_time_s << " s";
-  const WalkRun stiff = walk("data/scenarios/ramp_landing.yaml", {"controller.reactive.off_plan_damping_nms_rad=inherit"});
+  const WalkRun stiff = walk("data/scenarios/ramp_landing.yaml", {"controller.off_plan.damping_nms_rad=inherit"});
   expect_walked_onto_a_slope(stiff.summary, 3.0, 0.01);
   // (Turned about the sole's centre, landing_edge_pivot false: data/suites/terrain_adaptation.yaml.)
 }
@@ -454,16 +454,16 @@ TEST(Reactive, LandingOnAFourDegreeRampTurnsTheSoleAboutWhereItRests) {
 // gains change the walk: the defaults give another stream).
 TEST(Reactive, AnInheritingOffPlanGainIsTheValueItNames) {
   const std::string ramp = "data/scenarios/ramp_landing.yaml";
-  const std::uint64_t inherit = walk(ramp, {"controller.reactive.off_plan_damping_nms_rad=inherit",
-                                            "controller.reactive.tilted_damping_nms_rad=inherit"}).summary.command_hash;
-  EXPECT_EQ(inherit, walk(ramp, {"controller.reactive.off_plan_damping_nms_rad=1000",
-                                 "controller.reactive.tilted_damping_nms_rad=1000"}).summary.command_hash);
+  const std::uint64_t inherit = walk(ramp, {"controller.off_plan.damping_nms_rad=inherit",
+                                            "controller.off_plan.tilted_damping_nms_rad=inherit"}).summary.command_hash;
+  EXPECT_EQ(inherit, walk(ramp, {"controller.off_plan.damping_nms_rad=1000",
+                                 "controller.off_plan.tilted_damping_nms_rad=1000"}).summary.command_hash);
   EXPECT_NE(inherit, walk(ramp, {}).summary.command_hash);
   const std::string rims = "data/scenarios/tile_rims.yaml";
-  const std::uint64_t stabilizers = walk(rims, {"controller.reactive.off_plan_force_difference_damping_ns_m=inherit",
-                                                "controller.reactive.off_plan_ground_follow_cop_fraction=inherit"}).summary.command_hash;
-  EXPECT_EQ(stabilizers, walk(rims, {"controller.reactive.off_plan_force_difference_damping_ns_m=200000",
-                                     "controller.reactive.off_plan_ground_follow_cop_fraction=0.6"}).summary.command_hash);
+  const std::uint64_t stabilizers = walk(rims, {"controller.off_plan.force_difference_damping_ns_m=inherit",
+                                                "controller.off_plan.ground_follow_cop_fraction=inherit"}).summary.command_hash;
+  EXPECT_EQ(stabilizers, walk(rims, {"controller.off_plan.force_difference_damping_ns_m=200000",
+                                     "controller.off_plan.ground_follow_cop_fraction=0.6"}).summary.command_hash);
   EXPECT_NE(stabilizers, walk(rims, {}).summary.command_hash);
 }
 
@@ -492,7 +492,7 @@ TEST(Reactive, RandomTileFieldIsWalkedWithTheSofterDampingOffThePlan) {
   const WalkRun method = walk("data/scenarios/random_tiles.yaml", {});
   expect_every_step(method.summary);
   EXPECT_LT(method.summary.max_tilt_deg, 3.0);
-  const WalkRun no_rise = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.rise_to_stance_height=false"});
+  const WalkRun no_rise = walk("data/scenarios/random_tiles.yaml", {"controller.clearance.rise_to_stance_height=false"});
   expect_every_step(no_rise.summary);
   // (With the stance damping for every foot: data/suites/tuning_fields.yaml and
   // terrain_adaptation.yaml measure it on many fields.)
@@ -532,9 +532,9 @@ TEST(Reactive, SwingsAimedAtTheFeetsHeightLandNearerThePlannedTime) {
   };
   // Measured with the swing's rise to the stance foot's height off, as this was built (with it
   // the plan's height falls on this field, 12.4 s, so its landings cannot all be counted).
-  const WalkRun plan = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.landing_height_from_feet=false",
-                                                                 "controller.reactive.rise_to_stance_height=false"});
-  const WalkRun feet = walk("data/scenarios/random_tiles.yaml", {"controller.reactive.rise_to_stance_height=false"});
+  const WalkRun plan = walk("data/scenarios/random_tiles.yaml", {"controller.clearance.landing_height_from_feet=false",
+                                                                 "controller.clearance.rise_to_stance_height=false"});
+  const WalkRun feet = walk("data/scenarios/random_tiles.yaml", {"controller.clearance.rise_to_stance_height=false"});
   expect_every_step(feet.summary);
   int early_plan = 0, early_feet = 0;
   const double off_plan = mean_landing_offset_s(plan.summary, &early_plan);
@@ -553,7 +553,7 @@ TEST(Reactive, AFootBelowTheStanceFootRisesToItsHeightBeforeItMovesForward) {
   const WalkRun rise = walk("data/scenarios/step_up.yaml", {});
   expect_every_step(rise.summary);
   EXPECT_TRUE(events_of(rise.summary, kRight, EventKind::kHorizontalContact).empty());
-  const WalkRun at_once = walk("data/scenarios/step_up.yaml", {"controller.reactive.rise_to_stance_height=false"});
+  const WalkRun at_once = walk("data/scenarios/step_up.yaml", {"controller.clearance.rise_to_stance_height=false"});
   EXPECT_FALSE(events_of(at_once.summary, kRight, EventKind::kHorizontalContact).empty());
   EXPECT_GT(at_once.summary.swing_horizontal_impulse_ns, 2.0 * rise.summary.swing_horizontal_impulse_ns);
 }
@@ -631,7 +631,7 @@ TEST(Reactive, AHeldFootRetreatsAtTheReleaseDeadlineAndLandsInFrontOfTheBlock) {
   expect_every_step(retreat.summary);
   EXPECT_LT(second_right_landing_z(retreat.summary), 0.01);
   std::vector<std::string> wait = noise;
-  wait.push_back("controller.reactive.retreat_at_release_deadline=false");
+  wait.push_back("controller.release.retreat_at_deadline=false");
   const WalkRun waited = walk("data/scenarios/paper_3cm.yaml", wait);
   EXPECT_GT(second_right_landing_z(waited.summary), 0.025);
   // (How often each falls over 20 noise seeds: data/suites/paper_noise.yaml.)
@@ -660,7 +660,7 @@ TEST(Reactive, AblationsOnPaperThreeCentimetres) {
   };
   for (const Ablation& a : {Ablation{"controller.reactive.swing_replan=false", true},
                             Ablation{"controller.reactive.phase_gains=false", true},
-                            Ablation{"controller.reactive.obstacle_clearance_m=0", false}}) {
+                            Ablation{"controller.clearance.obstacle_clearance_m=0", false}}) {
     const WalkRun r = walk("data/scenarios/paper_3cm.yaml", {a.set});
     EXPECT_TRUE(r.summary.fell) << a.set;
     if (a.keeps_pushing) {

@@ -31,8 +31,8 @@ class SwingRig {
  public:
   explicit SwingRig(const ReactiveParams& rp = ReactiveParams{},
                     const Eigen::Vector3d& right_start = Eigen::Vector3d(0.0, -0.105, 0.0),
-                    double stance_z_m = 0.0)
-      : reactive(rp, SwingParams{}, hrp2_geometry(), kG, kComHeight_m) {
+                    double stance_z_m = 0.0, const ClearanceParams& clearance = ClearanceParams{})
+      : reactive(rp, ReleaseParams{}, clearance, SwingParams{}, hrp2_geometry(), kG, kComHeight_m) {
     WalkPlanParams w;
     w.enabled = true;
     w.steps = 2;
@@ -186,7 +186,7 @@ TEST(ReactiveSwing, AReleaseFarFromTheLandingRetargetsTheFootAndDelaysTheLanding
   const double t_contact = rig.t() - kDt;
   const double landing_before = rig.schedule.planned_landing_s();
   // The obstacle is gone (the foot was lifted over it): the springs bring x_c back, the
-  // detector releases, more than release_min_time_to_landing_s before the landing.
+  // detector releases, more than controller.release.min_time_to_landing_s before the landing.
   Reaction r;
   for (int k = 0; k < 60 && !rig.log.has(EventKind::kHorizontalRelease); ++k)
     r = rig.step(Eigen::Vector3d::Zero());
@@ -198,7 +198,7 @@ TEST(ReactiveSwing, AReleaseFarFromTheLandingRetargetsTheFootAndDelaysTheLanding
   // Eq. (14): the planned footprint is within the speed limit, so the foot goes on to it.
   EXPECT_DOUBLE_EQ(rig.schedule.landing_footprint().sole_m.x(), planned_target.x());
   EXPECT_DOUBLE_EQ(rig.reactive.swing().target_m().x(), planned_target.x());
-  // It lands later by the time it was held (at most release_delay_max_s = 0.1 s); with the COG
+  // It lands later by the time it was held (at most controller.release.delay_max_s = 0.1 s); with the COG
   // over the stance foot the capture shift is zero and the footprint's y stays.
   const double held = std::min(0.1, t_release - t_contact);
   EXPECT_NEAR(rig.schedule.planned_landing_s() - landing_before, to_ticks(held) * kDt, 1e-12);
@@ -219,7 +219,7 @@ TEST(ReactiveSwing, AReleaseWithTheCogDriftingOutwardMovesTheLandingOutward) {
   ASSERT_TRUE(rig.log.has(EventKind::kHorizontalRelease));
   const double t_release = rig.t() - kDt;
   // The lateral DCM xi - p = -0.02 m (COG at rest) drifts as e^(w t) about the stance foot; the
-  // delay adds (xi - p)(e^(w t_new) - e^(w t_old)); release_capture_gain 0.3 of that, outward.
+  // delay adds (xi - p)(e^(w t_new) - e^(w t_old)); controller.release.capture_gain 0.3 of that, outward.
   const double w = std::sqrt(kG / kComHeight_m);
   const double t_new = rig.schedule.phase_end_s() - t_release;
   const double t_old = t_new - (rig.schedule.planned_landing_s() - landing_before);
@@ -289,9 +289,9 @@ TEST(ReactiveSwing, TheSwingComesDownToTheMeanHeightOfTheFeet) {
   const Eigen::Vector3d offset = rig.reactive.on_landing(kRight, Eigen::Vector3d(0.27, -0.1, 0.004));
   EXPECT_NEAR((offset - Eigen::Vector3d(0.02, 0.005, -0.006)).norm(), 0.0, 1e-12);
 
-  ReactiveParams plan_height;
+  ClearanceParams plan_height;
   plan_height.landing_height_from_feet = false;
-  SwingRig rig2(plan_height, Eigen::Vector3d(0.0, -0.105, 0.0), 0.02);
+  SwingRig rig2(ReactiveParams{}, Eigen::Vector3d(0.0, -0.105, 0.0), 0.02, plan_height);
   EXPECT_EQ(rig2.reactive.swing().target_m().z(), 0.0);
 }
 

@@ -43,9 +43,9 @@ struct Loads {
 class StabilizerRig {
  public:
   explicit StabilizerRig(const StabilizerParams& sp = StabilizerParams{},
-                         const ReactiveParams& rp = ReactiveParams{})
+                         const ControllerParams& c = ControllerParams{})
       : estimator(estimator_params(), kin(), hrp2_geometry()),
-        terrain(rp, sp, hrp2_geometry()),
+        terrain(c.reactive, c.landing, c.off_plan, c.ground_follow, sp, hrp2_geometry()),
         stabilizer(sp, hrp2_geometry(), kG) {
     soles = estimator.initialise(standing_frame()).soles_m;
   }
@@ -265,7 +265,7 @@ TEST(Stabilizer, AFootThatLandedOffThePlanIsDampedWithTheSofterGainAfterItsLandi
   StabilizerRig rig;
   const Eigen::Vector2d ref = rig.sole(kRight) + Eigen::Vector2d(0.02, -0.01);
   ASSERT_TRUE(rig.terrain.on_landing(kRight, true, rig.t()));
-  // Landing phase (landing_compliance_s = 50 ticks): the edge damping replaces eq. (18), and a
+  // Landing phase (controller.landing.compliance_s = 50 ticks): the edge damping replaces eq. (18), and a
   // sole whose centre of pressure is in its middle is flat: it does not turn.
   for (int k = 0; k < 50; ++k) {
     ASSERT_TRUE(rig.terrain.in_landing_phase(kRight)) << k;

@@ -50,9 +50,8 @@ class TiltedSoles {
   StateEstimator estimator_;
 };
 
-TerrainAdaptation make(const ReactiveParams& rp = ReactiveParams{},
-                       const StabilizerParams& sp = StabilizerParams{}) {
-  return TerrainAdaptation(rp, sp, hrp2_geometry());
+TerrainAdaptation make(const ControllerParams& c = ControllerParams{}) {
+  return TerrainAdaptation(c.reactive, c.landing, c.off_plan, c.ground_follow, c.stabilizer, hrp2_geometry());
 }
 
 TEST(TerrainAdaptation, TheLandingTestUsesTheHeightAndTimeTolerances) {
@@ -93,16 +92,16 @@ TEST(TerrainAdaptation, AnOnPlanLandingHasNoLandingPhase) {
 }
 
 TEST(TerrainAdaptation, GainsAreSofterOffThePlanAndTheStabilizersOnIt) {
-  const StabilizerParams sp;
-  const ReactiveParams rp;
-  TerrainAdaptation t = make(rp, sp);
+  const ControllerParams rp;
+  const StabilizerParams& sp = rp.stabilizer;
+  TerrainAdaptation t = make(rp);
   EXPECT_EQ(t.damping_gain_nms_rad(kRight), sp.damping_nms_rad);
   EXPECT_EQ(t.force_difference_damping_ns_m(), sp.force_difference_damping_ns_m);
   t.on_landing(kRight, true, 2.0);
-  EXPECT_EQ(t.damping_gain_nms_rad(kRight), rp.off_plan_damping_nms_rad);
+  EXPECT_EQ(t.damping_gain_nms_rad(kRight), rp.off_plan.damping_nms_rad);
   EXPECT_EQ(t.damping_gain_nms_rad(kLeft), sp.damping_nms_rad);
-  EXPECT_EQ(t.force_difference_damping_ns_m(), rp.off_plan_force_difference_damping_ns_m);
-  EXPECT_LT(rp.off_plan_damping_nms_rad, sp.damping_nms_rad);
+  EXPECT_EQ(t.force_difference_damping_ns_m(), rp.off_plan.force_difference_damping_ns_m);
+  EXPECT_LT(rp.off_plan.damping_nms_rad, sp.damping_nms_rad);
   // Its next landing on the plan makes it stiff again.
   t.on_landing(kRight, false, 3.0);
   EXPECT_EQ(t.damping_gain_nms_rad(kRight), sp.damping_nms_rad);
@@ -110,9 +109,9 @@ TEST(TerrainAdaptation, GainsAreSofterOffThePlanAndTheStabilizersOnIt) {
 }
 
 TEST(TerrainAdaptation, AnInheritedOffPlanGainIsTheStabilizers) {
-  ReactiveParams rp;
-  rp.off_plan_damping_nms_rad = std::nullopt;  // `inherit`
-  rp.off_plan_force_difference_damping_ns_m = std::nullopt;
+  ControllerParams rp;
+  rp.off_plan.damping_nms_rad = std::nullopt;  // `inherit`
+  rp.off_plan.force_difference_damping_ns_m = std::nullopt;
   TerrainAdaptation t = make(rp);
   t.on_landing(kLeft, true, 2.0);
   EXPECT_EQ(t.damping_gain_nms_rad(kLeft), StabilizerParams{}.damping_nms_rad);
@@ -120,7 +119,7 @@ TEST(TerrainAdaptation, AnInheritedOffPlanGainIsTheStabilizers) {
 }
 
 TEST(TerrainAdaptation, ALoadedSoleThatTiltsAfterAnOnPlanLandingGetsTheTiltedGain) {
-  const ReactiveParams rp;
+  const ControllerParams rp;
   TiltedSoles soles(0.02);                 // beyond off_plan_tilt_rad = 0.015
   const double loaded = 0.5 * weight_n();  // beyond ground_follow_min_load (0.3) of the weight
   {
@@ -129,7 +128,7 @@ TEST(TerrainAdaptation, ALoadedSoleThatTiltsAfterAnOnPlanLandingGetsTheTiltedGai
     t.check_tilt(kRight, 2.1, loaded, weight_n(), false, soles.estimator());
     EXPECT_TRUE(t.landed_off_plan(kRight));
     EXPECT_FALSE(t.in_landing_phase(kRight));  // it carries the body already
-    EXPECT_EQ(t.damping_gain_nms_rad(kRight), rp.tilted_damping_nms_rad);
+    EXPECT_EQ(t.damping_gain_nms_rad(kRight), rp.off_plan.tilted_damping_nms_rad);
   }
   {
     // After the window (0.3 s from the touch-down), unloaded, swinging: nothing.
@@ -260,8 +259,8 @@ TEST(TerrainAdaptation, TheEdgeDampingsTurnKeepsThePointTheSoleRestsOnWhereItIs)
   // Turning toe down about the heel lowers the sole centre.
   EXPECT_LT(sole.z(), 0.0);
 
-  ReactiveParams about_centre;
-  about_centre.landing_edge_pivot = false;
+  ControllerParams about_centre;
+  about_centre.landing.edge_pivot = false;
   TerrainAdaptation c = make(about_centre);
   c.on_landing(kRight, true, 2.0);
   Eigen::Vector3d s = sole0;
@@ -320,15 +319,15 @@ TEST(TerrainAdaptation, GroundFollowingNeedsALoadedSoleCentredEnoughAndAGain) {
   TerrainAdaptation off_plan = make();
   off_plan.on_landing(kRight, true, 0.0);
   EXPECT_TRUE(turned(off_plan, loaded, near_rim));
-  StabilizerParams no_gain;
-  no_gain.ground_follow_gain_1_s = 0.0;
-  TerrainAdaptation off = make(ReactiveParams{}, no_gain);
+  ControllerParams no_gain;
+  no_gain.ground_follow.gain_1_s = 0.0;
+  TerrainAdaptation off = make(no_gain);
   EXPECT_FALSE(turned(off, loaded, Eigen::Vector2d::Zero()));
 }
 
 TEST(TerrainAdaptation, WithoutPhaseGainsNothingChanges) {
-  ReactiveParams rp;
-  rp.phase_gains = false;
+  ControllerParams rp;
+  rp.reactive.phase_gains = false;
   TerrainAdaptation t = make(rp);
   EXPECT_FALSE(t.on_landing(kRight, true, 2.0));
   EXPECT_FALSE(t.in_landing_phase(kRight));
@@ -341,6 +340,36 @@ TEST(TerrainAdaptation, WithoutPhaseGainsNothingChanges) {
   double z = 0.0;
   for (int k = 0; k < 20; ++k) t.settle(kRight, 300.0, false, 0.0, kRight, z);
   EXPECT_EQ(z, 0.0);
+}
+
+}  // namespace
+}  // namespace biped::controller
+
+namespace biped::controller {
+namespace {
+
+// Each group beyond the paper has its switch: with it off an off-plan landing starts no landing
+// phase (landing), keeps the stabilizer's gains (off_plan) and no tilt makes it off the plan.
+TEST(TerrainAdaptation, EachGroupsSwitchTurnsItOff) {
+  ControllerParams no_landing;
+  no_landing.landing.enabled = false;
+  TerrainAdaptation a = make(no_landing);
+  EXPECT_TRUE(a.on_landing(kRight, true, 2.0));  // still off the plan ...
+  EXPECT_FALSE(a.in_landing_phase(kRight));      // ... without a landing phase
+  EXPECT_EQ(a.damping_gain_nms_rad(kRight), *OffPlanParams{}.damping_nms_rad);  // the off-plan gains stay
+
+  ControllerParams no_gains;
+  no_gains.off_plan.enabled = false;
+  TerrainAdaptation b = make(no_gains);
+  EXPECT_TRUE(b.on_landing(kRight, true, 2.0));
+  EXPECT_TRUE(b.in_landing_phase(kRight));
+  EXPECT_EQ(b.damping_gain_nms_rad(kRight), StabilizerParams{}.damping_nms_rad);
+  EXPECT_EQ(b.force_difference_damping_ns_m(), StabilizerParams{}.force_difference_damping_ns_m);
+  TerrainAdaptation c = make(no_gains);
+  c.on_landing(kRight, false, 2.0);
+  TiltedSoles soles(0.05);
+  c.check_tilt(kRight, 2.1, 0.5 * weight_n(), weight_n(), false, soles.estimator());
+  EXPECT_FALSE(c.landed_off_plan(kRight));
 }
 
 }  // namespace

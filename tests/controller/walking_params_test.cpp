@@ -38,21 +38,21 @@ TEST(WalkingParams, BadValuesNameTheirKeyAndRange) {
   c.lookahead_steps = 0;
   EXPECT_NE(error_of(c).find("controller.lookahead_steps"), std::string::npos);
   c = ControllerParams{};
-  c.reactive.off_plan_force_difference_damping_ns_m = 5.0;  // at least 10, or inherit
-  EXPECT_NE(error_of(c).find("controller.reactive.off_plan_force_difference_damping_ns_m = 5"), std::string::npos)
+  c.off_plan.force_difference_damping_ns_m = 5.0;  // at least 10, or inherit
+  EXPECT_NE(error_of(c).find("controller.off_plan.force_difference_damping_ns_m = 5"), std::string::npos)
       << error_of(c);
-  c.reactive.off_plan_force_difference_damping_ns_m.reset();  // inherit: the stabilizer's
+  c.off_plan.force_difference_damping_ns_m.reset();  // inherit: the stabilizer's
   EXPECT_EQ(error_of(c), "");
-  c.reactive.off_plan_ground_follow_cop_fraction = 1.5;  // a fraction of the sole
-  EXPECT_NE(error_of(c).find("controller.reactive.off_plan_ground_follow_cop_fraction = 1.5"), std::string::npos)
+  c.off_plan.ground_follow_cop_fraction = 1.5;  // a fraction of the sole
+  EXPECT_NE(error_of(c).find("controller.off_plan.ground_follow_cop_fraction = 1.5"), std::string::npos)
       << error_of(c);
   // 0 is no longer "the stabilizer's" (inherit says that): a fraction above 0.
-  c.reactive.off_plan_ground_follow_cop_fraction = 0.0;
-  EXPECT_NE(error_of(c).find("controller.reactive.off_plan_ground_follow_cop_fraction = 0: expected a number in (0, 1] "
-                             "or inherit (= controller.stabilizer.ground_follow_cop_fraction)"),
+  c.off_plan.ground_follow_cop_fraction = 0.0;
+  EXPECT_NE(error_of(c).find("controller.off_plan.ground_follow_cop_fraction = 0: expected a number in (0, 1] "
+                             "or inherit (= controller.ground_follow.cop_fraction)"),
             std::string::npos)
       << error_of(c);
-  c.reactive.off_plan_ground_follow_cop_fraction.reset();
+  c.off_plan.ground_follow_cop_fraction.reset();
   EXPECT_EQ(error_of(c), "");
   c = ControllerParams{};
   c.reactive.horizontal_release_m = 0.02;  // above horizontal_detect_m: no hysteresis
@@ -82,8 +82,8 @@ TEST(WalkingParams, EveryParameterIsDeclaredOnceWithADoc) {
     EXPECT_EQ(e.key.rfind("controller.", 0), 0u) << e.key;
     if (!e.group) ++fields;
   }
-  EXPECT_EQ(fields, 99u);
-  EXPECT_TRUE(keys.count("controller.reactive.off_plan_damping_nms_rad"));
+  EXPECT_EQ(fields, 105u);  // 99 and, since the additions became groups, `additions` and 5 `enabled`
+  EXPECT_TRUE(keys.count("controller.off_plan.damping_nms_rad"));
   EXPECT_TRUE(keys.count("controller.stabilizer"));
   // Not parameters (set by the code that builds the parts): not declared.
   EXPECT_FALSE(keys.count("controller.swing.dt_s"));
@@ -97,11 +97,39 @@ TEST(WalkingParams, TheOffPlanGainsAreOptionalAndSayWhatTheyInherit) {
     if (e.kind == params::Kind::kOptionalNumber) inherits[e.key] = e.inherits;
   }
   const std::map<std::string, std::string> want = {
-      {"controller.reactive.off_plan_damping_nms_rad", "controller.stabilizer.damping_nms_rad"},
-      {"controller.reactive.off_plan_force_difference_damping_ns_m", "controller.stabilizer.force_difference_damping_ns_m"},
-      {"controller.reactive.off_plan_ground_follow_cop_fraction", "controller.stabilizer.ground_follow_cop_fraction"},
-      {"controller.reactive.tilted_damping_nms_rad", "controller.reactive.off_plan_damping_nms_rad"}};
+      {"controller.off_plan.damping_nms_rad", "controller.stabilizer.damping_nms_rad"},
+      {"controller.off_plan.force_difference_damping_ns_m", "controller.stabilizer.force_difference_damping_ns_m"},
+      {"controller.off_plan.ground_follow_cop_fraction", "controller.ground_follow.cop_fraction"},
+      {"controller.off_plan.tilted_damping_nms_rad", "controller.off_plan.damping_nms_rad"}};
   EXPECT_EQ(inherits, want);
+}
+
+}  // namespace
+}  // namespace biped::controller
+
+namespace biped::controller {
+namespace {
+
+// `additions` selects which of the groups beyond the paper act: none is the paper's method, one
+// name the paper's method plus that one; a group's own `enabled` switches it off in any case.
+TEST(WalkingParams, AdditionsSelectTheGroupsBeyondThePaper) {
+  auto enabled = [](const ControllerParams& c) {
+    return std::vector<bool>{c.release.enabled, c.clearance.enabled, c.landing.enabled, c.off_plan.enabled,
+                             c.ground_follow.enabled};
+  };
+  ControllerParams c;
+  EXPECT_EQ(enabled(c.with_additions_applied()), std::vector<bool>({true, true, true, true, true}));
+  c.additions = "none";
+  EXPECT_EQ(enabled(c.with_additions_applied()), std::vector<bool>({false, false, false, false, false}));
+  c.additions = "landing";
+  EXPECT_EQ(enabled(c.with_additions_applied()), std::vector<bool>({false, false, true, false, false}));
+  c.additions = "all";
+  c.ground_follow.enabled = false;
+  EXPECT_EQ(enabled(c.with_additions_applied()), std::vector<bool>({true, true, true, true, false}));
+  // Only the switches change: the values stay for `biped params` and the log.
+  EXPECT_EQ(c.with_additions_applied().ground_follow.gain_1_s, c.ground_follow.gain_1_s);
+  c.additions = "everything";
+  EXPECT_THROW(c.validate(), InputError);
 }
 
 }  // namespace

@@ -409,6 +409,23 @@ void copy_log_with_metadata(const std::string& in, const std::string& out,
   w.close();
 }
 
+// The parameter names of schema versions 0 and 1 (before the additions had groups of their own).
+void use_version_0_names(std::map<std::string, std::string>& values) {
+  for (const app::KeyRenamed& r : app::param_migrations()[1].renamed) {
+    const auto it = values.find(r.to);
+    if (it == values.end()) continue;
+    values[r.from] = it->second;
+    values.erase(r.to);
+  }
+}
+
+std::string version_0_name(const std::string& key) {
+  for (const app::KeyRenamed& r : app::param_migrations()[1].renamed) {
+    if (r.to == key) return r.from;
+  }
+  return key;
+}
+
 TEST(ReplayParamSchema, ALogOfThisVersionReplaysPlainlyAndSaysNothingOfMigrations) {
   recorder::McapReader r;
   r.open(recorded().log);
@@ -428,12 +445,14 @@ TEST(ReplayParamSchema, ALogFromBeforeVersionsIsMigratedAndReplayedAsAWhatIf) {
   // a key whose default keeps the behaviour.
   const std::string dir = scratch("unversioned");
   const std::string old_log = dir + "/old.mcap";
-  const std::string key = "controller.reactive.landing_edge_pivot";
+  const std::string key = "controller.landing.edge_pivot";
   copy_log_with_metadata(recorded().log, old_log, [&](std::vector<recorder::MetadataRecord>& md) {
     md.erase(std::remove_if(md.begin(), md.end(), [](const auto& m) { return m.name == app::MetadataNames::kParamSchema; }),
              md.end());
     for (recorder::MetadataRecord& m : md) {
-      if (m.name == app::MetadataNames::kParams) m.values.erase(key);
+      if (m.name != app::MetadataNames::kParams) continue;
+      m.values.erase(key);
+      use_version_0_names(m.values);
     }
   });
   const ReplayResult r = replay_log(opts(old_log, {}, dir + "/migrated.mcap"));
@@ -473,7 +492,7 @@ TEST(ReplayParamSchema, AnUnversionedZeroMeaningTheStanceValueReplaysAsInherit) 
   // Before versions `off_plan_damping_nms_rad: 0` meant the stance damping for every foot: the
   // log of such a walk replays bit for bit through the migration to `inherit`.
   const std::string dir = scratch("zero");
-  const std::string k = "controller.reactive.off_plan_damping_nms_rad";
+  const std::string k = "controller.off_plan.damping_nms_rad";
   const std::string stiff = dir + "/stiff.mcap";
   {
     const app::Scenario sc = app::load_scenario(std::string(BIPED_SOURCE_DIR) + "/data/scenarios/flat.yaml",
@@ -486,7 +505,9 @@ TEST(ReplayParamSchema, AnUnversionedZeroMeaningTheStanceValueReplaysAsInherit) 
       md.erase(std::remove_if(md.begin(), md.end(), [](const auto& m) { return m.name == app::MetadataNames::kParamSchema; }),
                md.end());
       for (recorder::MetadataRecord& m : md) {
-        if (m.name == app::MetadataNames::kParams) m.values[k] = "0";
+        if (m.name != app::MetadataNames::kParams) continue;
+        use_version_0_names(m.values);
+        m.values[version_0_name(k)] = "0";
       }
     });
   }
@@ -494,7 +515,8 @@ TEST(ReplayParamSchema, AnUnversionedZeroMeaningTheStanceValueReplaysAsInherit) 
   EXPECT_TRUE(r.params_migrated);
   EXPECT_TRUE(r.identical) << format_replay(r);
   ASSERT_EQ(r.warnings.size(), 1u) << format_replay(r);
-  EXPECT_NE(r.warnings[0].find(k + " = 0 meant the stabilizer's damping_nms_rad"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find(version_0_name(k) + " = 0 meant the stabilizer's damping_nms_rad"), std::string::npos)
+      << r.warnings[0];
 }
 
 TEST(ReplayParamSchema, ALogOfANewerSchemaIsRefusedNamingTheLog) {
