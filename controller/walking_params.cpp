@@ -75,10 +75,12 @@ ContactDetectorParams ReactiveParams::detector() const {
 SupportTimingParams ReactiveParams::timing(double control_period_s) const {
   SupportTimingParams t;
   t.dt_s = control_period_s;
-  // Eq. (16) as the text means it (the rolling time kept), and its mirror for a late contact.
-  t.rule = NextDoubleSupportRule::kKeepRollingEnd;
+  // Eq. (16) as the text means it (the rolling time kept) and its mirror for a late contact, or
+  // as printed.
+  t.rule = early_double_support == "as_printed" ? NextDoubleSupportRule::kPaperEq16 : NextDoubleSupportRule::kKeepRollingEnd;
   t.min_next_double_support_s = min_next_double_support_s;
-  t.late_rule = LateDoubleSupportRule::kShortenByTwiceTheDelay;
+  t.late_rule = late_double_support == "as_printed" ? LateDoubleSupportRule::kPaperEq16
+                                                    : LateDoubleSupportRule::kShortenByTwiceTheDelay;
   t.min_late_double_support_s = min_late_double_support_s;
   // A contact one tick early is early. A late one counts from landing_time_tolerance_s on, as
   // for the landing phase: a landing a few ticks late (a held foot, a small retreat) keeps the

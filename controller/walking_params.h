@@ -108,6 +108,8 @@ struct ReactiveParams {
   double min_next_double_support_s = 0.1;
   double min_late_double_support_s = 0.01;
   double max_extension_s = 0.25;
+  std::string early_double_support = "keep_rolling";
+  std::string late_double_support = "shorten";
   double landing_height_tolerance_m = 0.005;
   double landing_time_tolerance_s = 0.03;
 
@@ -156,6 +158,11 @@ struct ReactiveParams {
     v("min_late_double_support_s", p.min_late_double_support_s, {0.0, 2.0},
       "after a landing later than landing_time_tolerance_s the double support shrinks by twice the delay, to this");
     v("max_extension_s", p.max_extension_s, {0.0, 2.0}, "a late landing is forced after single support was extended this long");
+    v("early_double_support", p.early_double_support, params::OneOf{{"keep_rolling", "as_printed"}},
+      "eq. (16) after an early contact: T_ds + 2 (T_land - T_contact), the rolling time the text keeps; as_printed: "
+      "2 (T_land - T_contact)");
+    v("late_double_support", p.late_double_support, params::OneOf{{"shorten", "as_printed"}},
+      "eq. (16) after a late contact: T_ds - 2 (T_contact - T_land), floored; as_printed: T_ds");
     v("landing_height_tolerance_m", p.landing_height_tolerance_m, {0.0, 0.5},
       "off the planned ground: a landing this far above or below the planned height ...");
     v("landing_time_tolerance_s", p.landing_time_tolerance_s, {0.0, 1.0}, "... or this far off the planned time");

@@ -137,6 +137,10 @@ controller:
     min_late_double_support_s: 0.01
     # a late landing is forced after single support was extended this long  (s, [0, 2])
     max_extension_s: 0.25
+    # eq. (16) after an early contact: T_ds + 2 (T_land - T_contact), the rolling time the text keeps; as_printed: 2 (T_land - T_contact)  (one of keep_rolling | as_printed)
+    early_double_support: keep_rolling
+    # eq. (16) after a late contact: T_ds - 2 (T_contact - T_land), floored; as_printed: T_ds  (one of shorten | as_printed)
+    late_double_support: shorten
     # off the planned ground: a landing this far above or below the planned height ...  (m, [0, 0.5])
     landing_height_tolerance_m: 0.005
     # ... or this far off the planned time  (s, [0, 1])

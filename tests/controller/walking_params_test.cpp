@@ -82,7 +82,7 @@ TEST(WalkingParams, EveryParameterIsDeclaredOnceWithADoc) {
     EXPECT_EQ(e.key.rfind("controller.", 0), 0u) << e.key;
     if (!e.group) ++fields;
   }
-  EXPECT_EQ(fields, 105u);  // 99 and, since the additions became groups, `additions` and 5 `enabled`
+  EXPECT_EQ(fields, 107u);  // 99; since the additions became groups, `additions` and 5 `enabled`; the eq. (16) rules
   EXPECT_TRUE(keys.count("controller.off_plan.damping_nms_rad"));
   EXPECT_TRUE(keys.count("controller.stabilizer"));
   // Not parameters (set by the code that builds the parts): not declared.
@@ -129,6 +129,34 @@ TEST(WalkingParams, AdditionsSelectTheGroupsBeyondThePaper) {
   // Only the switches change: the values stay for `biped params` and the log.
   EXPECT_EQ(c.with_additions_applied().ground_follow.gain_1_s, c.ground_follow.gain_1_s);
   c.additions = "everything";
+  EXPECT_THROW(c.validate(), InputError);
+}
+
+}  // namespace
+}  // namespace biped::controller
+
+namespace biped::controller {
+namespace {
+
+// Eq. (16) as the text means it (the default) or as printed, after an early and a late contact.
+TEST(WalkingParams, TheDoubleSupportRulesOfEq16AreOneKeyEach) {
+  ReactiveParams r;
+  EXPECT_EQ(r.timing(kControlPeriod_s).rule, NextDoubleSupportRule::kKeepRollingEnd);
+  EXPECT_EQ(r.timing(kControlPeriod_s).late_rule, LateDoubleSupportRule::kShortenByTwiceTheDelay);
+  r.early_double_support = "as_printed";
+  r.late_double_support = "as_printed";
+  EXPECT_EQ(r.timing(kControlPeriod_s).rule, NextDoubleSupportRule::kPaperEq16);
+  EXPECT_EQ(r.timing(kControlPeriod_s).late_rule, LateDoubleSupportRule::kPaperEq16);
+  // An early contact 0.2 s before a planned landing at 0.7 s with T_ds 0.2 s: as printed the next
+  // double support is 2 (T_land - T_contact) = 0.4 s; the default keeps the rolling: 0.6 s.
+  const SupportTiming t{0.7, 0.7, 0.2, 0.7};
+  const double printed = update_support_timing(t, 0.5, 0.5, r.timing(kControlPeriod_s)).timing.next_double_support_s;
+  const double kept = update_support_timing(t, 0.5, 0.5, ReactiveParams{}.timing(kControlPeriod_s)).timing.next_double_support_s;
+  EXPECT_NEAR(printed, 0.4, 1e-12);
+  EXPECT_NEAR(kept, 0.6, 1e-12);
+  r.late_double_support = "twice";
+  ControllerParams c;
+  c.reactive = r;
   EXPECT_THROW(c.validate(), InputError);
 }
 
