@@ -2,7 +2,7 @@
 # sweep/, each of which it links directly.
 find_package(CLI11 REQUIRED)
 
-add_executable(biped main.cpp cmd_log.cpp cmd_plot.cpp cmd_replay.cpp cmd_calib.cpp cmd_sweep.cpp cmd_params.cpp)
+add_executable(biped main.cpp cmd_log.cpp cmd_plot.cpp cmd_replay.cpp cmd_calib.cpp cmd_sweep.cpp cmd_params.cpp cmd_tune.cpp)
 target_compile_options(biped PRIVATE ${BIPED_WARNINGS})
 biped_include_root(cli_include_root cli ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(biped PRIVATE ${cli_include_root})  # "cli/commands.h"

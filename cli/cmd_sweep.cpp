@@ -55,7 +55,7 @@ void add_sweep_command(CLI::App& cli, int& rc) {
   static std::string suite_path, out, shard = "0/1";
   static std::vector<std::string> sets;
   static int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  static bool resume = false;
+  static bool resume = false, record = false;
   static double case_timeout = 0.0;
   auto* cmd = cli.add_subcommand(
       "sweep",
@@ -67,6 +67,7 @@ void add_sweep_command(CLI::App& cli, int& rc) {
   cmd->add_option("--set", sets, "override key=value for every case, before each variant's own (repeatable)");
   cmd->add_option("--shard", shard, "run only shard I of N: the cases whose index % N == I (default 0/1)");
   cmd->add_flag("--resume", resume, "keep the folder's results and walk only the cases without one");
+  cmd->add_flag("--record", record, "also write each case's walk log, DIR/logs/<case id, / as __>.mcap");
   cmd->add_option("--case-timeout", case_timeout,
                   "wall-clock limit of one case, s (default 30 + 10 x its simulated duration); past it the case is an error")
       ->check(CLI::Range(0.0, 1e6));
@@ -83,6 +84,7 @@ void add_sweep_command(CLI::App& cli, int& rc) {
     o.resume = resume;
     o.case_timeout_s = case_timeout;
     o.progress = isatty(fileno(stderr)) != 0;
+    if (record) o.log_dir = o.out_dir + "/logs";
     std::printf("sweep %s: %zu cases (%zu variants)%s, %d at once -> %s\n", s.name.c_str(), s.cases.size(), s.variants.size(),
                 n > 1 ? (", shard " + shard).c_str() : "", jobs, o.out_dir.c_str());
     std::fflush(stdout);

@@ -25,6 +25,9 @@ void add_params_command(CLI::App& cli, int& rc);
 /// Adds `biped sweep` and its subcommands (cmd_sweep.cpp).
 void add_sweep_command(CLI::App& cli, int& rc);
 
+/// Adds `biped tune` and its subcommands (cmd_tune.cpp).
+void add_tune_command(CLI::App& cli, int& rc);
+
 /// Adds `biped plot` (cmd_plot.cpp).
 void add_plot_command(CLI::App& cli, int& rc);
 

@@ -159,6 +159,7 @@ int main(int argc, char** argv) {
 
   add_log_commands(cli, rc);
   add_sweep_command(cli, rc);
+  add_tune_command(cli, rc);
   add_params_command(cli, rc);
 
   // An unknown first word is named, with the commands there are (CLI11 would only say that an

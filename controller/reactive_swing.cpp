@@ -149,7 +149,7 @@ Reaction ReactiveSwing::react(const ReactiveInput& in, WalkSchedule& schedule, c
         } else if (!retreating_) {  // retreating (retreat_at_release_deadline): a release changes nothing
           horizontal_released(k, axis, e.value, in, schedule, r, events);
         }
-      } else if (e.kind == ContactEventKind::kDetected && rp.update_timing) {
+      } else if (e.kind == ContactEventKind::kDetected && rp.update_timing && !rp.observe_only) {
         vertical_detected(k, in, schedule, r, events);
       }
     }
@@ -163,7 +163,8 @@ void ReactiveSwing::retreat_at_deadline(const Tick& k, WalkSchedule& schedule, R
   // a release that may not come while its toe scrapes along the obstacle's top edge.
   const ReactiveParams& rp = params_;
   const ReleaseParams& rl = release_;
-  if (!(rp.swing_replan && rl.enabled && rl.retreat_at_deadline && record_.collided && !record_.release_acted &&
+  if (!(rp.swing_replan && !rp.observe_only && rl.enabled && rl.retreat_at_deadline && record_.collided &&
+        !record_.release_acted &&
         k.phase_end_s - k.t_s < rl.min_time_to_landing_s)) {
     return;
   }
@@ -197,7 +198,7 @@ void ReactiveSwing::horizontal_detected(const Tick& k, int axis, double value, c
   c.time_s = k.t_s;
   record_.collided = true;
   c.direction = swing_.target_m()[axis] >= command_m_[axis] ? 1.0 : -1.0;
-  if (rp.swing_replan && swing_.on_horizontal_contact(axis) && rp.replan_on_contact) {
+  if (rp.swing_replan && !rp.observe_only && swing_.on_horizontal_contact(axis) && rp.replan_on_contact) {
     // Key component 2: the landing position goes to the pattern generator as soon as the contact
     // is detected: the foot lands where it stopped unless it is released.
     const double floor = in.planned_soles_m[static_cast<std::size_t>(1 - f)][axis] + c.direction * rp.replan_min_step_m;
@@ -213,6 +214,10 @@ void ReactiveSwing::horizontal_released(const Tick& k, int axis, double value, c
                                         WalkSchedule& schedule, Reaction& r, const EventSink& events) {
   const ReactiveParams& rp = params_;
   const ReleaseParams& rl = release_;
+  if (rp.observe_only) {  // logged, not acted on
+    events.add(EventKind::kHorizontalRelease, k.foot, axis, value, command_m_, swing_.target_m());
+    return;
+  }
   if (rp.swing_replan && rl.enabled && k.phase_end_s - k.t_s < rl.min_time_to_landing_s) {
     // Too close to the planned landing to carry the foot over what it hit: it is not released
     // and lands where it is (the paper's 3 cm case). It has sprung forward as the contact force
@@ -293,7 +298,7 @@ Eigen::Vector3d ReactiveSwing::on_landing(int foot, const Eigen::Vector3d& posit
   ft.x_c.setZero();
   ft.admittance.reset();
   ft.detector.reset(true);
-  if (params_.swing_replan) {
+  if (params_.swing_replan && !params_.observe_only) {
     // Stopped by something and not carried over it: remember it for this foot's next swing.
     ft.obstacle.valid = record_.collided && !record_.release_acted;
     ft.obstacle.at_m = position_m.head<2>();

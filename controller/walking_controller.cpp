@@ -135,6 +135,7 @@ void WalkingController::advance_phase(double t_s, const EventSink& events) {
   if (!schedule_.phase_over()) return;
   const bool extend = schedule_.current().type == WalkPhase::kSingleSupport &&
                       reactive_.swing_mode() != FootMode::kTouchdown && params_.reactive.update_timing &&
+                      !params_.reactive.observe_only &&
                       schedule_.ticks_past_planned_landing() < to_ticks(params_.reactive.max_extension_s);
   if (extend) {
     schedule_.extend_by_one_tick();

@@ -91,6 +91,7 @@ struct ReactiveParams {
   bool phase_gains = true;
   bool swing_replan = true;
   bool update_timing = true;
+  bool observe_only = false;
   double swing_mass_kg = 1.5;
   double swing_damping_ns_m = 150.0;
   double swing_stiffness_n_m = 1500.0;
@@ -134,6 +135,9 @@ struct ReactiveParams {
     v("swing_replan", p.swing_replan, "ablation switch: stop on a collision, retarget on its release (Section III-B)");
     v("update_timing", p.update_timing,
       "ablation switch: end single support at an early contact, extend it while none comes (eqs. (15)-(16))");
+    v("observe_only", p.observe_only,
+      "the detection (eqs. (22)-(23)) runs and is logged, but nothing acts on it: no stop, release, replan, early or "
+      "extended landing (probe walks for biped tune)");
     v("swing_mass_kg", p.swing_mass_kg, {0.01, 100.0}, "M of eq. (17): the swing foot's admittance, x and y");
     v("swing_damping_ns_m", p.swing_damping_ns_m, {0.0, 1e5}, "D_T of eq. (17)");
     v("swing_stiffness_n_m", p.swing_stiffness_n_m, {0.0, 1e6}, "K_T of eq. (17)");

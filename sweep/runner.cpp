@@ -303,10 +303,18 @@ json error_line(const Case& c, const std::string& message) {
   return j;
 }
 
-json walk_case(const Case& c, app::WalkSummary* summary) {
+std::string case_log_name(const std::string& id) {
+  std::string name;
+  for (std::size_t i = 0; i < id.size(); ++i) name += id[i] == '/' ? std::string("__") : std::string(1, id[i]);
+  return name + ".mcap";
+}
+
+json walk_case(const Case& c, app::WalkSummary* summary, const std::string& log_path) {
   const app::Scenario sc = app::scenario_from_text(c.scenario_yaml, "case " + c.id);
   const app::ParamSet params = app::load_params_for(sc);
-  const app::WalkSummary s = app::run_walk(sc, params, model_for(sc.robot.urdf_path), app::WalkOptions{});
+  app::WalkOptions wo;
+  wo.log_path = log_path;
+  const app::WalkSummary s = app::run_walk(sc, params, model_for(sc.robot.urdf_path), wo);
   if (summary) *summary = s;
   return result_line(c, s);
 }
@@ -320,6 +328,10 @@ SweepRun run_sweep(const Suite& suite, const SweepOptions& o) {
   std::error_code ec;
   fs::create_directories(o.out_dir + "/" + kWork, ec);
   if (ec) throw InputError(o.out_dir + ": cannot create the results folder (" + ec.message() + ")");
+  if (!o.log_dir.empty()) {
+    fs::create_directories(o.log_dir, ec);
+    if (ec) throw InputError(o.log_dir + ": cannot create the log folder (" + ec.message() + ")");
+  }
   const json want = manifest(suite, o.shard_index, o.shard_count);
   check_manifest(o.out_dir, want);
   std::vector<json> done = read_results(o.out_dir);
@@ -424,7 +436,7 @@ SweepRun run_sweep(const Suite& suite, const SweepOptions& o) {
         if (nfd >= 0) dup2(nfd, 1);
         int rc = 0;
         try {
-          const json j = walk_case(c);
+          const json j = walk_case(c, nullptr, o.log_dir.empty() ? "" : o.log_dir + "/" + case_log_name(c.id));
           std::ofstream out(base + ".json.tmp", std::ios::binary);
           out << j.dump();
           out.close();

@@ -32,7 +32,13 @@ struct SweepOptions {
   /// Wall-clock limit of one case, s; 0: 30 s + 10 x the scenario's simulated duration.
   double case_timeout_s = 0.0;
   bool progress = false;        ///< a progress line on stderr
+  /// Each case's walk log (MCAP) into this folder, as case_log_name(id); empty: no logs (the
+  /// results are the same either way).
+  std::string log_dir;
 };
+
+/// The log file name of case `id` in SweepOptions::log_dir: the id with '/' as "__", ".mcap".
+std::string case_log_name(const std::string& id);
 
 /// What a run did.
 struct SweepRun {
@@ -54,7 +60,7 @@ SweepRun run_sweep(const Suite& suite, const SweepOptions& options);
 
 /// Walks one case in this process and returns its result line (without wall_time_s). `summary`
 /// receives the walk's summary when not null.
-nlohmann::ordered_json walk_case(const Case& c, app::WalkSummary* summary = nullptr);
+nlohmann::ordered_json walk_case(const Case& c, app::WalkSummary* summary = nullptr, const std::string& log_path = "");
 
 /// The result line of a case from its walk's summary: id, variant, outcome (walked / fell /
 /// timeout), the summary's figures, the first collision and, for the phase map, its cell.

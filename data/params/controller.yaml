@@ -103,6 +103,8 @@ controller:
     swing_replan: true
     # ablation switch: end single support at an early contact, extend it while none comes (eqs. (15)-(16))
     update_timing: true
+    # the detection (eqs. (22)-(23)) runs and is logged, but nothing acts on it: no stop, release, replan, early or extended landing (probe walks for biped tune)
+    observe_only: false
     # M of eq. (17): the swing foot's admittance, x and y  (kg, [0.01, 100])
     swing_mass_kg: 1.5
     # D_T of eq. (17)  (N s/m, [0, 100000])

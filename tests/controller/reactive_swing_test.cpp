@@ -297,3 +297,39 @@ TEST(ReactiveSwing, TheSwingComesDownToTheMeanHeightOfTheFeet) {
 
 }  // namespace
 }  // namespace biped::controller
+
+namespace biped::controller {
+namespace {
+
+// Observe-only (probe walks for biped tune): the detection runs and its decisions are logged, but
+// nothing acts on them: the foot is not stopped, the landing does not move, a vertical contact
+// does not end the single support.
+TEST(ReactiveSwing, ObservingOnlyDetectsAndLogsButDoesNotAct) {
+  ReactiveParams rp;
+  rp.observe_only = true;
+  SwingRig rig(rp);
+  rig.until_airborne();
+  const Eigen::Vector3d planned_target = rig.schedule.landing_footprint().sole_m;
+  Reaction r;
+  for (int k = 0; k < 30 && !rig.log.has(EventKind::kHorizontalContact); ++k) r = rig.step(kObstacle);
+  ASSERT_TRUE(rig.log.has(EventKind::kHorizontalContact));
+  EXPECT_TRUE(rig.reactive.detector(kRight).horizontal_contact(0));
+  EXPECT_EQ(rig.reactive.swing_mode(), FootMode::kSwing);  // not held
+  EXPECT_FALSE(r.replan);
+  EXPECT_EQ(rig.schedule.landing_footprint().sole_m, planned_target);
+  // The obstacle gone, the release is logged and changes nothing either.
+  for (int k = 0; k < 40 && !rig.log.has(EventKind::kHorizontalRelease); ++k) r = rig.step(Eigen::Vector3d::Zero());
+  EXPECT_TRUE(rig.log.has(EventKind::kHorizontalRelease));
+  EXPECT_EQ(rig.schedule.landing_footprint().sole_m, planned_target);
+  // In the descent a vertical contact is detected, no landing.
+  while (rig.reactive.swing().vertical_phase() != VerticalPhase::kDescent) rig.step(Eigen::Vector3d::Zero());
+  const int ticks = rig.schedule.current().ticks;
+  for (int k = 0; k < 5; ++k) r = rig.step(Eigen::Vector3d(0.0, 0.0, 100.0));
+  EXPECT_TRUE(rig.reactive.detector(kRight).vertical_contact());
+  EXPECT_EQ(r.landed_foot, -1);
+  EXPECT_NE(rig.reactive.swing_mode(), FootMode::kTouchdown);
+  EXPECT_EQ(rig.schedule.current().ticks, ticks);
+}
+
+}  // namespace
+}  // namespace biped::controller
