@@ -361,6 +361,7 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
     }
     s.min_waist_height_m = std::min(s.min_waist_height_m, t.X_W_waist.translation().z());
     s.ik_failures = out.telemetry.ik_failures;
+    s.solver_messages = sim.solver_messages();
     if (options.progress && t.time_s >= next_progress) {
       std::fprintf(stderr, "\r  t = %6.2f / %.2f s  %-30s steps %d/%d ", t.time_s, scenario.duration_s,
                    phase_name(out.telemetry.phase, out.telemetry.swing_foot), ctrl.steps_completed(),
@@ -477,6 +478,7 @@ std::string summary_json(const WalkSummary& s) {
   j["min_waist_height_m"] = s.min_waist_height_m;
   j["max_zmp_outside_support_m"] = s.max_zmp_outside_m;
   j["ik_failures"] = s.ik_failures;
+  j["solver_messages"] = s.solver_messages;
   nlohmann::ordered_json ev = nlohmann::ordered_json::array();
   for (const controller::Event& e : s.events) {
     nlohmann::ordered_json o;

@@ -56,6 +56,9 @@ struct WalkSummary {
   double max_zmp_outside_m = 0.0;   ///< largest distance of the measured ZMP outside the stance soles' hull, 50 ms or more from a phase change
   std::uint64_t ticks = 0;
   std::uint64_t ik_failures = 0;
+  /// Messages the physics engine printed (solver warnings such as "LCP internal error": the
+  /// step's contact forces were then not a solution): 0 in a sound simulation.
+  std::uint64_t solver_messages = 0;
   std::vector<controller::Event> events;
   /// Per landing of a swing: when the foot really touched the ground (ground truth: the end of
   /// the first control period, after the foot had left the ground, in which its contact force

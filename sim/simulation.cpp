@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 #include <mutex>
 #include <sstream>
 
@@ -13,11 +15,25 @@
 namespace biped::sim {
 namespace {
 
+// ODE's messages (solver warnings such as "LCP internal error") go to stderr as ODE prints them
+// and are counted for the simulation stepping on this thread.
+thread_local std::uint64_t* t_solver_messages = nullptr;
+
+void count_ode_message(int number, const char* format, va_list args) {
+  std::fprintf(stderr, "ODE Message %d: ", number);
+  std::vfprintf(stderr, format, args);
+  std::fprintf(stderr, "\n");
+  if (t_solver_messages != nullptr) ++*t_solver_messages;
+}
+
 // ODE must be initialised once per process and its per-thread data allocated in every thread
 // that steps a world (so simulations on several threads do not interfere).
 void ensure_ode_ready() {
   static std::once_flag once;
-  std::call_once(once, [] { dInitODE2(0); });
+  std::call_once(once, [] {
+    dInitODE2(0);
+    dSetMessageHandler(&count_ode_message);
+  });
   thread_local bool allocated = false;
   if (!allocated) {
     dAllocateODEDataForThread(dAllocateMaskAll);
@@ -239,6 +255,7 @@ void Simulation::build_bodies() {
   feedback_foot_.resize(capacity);
   feedback_point_.resize(capacity);
   feedback_body_.resize(capacity);
+  pending_contacts_.reserve(capacity);
 }
 
 Eigen::Isometry3d Simulation::body_link_pose(int body) const {
@@ -356,28 +373,47 @@ void Simulation::near_callback(void* data, dGeomID o1, dGeomID o2) {
   if (dGeomGetBody(robot) == nullptr) std::swap(robot, env);
   if (dGeomGetBody(robot) == nullptr) return;
   const GeomTag* tag = static_cast<const GeomTag*>(dGeomGetData(robot));
-  const ContactParams& cp = self->setup_.params.contact;
   dContactGeom cg[64];
-  const int n = dCollide(robot, env, cp.max_contacts_per_pair, cg, sizeof(dContactGeom));
-  const double h = self->setup_.params.physics_step_s;
+  const int n = dCollide(robot, env, self->setup_.params.contact.max_contacts_per_pair, cg, sizeof(dContactGeom));
+  for (int i = 0; i < n; ++i) {
+    // dCollide's normal points from its second argument into its first; body1 = robot.
+    PendingContact c{cg[i], dGeomGetBody(robot), tag->foot, tag->body};
+    if (!self->merge_duplicate_contact(c)) self->pending_contacts_.push_back(c);
+  }
+}
+
+bool Simulation::merge_duplicate_contact(const PendingContact& c) {
+  for (PendingContact& kept : pending_contacts_) {
+    if (kept.body != c.body) continue;
+    const Eigen::Vector3d dp = vec(kept.geom.pos) - vec(c.geom.pos);
+    if (dp.norm() >= kDuplicateContactDistance_m) continue;
+    if (vec(kept.geom.normal).dot(vec(c.geom.normal)) < kDuplicateContactNormalCos) continue;
+    if (c.geom.depth > kept.geom.depth) kept = c;
+    return true;
+  }
+  return false;
+}
+
+void Simulation::create_contact_joints() {
+  const ContactParams& cp = setup_.params.contact;
+  const double h = setup_.params.physics_step_s;
   const double erp = h * cp.stiffness_n_m / (h * cp.stiffness_n_m + cp.damping_ns_m);
   const double cfm = 1.0 / (h * cp.stiffness_n_m + cp.damping_ns_m);
-  for (int i = 0; i < n; ++i) {
-    if (self->feedback_used_ >= static_cast<int>(self->feedback_.size())) return;  // capacity sized generously
+  for (const PendingContact& p : pending_contacts_) {
+    if (feedback_used_ >= static_cast<int>(feedback_.size())) break;  // capacity sized generously
     dContact c{};
     c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
     c.surface.mu = cp.friction_mu;
     c.surface.soft_erp = erp;
     c.surface.soft_cfm = cfm;
-    c.geom = cg[i];
-    // dCollide's normal points from its second argument into its first; keep body1 = robot.
-    dJointID j = dJointCreateContact(self->world_, self->contact_group_, &c);
-    dJointAttach(j, dGeomGetBody(robot), nullptr);
-    const int k = self->feedback_used_++;
-    dJointSetFeedback(j, &self->feedback_[static_cast<std::size_t>(k)]);
-    self->feedback_foot_[static_cast<std::size_t>(k)] = tag->foot;
-    self->feedback_body_[static_cast<std::size_t>(k)] = tag->body;
-    self->feedback_point_[static_cast<std::size_t>(k)] = Eigen::Vector3d(cg[i].pos[0], cg[i].pos[1], cg[i].pos[2]);
+    c.geom = p.geom;
+    dJointID j = dJointCreateContact(world_, contact_group_, &c);
+    dJointAttach(j, p.robot_body, nullptr);
+    const std::size_t k = static_cast<std::size_t>(feedback_used_++);
+    dJointSetFeedback(j, &feedback_[k]);
+    feedback_foot_[k] = p.foot;
+    feedback_body_[k] = p.body;
+    feedback_point_[k] = vec(p.geom.pos);
   }
 }
 
@@ -445,19 +481,23 @@ void Simulation::physics_step(double alpha) {
     h.lever_W_m = vec(anchor) - vec(dBodyGetPosition(dJointGetBody(h.joint, 0)));
   }
   feedback_used_ = 0;
+  pending_contacts_.clear();
   dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space_), reinterpret_cast<dGeomID>(env_space_), this,
                  &Simulation::near_callback);
+  create_contact_joints();
   if (unbounded_servos_) save_bodies();
   for (;;) {
     if (push_active_) {
       dBodyAddForceAtPos(bodies_[0].body, push_force_.x(), push_force_.y(), push_force_.z(), push_point_.x(),
                          push_point_.y(), push_point_.z());
     }
+    t_solver_messages = &solver_messages_;
     if (setup_.params.stepper == "quick_step") {
       dWorldQuickStep(world_, setup_.params.physics_step_s);
     } else {
       dWorldStep(world_, setup_.params.physics_step_s);
     }
+    t_solver_messages = nullptr;
     // An unbounded motor that needed more than its effort: bound it and solve the step again
     // from the same state (and the same contacts). The bounded set only grows, so this ends;
     // the result is the solution with every motor bounded.

@@ -90,6 +90,9 @@ class Simulation {
   /// Physics steps so far that were solved a second time because an unbounded servo would have
   /// exceeded its torque limit (diagnostics and tests).
   std::uint64_t repeated_physics_steps() const { return repeated_steps_; }
+  /// Messages ODE printed while this simulation stepped (solver warnings such as "LCP internal
+  /// error"); each also goes to stderr as ODE prints it.
+  std::uint64_t solver_messages() const { return solver_messages_; }
 
   /// Test only: a constant external force (world frame, N) applied at `point_W` (world) on the
   /// waist body at every physics step until cleared. Used by the sensor tests; no command uses it.
@@ -127,6 +130,20 @@ class Simulation {
     dVector3 linear_velocity;
     dVector3 angular_velocity;
   };
+  /// A contact point found by the collision pass, before its joint is made.
+  struct PendingContact {
+    dContactGeom geom;
+    dBodyID robot_body = nullptr;
+    int foot = -1;
+    int body = -1;
+  };
+  /// Two contact points of one body closer than this, with normals within about 1 degree, are
+  /// one contact: ODE's box-trimesh collider reports a point on an edge shared by two triangles
+  /// (a tile top's diagonal, a rim) once per triangle, and two identical constraint rows make the
+  /// Dantzig LCP degenerate ("LCP internal error, s <= 0"; the rows after the failure then get
+  /// no force in that step).
+  static constexpr double kDuplicateContactDistance_m = 1e-4;
+  static constexpr double kDuplicateContactNormalCos = 0.99985;
   struct GeomTag {
     int foot = -1;  ///< Foot index for sole geoms, -1 otherwise
     int body = -1;
@@ -141,6 +158,11 @@ class Simulation {
   void sample_sensors();
   void sample_truth();
   static void near_callback(void* data, dGeomID o1, dGeomID o2);
+  /// True when c is a duplicate of a contact already found for the same body (the deeper one
+  /// is kept).
+  bool merge_duplicate_contact(const PendingContact& c);
+  /// One contact joint per pending contact, with the surface of ContactParams.
+  void create_contact_joints();
   Eigen::Isometry3d body_link_pose(int body) const;
   Eigen::Vector3d imu_velocity_world() const;
 
@@ -166,6 +188,7 @@ class Simulation {
   std::vector<Eigen::Vector3d> feedback_point_;
   std::vector<int> feedback_body_;
   int feedback_used_ = 0;
+  std::vector<PendingContact> pending_contacts_;  ///< this physics step's contacts, duplicates merged
 
   std::array<int, 2> foot_link_{};
   std::array<dJointID, 2> ankle_hinge_{};          ///< hinge between each foot and the leg above it
@@ -173,6 +196,7 @@ class Simulation {
   std::vector<dJointFeedback> hinge_feedback_;     ///< what each hinge transmits (hinges_ order)
   std::vector<BodyState> saved_bodies_;            ///< state at the start of the physics step
   bool unbounded_servos_ = false;                  ///< world_step and not servo.always_bounded
+  std::uint64_t solver_messages_ = 0;
   std::uint64_t repeated_steps_ = 0;               ///< physics steps solved again with more bounded servos
   std::array<Eigen::Vector3d, 2> acc_ft_force_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::array<Eigen::Vector3d, 2> acc_ft_torque_origin_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};

@@ -28,13 +28,6 @@ WalkRun walk(const std::string& scenario_file, const std::vector<std::string>& s
   return r;
 }
 
-// The ground following's lead before it also turned a sole that landed off the plan with its
-// centre of pressure on the rim (off_plan_lead_at_rim): ablations found without it pin it where
-// with it the ablated variant walks too, and check the default on its own (measured: the
-// hole's, the sideways slope's tilt test, the ramp's centre pivot, outward_tiles', tile_rims'
-// and random_tiles').
-const std::string kLeadBefore = "controller.off_plan.lead_at_rim=false";
-
 // No fall, and every planned step taken.
 void expect_every_step(const WalkSummary& s) {
   EXPECT_FALSE(s.fell) << "fell at " << s.fall_time_s << " s";
@@ -500,16 +493,15 @@ TEST(Reactive, RandomTileFieldIsWalkedWithTheSofterDampingOffThePlan) {
 
 // rim_pivot.yaml: a random tile field (fresh seed 1028). The right sole lands on a warped tile
 // and in its single support rests on its outer rim while the stabilizer asks for its centre of
-// pressure further in: the sole pivots there. With the ground following's lead on such a sole
-// too (off_plan_lead_at_rim, the default) the ankle turns with it and every step is taken (tilt
-// 1.4 deg, measured); with the lead only where the ground following engages, the body rolls
-// with the sole and the robot falls.
-TEST(Reactive, ASolePivotingOnItsRimTurnsWithTheLeadAndTheBodyStaysUpright) {
+// pressure further in: the sole pivots there, touching two of the tile's triangles at their
+// shared edge, the worst case of duplicated contact points found (an "LCP internal error" at
+// 12.7 s while each was a contact of its own). Every step is taken, the body stays upright and
+// the solver never complains.
+TEST(Reactive, ASolePivotingOnItsRimIsWalkedAndTheSolverNeverComplains) {
   const WalkRun method = walk("data/scenarios/rim_pivot.yaml", {});
   expect_every_step(method.summary);
   EXPECT_LT(method.summary.max_tilt_deg, 3.0);
-  const WalkRun before = walk("data/scenarios/rim_pivot.yaml", {kLeadBefore});
-  EXPECT_TRUE(before.summary.fell);
+  EXPECT_EQ(method.summary.solver_messages, 0u);
 }
 
 // landing_height_from_feet (on by default): each swing comes down to the mean height of the
@@ -563,6 +555,7 @@ TEST(Reactive, AFootBelowTheStanceFootRisesToItsHeightBeforeItMovesForward) {
 TEST(Reactive, RoughFieldIsWalked) {
   const WalkRun r = walk("data/scenarios/rough.yaml", {});
   expect_every_step(r.summary);
+  EXPECT_EQ(r.summary.solver_messages, 0u);
   EXPECT_FALSE(events_of(r.summary, kRight, EventKind::kHorizontalContact).empty());
 }
 

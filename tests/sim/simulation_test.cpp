@@ -136,6 +136,36 @@ TEST(Terrain, TheRobotStandsTwoCentimetresHigherOnATwoCentimetreTile) {
   EXPECT_LT(tilt_deg(b.truth().X_W_waist), 0.5);
 }
 
+// A sole resting across the diagonal of a sloped tile's top touches both of its triangles;
+// ODE's box-trimesh collider reports the points on their shared edge once per triangle. Each
+// point must be one contact (two identical constraint rows make the LCP degenerate: "LCP
+// internal error"), and the solver never complains.
+TEST(Contacts, ASoleAcrossATilesDiagonalHasNoDuplicatePointsAndTheSolverNoWarning) {
+  SimSetup s = standing_setup(UpperBody::kLocked);
+  // 1 cm rise over 1 m toward +x, both triangles coplanar; the diagonal y = x runs under both soles.
+  s.terrain.push_back(TerrainTile{{0.0, 0.0}, 1.0, {0.0, 0.01, 0.01, 0.0}});
+  Simulation sim(model(), s);
+  int most_points = 0;
+  for (int k = 0; k < 400; ++k) {
+    sim.step(hold());
+    const GroundTruth& truth = sim.truth();
+    for (std::size_t f = 0; f < 2; ++f) {
+      const int n = std::min(truth.contact_count[f], kMaxTruthContacts);
+      most_points = std::max(most_points, n);
+      for (int i = 0; i < n; ++i) {
+        for (int j = i + 1; j < n; ++j) {
+          const double d = (truth.contact_points_m[f][static_cast<std::size_t>(i)] -
+                            truth.contact_points_m[f][static_cast<std::size_t>(j)]).norm();
+          ASSERT_GT(d, 1e-4) << "tick " << k << ", foot " << f << ": points " << i << " and " << j;
+        }
+      }
+    }
+  }
+  EXPECT_GE(most_points, 4);  // the soles do rest on the tile
+  EXPECT_EQ(sim.solver_messages(), 0u);
+  EXPECT_LT(tilt_deg(sim.truth().X_W_waist), 1.0);
+}
+
 TEST(Sensors, AccelerometerReadsPlusGUpwardAtRest) {
   Simulation sim(model(), standing_setup(UpperBody::kLocked));
   const JointCommand c = hold();
