@@ -519,6 +519,11 @@ std::string describe_value_type(ParamKind kind, const std::vector<ParamKind>& it
 
 }  // namespace
 
+void ParamSet::remove(const std::string& key) {
+  find(key);  // throws when absent
+  values_.erase(key);
+}
+
 void ParamSet::rename(const std::string& from, const std::string& to, const std::string& note) {
   const Value v = find(from);
   values_.erase(from);

@@ -73,6 +73,9 @@ class ParamSet {
   /// `note`. Throws InputError when `from` is absent.
   void rename(const std::string& from, const std::string& to, const std::string& note);
 
+  /// Removes a key and its value. Throws InputError when it is absent.
+  void remove(const std::string& key);
+
   /// True when the key is defined.
   bool has(const std::string& key) const { return values_.count(key) != 0; }
   /// Number of keys.

@@ -42,6 +42,7 @@ const std::vector<ParamMigration>& param_migrations() {
             "the stabilizer's ground_follow_cop_fraction"},
            {"controller.reactive.tilted_damping_nms_rad", 0.0, "inherit", "off_plan_damping_nms_rad"},
        },
+       {},
        {}},
       {1,
        "the additions beyond the paper left controller.reactive and controller.stabilizer for groups of their "
@@ -84,6 +85,18 @@ const std::vector<ParamMigration>& param_migrations() {
            {"controller.stabilizer.ground_follow_lead", "controller.ground_follow.lead"},
            {"controller.stabilizer.ground_follow_min_load", "controller.ground_follow.min_load"},
            {"controller.stabilizer.ground_follow_cop_fraction", "controller.ground_follow.cop_fraction"}
+       },
+       {}},
+      {2,
+       "the waist attitude left the sensor frame (it is only in /truth): the controller always estimates it "
+       "with its filter from the gyro and accelerometer, and controller.attitude.ideal is gone",
+       {},
+       {},
+       {},
+       {
+           {"controller.attitude.ideal", "false",
+            "the controller runs its attitude filter on the logged gyro and accelerometer (the log's sensor "
+            "frames carry the simulator's attitude, which this build does not read)"},
        }},
   };
   return steps;
@@ -140,6 +153,14 @@ std::vector<std::string> migrate_params(ParamSet& params, int version, const std
       notes.push_back(log_path + ": parameter " + a.key +
                       " is not in the log (an older build wrote it): " + a.value +
                       ", the behaviour before it existed, is used (the current default is " + now + ")");
+    }
+    for (const KeyRemoved& r : step.removed) {
+      if (!params.has(r.key)) continue;
+      const std::string old_text = params.value_text(r.key);
+      params.remove(r.key);
+      if (old_text == r.same_as) continue;
+      notes.push_back(log_path + ": parameter " + r.key + " = " + old_text +
+                      " was removed in parameter schema version " + to + ": " + r.now);
     }
   }
   const std::string controller_prefix = std::string(controller::ControllerParams::kKeyPrefix) + ".";

@@ -19,7 +19,7 @@ namespace biped::app {
 /// how its build read it: a key added whose default changes what the controller does, a
 /// default changed, a key renamed or removed, a value whose meaning changes. A key added with a
 /// default that keeps the older behaviour needs no step: a log without it gets the default.
-inline constexpr int kParamSchemaVersion = 2;
+inline constexpr int kParamSchemaVersion = 3;
 
 /// A key a version added (or whose default it changed): a log of an older version without it
 /// gets `value`, the setting that reproduces what the older builds did.
@@ -44,6 +44,14 @@ struct KeyRenamed {
   std::string to;
 };
 
+/// A key a version removed: an older log's value of it is dropped. Under `same_as` the older
+/// build did what this one does (no note); any other value is noted with `now`.
+struct KeyRemoved {
+  std::string key;
+  std::string same_as;  ///< YAML text
+  std::string now;      ///< what this build does instead, for the note
+};
+
 /// The step from parameter schema version `from` to `from + 1`.
 struct ParamMigration {
   int from = 0;
@@ -51,6 +59,7 @@ struct ParamMigration {
   std::vector<KeyAdded> added;  ///< in the order they were added
   std::vector<ValueRewritten> rewritten;
   std::vector<KeyRenamed> renamed;  ///< applied first
+  std::vector<KeyRemoved> removed;  ///< applied last
 };
 
 /// Every step, in order: param_migrations()[i].from == i, the last one ends at
@@ -59,7 +68,7 @@ const std::vector<ParamMigration>& param_migrations();
 
 /// Brings the parameters of a log of schema version `version` to this build's: every step from
 /// `version` on in order (its renamed keys moved, its rewritten values replaced, its added keys the
-/// log lacks added with their value), then every declared `controller.*` key the log still lacks gets its declared
+/// log lacks added with their value, its removed keys dropped), then every declared `controller.*` key the log still lacks gets its declared
 /// default (a key added with a default that keeps the older behaviour; the simulator's keys are
 /// not added: the simulator does not run in a replay). Returns one note per change, in that
 /// order: "LOG_PATH: parameter KEY ...". Throws InputError naming `log_path` when `version` is

@@ -42,8 +42,8 @@ struct WalkSummary {
   int steps_completed = 0;
   int steps_planned = 0;
   double max_tilt_deg = 0.0;
-  /// Largest difference between the controller's waist roll / pitch (the ideal attitude or the
-  /// filter's, controller.attitude) and the simulator's, deg.
+  /// Largest difference between the controller's waist roll / pitch (its attitude filter,
+  /// controller.attitude) and the simulator's, deg.
   double max_attitude_error_deg = 0.0;
   double min_waist_height_m = 0.0;
   /// Largest horizontal contact force (ground truth) on a swinging foot before its landing is

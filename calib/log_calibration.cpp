@@ -117,10 +117,9 @@ LogSamples read_swing_samples(const std::string& path, const LogCalibrationOptio
   std::vector<ControllerTick> tel;
   SensorFrame frame{};
   controller::Telemetry tm{};
-  // The waist attitude from the logged gyro and accelerometer (the controller's filter, whatever
-  // attitude the walk itself used): the calibration reads no simulator truth.
+  // The waist attitude from the logged gyro and accelerometer (the controller's filter): the
+  // calibration reads no simulator truth.
   controller::AttitudeEstimatorParams attitude_params = params.attitude;
-  attitude_params.ideal = false;
   controller::AttitudeEstimator attitude(attitude_params, kControlPeriod_s, params.pattern.gravity_m_s2);
   bool attitude_started = false;
   std::vector<recorder::MessageView> batch;

@@ -13,7 +13,6 @@
 namespace biped::controller {
 
 struct AttitudeEstimatorParams {
-  bool ideal = true;
   double accel_correction_gain_1_s = 0.01;
   double accel_gate_m_s2 = 1.5;
   /// Throws biped::InputError naming the field, its value and the allowed range.
@@ -26,7 +25,6 @@ struct AttitudeEstimatorParams {
   void visit(V& v) const { visit_fields(*this, v); }
   template <class P, class V>
   static void visit_fields(P& p, V& v) {
-    v("ideal", p.ideal, "read the sensor frame's ideal attitude (the simulator's truth); false: run the filter");
     v("accel_correction_gain_1_s", p.accel_correction_gain_1_s, {0.0, 100.0},
       "filter: rate at which the accelerometer pulls the gyro-integrated tilt back; 0: gyro only");
     v("accel_gate_m_s2", p.accel_gate_m_s2, {1e-6, 100.0},

@@ -12,12 +12,8 @@ StateEstimator::StateEstimator(const StateEstimatorParams& params, const Kinemat
       attitude_(params.attitude, kControlPeriod_s, params.gravity_m_s2),
       state_(kin.make_state()) {}
 
-Eigen::Matrix3d StateEstimator::waist_rotation(const SensorFrame& s) const {
-  const Eigen::Quaterniond q_wi =
-      params_.attitude.ideal ? Eigen::Quaterniond(s.imu.attitude_truth_wxyz[0], s.imu.attitude_truth_wxyz[1],
-                                                  s.imu.attitude_truth_wxyz[2], s.imu.attitude_truth_wxyz[3])
-                             : attitude_.attitude();
-  const Eigen::Matrix3d R_WB = q_wi.toRotationMatrix() * geometry_.X_BI.linear().transpose();
+Eigen::Matrix3d StateEstimator::waist_rotation() const {
+  const Eigen::Matrix3d R_WB = attitude_.attitude().toRotationMatrix() * geometry_.X_BI.linear().transpose();
   const double yaw = std::atan2(R_WB(1, 0), R_WB(0, 0));
   return Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_WB;
 }
@@ -25,7 +21,7 @@ Eigen::Matrix3d StateEstimator::waist_rotation(const SensorFrame& s) const {
 InitialPose StateEstimator::initialise(const SensorFrame& s) {
   attitude_.reset(Eigen::Vector3d(s.imu.accel_m_s2[0], s.imu.accel_m_s2[1], s.imu.accel_m_s2[2]));
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-  X_WB.linear() = waist_rotation(s);
+  X_WB.linear() = waist_rotation();
   kin_.forward(X_WB, s.q_rad, state_);
   const double zmin = std::min(kin_.frame_pose(state_, kin_.sole_frame(kRight)).translation().z(),
                                kin_.frame_pose(state_, kin_.sole_frame(kLeft)).translation().z());
@@ -46,11 +42,11 @@ InitialPose StateEstimator::initialise(const SensorFrame& s) {
 
 const Estimate& StateEstimator::update(const SensorFrame& s, std::uint64_t tick, const SupportInput& support) {
   // The filter integrates from the tick after it was levelled at initialisation.
-  if (tick > 0 && !params_.attitude.ideal) {
+  if (tick > 0) {
     attitude_.update(Eigen::Vector3d(s.imu.gyro_rad_s[0], s.imu.gyro_rad_s[1], s.imu.gyro_rad_s[2]),
                      Eigen::Vector3d(s.imu.accel_m_s2[0], s.imu.accel_m_s2[1], s.imu.accel_m_s2[2]));
   }
-  est_.R_WB = waist_rotation(s);
+  est_.R_WB = waist_rotation();
   const Eigen::Vector2d rp = roll_pitch_of(est_.R_WB);
   est_.roll_pitch_rad = {rp.x(), rp.y()};
   feet_forces(s, support);

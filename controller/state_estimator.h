@@ -1,5 +1,5 @@
 // What the controller knows of the robot, from its sensors only (encoders, ankle F/T, IMU): the
-// waist attitude (the complementary filter, or the sensor frame's ideal attitude when asked),
+// waist attitude (the complementary filter on the gyro and accelerometer),
 // each foot's vertical force and centre of pressure, the measured ZMP, and the COG and the soles
 // from the encoders, the waist placed by the loaded sole(s) at their planned positions (the
 // controller never learns where the robot really is).
@@ -73,8 +73,8 @@ class StateEstimator {
 
  private:
   /// The waist's rotation in the world, yaw removed (the controller walks straight, its yaw is
-  /// the plan's): from the filter's IMU attitude, or the sensor frame's ideal one.
-  Eigen::Matrix3d waist_rotation(const SensorFrame& s) const;
+  /// the plan's): from the filter's IMU attitude.
+  Eigen::Matrix3d waist_rotation() const;
   void feet_forces(const SensorFrame& s, const SupportInput& support);
   void cog_and_soles(const SensorFrame& s, const SupportInput& support);
 

@@ -21,12 +21,11 @@ struct Wrench {
 struct ImuReading {
   std::array<double, 3> gyro_rad_s{};    ///< angular velocity
   std::array<double, 3> accel_m_s2{};    ///< specific force (reads +g upward at rest)
-  /// Attitude of the IMU frame in the world, quaternion (w, x, y, z). This is the simulated
-  /// truth (an ideal attitude estimator), not an estimate.
-  std::array<double, 4> attitude_truth_wxyz{1.0, 0.0, 0.0, 0.0};
 };
 
-/// One sample of every sensor, taken at the end of control tick `tick`.
+/// One sample of every sensor, taken at the end of control tick `tick`. Only what HRP-2's own
+/// sensors measure: no attitude (the controller estimates it from the gyro and accelerometer),
+/// nothing of the simulator's truth.
 struct SensorFrame {
   std::uint64_t tick = 0;                          ///< control tick counter, time = tick * 5 ms
   double time_s = 0.0;                             ///< simulated time at the sample
@@ -63,7 +62,6 @@ void visit_sensor_fields(F& f, V&& v) {
   v("left_torque_nm", "N m", f.ankle_ft[1].torque_nm);
   v("imu_gyro_rad_s", "rad/s", f.imu.gyro_rad_s);
   v("imu_accel_m_s2", "m/s^2", f.imu.accel_m_s2);
-  v("imu_attitude_truth_wxyz", "", f.imu.attitude_truth_wxyz);
 }
 
 /// Calls v(name, unit, field) for every field of a JointCommand.

@@ -601,12 +601,10 @@ void Simulation::sample_sensors() {
     const Eigen::Vector3d g(0, 0, -setup_.params.gravity_m_s2);
     const Eigen::Vector3d gyro = X_WI.linear().transpose() * w;
     const Eigen::Vector3d acc = X_WI.linear().transpose() * (a - g);
-    const Eigen::Quaterniond q(X_WI.linear());
     for (int i = 0; i < 3; ++i) {
       s.imu.gyro_rad_s[static_cast<std::size_t>(i)] = gyro[i];
       s.imu.accel_m_s2[static_cast<std::size_t>(i)] = acc[i];
     }
-    s.imu.attitude_truth_wxyz = {q.w(), q.x(), q.y(), q.z()};
   }
   if (setup_.params.sensor_noise) {
     const NoiseParams& n = setup_.params.noise;

@@ -59,8 +59,6 @@ controller:
     # sole pitch at touch-down, about the heel (- toe up); 0: flat  (rad, [-0.8, 0])
     heel_strike_pitch_rad: 0.0
   attitude:  # waist attitude for the estimate (controller/attitude_estimator.h)
-    # read the sensor frame's ideal attitude (the simulator's truth); false: run the filter
-    ideal: true
     # filter: rate at which the accelerometer pulls the gyro-integrated tilt back; 0: gyro only  (1/s, [0, 100])
     accel_correction_gain_1_s: 0.01
     # filter: the accelerometer corrects only while its magnitude is within this of g  (m/s^2, [0.000001, 100])

@@ -77,6 +77,28 @@ TEST(ParamMigrations, AreConsecutiveStepsUpToThisBuildsVersionOnDeclaredKeys) {
       EXPECT_TRUE(is_declared(r.to)) << r.to;
       EXPECT_FALSE(is_declared(r.from)) << r.from;
     }
+    for (const KeyRemoved& r : steps[i].removed) EXPECT_FALSE(is_declared(r.key)) << r.key;
+  }
+}
+
+// A log of schema version 2 has controller.attitude.ideal (the sensor frame's attitude, the
+// simulator's truth, or the filter): the key is dropped; a log that walked on the truth gets a
+// note saying the filter runs now, one that walked on the filter none (nothing changes).
+TEST(MigrateParams, AVersion2LogsIdealAttitudeKeyIsDroppedWithANoteWhenItWasTheTruth) {
+  for (const char* value : {"true", "false"}) {
+    ParamSet log = current();
+    log.add("controller.attitude.ideal", value, "v2.mcap (params metadata)");
+    const std::vector<std::string> notes = migrate_params(log, 2, "v2.mcap");
+    EXPECT_FALSE(log.has("controller.attitude.ideal"));
+    EXPECT_EQ(log.size(), current().size());
+    EXPECT_NO_THROW(bind_controller_params(log));
+    if (std::string(value) == "true") {
+      ASSERT_EQ(notes.size(), 1u);
+      EXPECT_EQ(notes[0].rfind("v2.mcap: parameter controller.attitude.ideal = true was removed in parameter schema "
+                               "version 3: the controller runs its attitude filter", 0), 0u) << notes[0];
+    } else {
+      EXPECT_TRUE(notes.empty());
+    }
   }
 }
 
@@ -97,9 +119,9 @@ TEST(MigrateParams, AVersion1LogsKeysAreReadUnderTheirNewNames) {
 TEST(MigrateParams, AddsTheControllerKeysAnOlderLogLacks) {
   const ParamSet now = current();
   ParamSet old_log =
-      without({"controller.attitude.ideal", "controller.landing.edge_pivot", "sim.sensor_noise"});
+      without({"controller.attitude.accel_gate_m_s2", "controller.landing.edge_pivot", "sim.sensor_noise"});
   const std::vector<std::string> notes = migrate_params(old_log, 0, "old.mcap");
-  const std::vector<std::string> added = {"controller.attitude.ideal",
+  const std::vector<std::string> added = {"controller.attitude.accel_gate_m_s2",
                                           "controller.landing.edge_pivot"};
   ASSERT_EQ(notes.size(), added.size());
   for (std::size_t i = 0; i < added.size(); ++i) {

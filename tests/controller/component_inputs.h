@@ -31,15 +31,26 @@ inline const FootGeometry& hrp2_geometry() {
   return g;
 }
 
-/// The robot standing still in half-sitting: encoders, an IMU at rest (level unless `attitude`
-/// says otherwise: the ideal attitude and the accelerometer agree), no force on the feet.
-inline SensorFrame standing_frame(const Eigen::Quaterniond& attitude = Eigen::Quaterniond::Identity()) {
+/// The robot standing in half-sitting: encoders, an IMU whose waist has attitude `attitude` at
+/// the end of the tick (the accelerometer reads gravity in it) and turned there from `previous`
+/// during the tick (the gyro reads the constant rate of that turn), no force on the feet. The
+/// attitude filter of a state estimator whose estimate was `previous` then estimates `attitude`
+/// (exactly with its accelerometer correction off, AttitudeEstimatorParams::
+/// accel_correction_gain_1_s = 0).
+inline SensorFrame standing_frame(const Eigen::Quaterniond& attitude, const Eigen::Quaterniond& previous) {
   SensorFrame s;
   s.q_rad = half_sitting_posture();
   const Eigen::Vector3d accel = attitude.conjugate() * Eigen::Vector3d(0.0, 0.0, kG);
   s.imu.accel_m_s2 = {accel.x(), accel.y(), accel.z()};
-  s.imu.attitude_truth_wxyz = {attitude.w(), attitude.x(), attitude.y(), attitude.z()};
+  const Eigen::AngleAxisd turn(previous.conjugate() * attitude);  // in the IMU frame
+  const Eigen::Vector3d gyro = turn.axis() * (turn.angle() / kControlPeriod_s);
+  s.imu.gyro_rad_s = {gyro.x(), gyro.y(), gyro.z()};
   return s;
+}
+
+/// The robot standing still in half-sitting with the waist at `attitude` (level by default).
+inline SensorFrame standing_frame(const Eigen::Quaterniond& attitude = Eigen::Quaterniond::Identity()) {
+  return standing_frame(attitude, attitude);
 }
 
 /// The IMU (waist) tilted by `roll` about x, then `pitch` about y (the decomposition

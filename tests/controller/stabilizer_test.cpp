@@ -26,9 +26,11 @@ const Kinematics& kin() {
   return k;
 }
 
+// The attitude filter without its accelerometer correction: it follows the rig's gyro exactly.
 StateEstimatorParams estimator_params() {
   StateEstimatorParams p;
   p.gravity_m_s2 = kG;
+  p.attitude.accel_correction_gain_1_s = 0.0;
   return p;
 }
 
@@ -53,7 +55,8 @@ class StabilizerRig {
   const StabilizerOutput& tick(int swing_foot, const Loads& loads, const Eigen::Vector2d& ref_zmp,
                                const Eigen::Vector2d& cog_error = Eigen::Vector2d::Zero(),
                                const Eigen::Vector2d& cog_vel_error = Eigen::Vector2d::Zero()) {
-    SensorFrame s = standing_frame(attitude);
+    SensorFrame s = standing_frame(attitude, fed_attitude_);
+    fed_attitude_ = attitude;
     for (int f = 0; f < 2; ++f) {
       const std::size_t fi = static_cast<std::size_t>(f);
       s.ankle_ft[fi] = load_at(hrp2_geometry(), f, loads.cop_sole_m[fi], loads.fz_n[fi]);
@@ -89,6 +92,7 @@ class StabilizerRig {
   Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();
 
  private:
+  Eigen::Quaterniond fed_attitude_ = Eigen::Quaterniond::Identity();  // the attitude of the last frame
   std::uint64_t tick_ = 1000;  // 5 s: long after the initial touch-down (no tilt window)
 };
 

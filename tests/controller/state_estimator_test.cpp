@@ -1,6 +1,6 @@
 // Tests of controller/state_estimator with hand-made sensor frames: the centre of pressure of a
 // known contact (the sensor's wrench built from the contact point), the measured ZMP as the
-// force-weighted average and its validity threshold, the ideal attitude against the filter, and
+// force-weighted average and its validity threshold, the attitude from the filter alone, and
 // the COG from the encoders placed by the loaded sole(s).
 #include "controller/state_estimator.h"
 
@@ -22,9 +22,9 @@ using test::standing_frame;
 using test::tilt;
 using test::wrench_at;
 
-StateEstimatorParams params(bool ideal = true) {
+StateEstimatorParams params(double accel_correction_gain_1_s = 0.01) {
   StateEstimatorParams p;
-  p.attitude.ideal = ideal;
+  p.attitude.accel_correction_gain_1_s = accel_correction_gain_1_s;
   p.gravity_m_s2 = kG;
   return p;
 }
@@ -120,23 +120,25 @@ TEST(StateEstimator, MeasuredZmpIsInvalidBelowTheValidForceAndKeepsItsLastValue)
   EXPECT_NEAR(est.zmp_m.y(), (15.0 * -0.1 + 40.0 * 0.1) / 55.0, 1e-12);
 }
 
-TEST(StateEstimator, IdealAttitudeIsTheSensorFramesTruthWithoutYaw) {
-  StateEstimator e(params(true), kin(), hrp2_geometry());
+TEST(StateEstimator, TheWaistRotationIsTheFiltersAttitudeWithoutYaw) {
+  StateEstimator e(params(0.0), kin(), hrp2_geometry());
   e.initialise(standing_frame());
   const Eigen::Quaterniond q =
       Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ())) * tilt(0.05, -0.03);
-  const Estimate& est = e.update(standing_frame(q), 1, SupportInput{});
+  const Estimate& est = e.update(standing_frame(q, Eigen::Quaterniond::Identity()), 1, SupportInput{});
   EXPECT_NEAR(est.roll_pitch_rad[0], 0.05, 1e-12);
   EXPECT_NEAR(est.roll_pitch_rad[1], -0.03, 1e-12);
   EXPECT_TRUE(est.R_WB.isApprox(tilt(0.05, -0.03).toRotationMatrix(), 1e-12));
 }
 
-TEST(StateEstimator, FilterIgnoresTheTruthAndIntegratesTheGyroFromTheSecondTick) {
-  StateEstimator e(params(false), kin(), hrp2_geometry());
+TEST(StateEstimator, TheFilterIsLevelledOnTheAccelerometerAndIntegratesTheGyroFromTheSecondTick) {
+  StateEstimator e(params(), kin(), hrp2_geometry());
+  e.initialise(standing_frame(tilt(0.02, -0.01)));  // a tilted waist at rest: the tilt is read
+  const Estimate& tilted = e.update(standing_frame(tilt(0.02, -0.01)), 0, SupportInput{});
+  EXPECT_NEAR(tilted.roll_pitch_rad[0], 0.02, 1e-9);
+  EXPECT_NEAR(tilted.roll_pitch_rad[1], -0.01, 1e-9);
   e.initialise(standing_frame());  // levelled on the accelerometer
   SensorFrame s = standing_frame();
-  s.imu.attitude_truth_wxyz = {std::cos(0.025), std::sin(0.025), 0.0,
-                               0.0};  // a truth of 0.05 rad roll, unread
   s.imu.gyro_rad_s = {0.2, 0.0, 0.0};
   const Estimate& est = e.update(s, 0, SupportInput{});  // the tick initialise() saw: no integration
   EXPECT_NEAR(est.roll_pitch_rad[0], 0.0, 1e-12);
@@ -194,15 +196,15 @@ TEST(StateEstimator, CogVelocitySettlesOnTheRateTheCogMoves) {
 }
 
 TEST(StateEstimator, SoleRollPitchIsTheSolesOrientationInTheWorldEachTick) {
-  StateEstimator e(params(), kin(), hrp2_geometry());
-  SensorFrame s = standing_frame(tilt(0.02, 0.0));
+  StateEstimator e(params(0.0), kin(), hrp2_geometry());
+  SensorFrame s = standing_frame(tilt(0.02, 0.0), Eigen::Quaterniond::Identity());
   e.initialise(standing_frame());
   e.update(s, 1, SupportInput{});
   // Half-sitting keeps the soles parallel to the waist: they roll with it.
   EXPECT_NEAR(e.sole_roll_pitch(kRight).x(), 0.02, 1e-9);
   EXPECT_NEAR(e.sole_roll_pitch(kRight).y(), 0.0, 1e-9);
   // Next tick, level waist, right ankle pitched 0.01 rad: that sole pitches, the left stays flat.
-  s = standing_frame();
+  s = standing_frame(Eigen::Quaterniond::Identity(), tilt(0.02, 0.0));
   s.q_rad[JointIndex::kRightLeg + 4] += 0.01;
   e.update(s, 2, SupportInput{});
   EXPECT_NEAR(e.sole_roll_pitch(kRight).x(), 0.0, 1e-9);

@@ -37,17 +37,21 @@ class TiltedSoles {
     set(roll, 1);
   }
   void set(double roll, std::uint64_t tick) {
-    estimator_.update(standing_frame(tilt(roll, 0.0)), tick, SupportInput{});
+    estimator_.update(standing_frame(tilt(roll, 0.0), tilt(roll_, 0.0)), tick, SupportInput{});
+    roll_ = roll;
   }
   StateEstimator& estimator() { return estimator_; }
 
  private:
+  // The attitude filter without its accelerometer correction: it follows the gyro exactly.
   static StateEstimatorParams params() {
     StateEstimatorParams p;
     p.gravity_m_s2 = kG;
+    p.attitude.accel_correction_gain_1_s = 0.0;
     return p;
   }
   StateEstimator estimator_;
+  double roll_ = 0.0;  // of the last frame
 };
 
 TerrainAdaptation make(const ControllerParams& c = ControllerParams{}) {

@@ -64,7 +64,6 @@ std::uint64_t hash_frame(std::uint64_t h, const SensorFrame& f) {
   }
   mix(f.imu.gyro_rad_s.data(), 24);
   mix(f.imu.accel_m_s2.data(), 24);
-  mix(f.imu.attitude_truth_wxyz.data(), 32);
   return h;
 }
 
@@ -175,7 +174,7 @@ TEST(Sensors, AccelerometerReadsPlusGUpwardAtRest) {
   EXPECT_NEAR(imu.accel_m_s2[0], 0.0, 0.02);
   EXPECT_NEAR(imu.accel_m_s2[1], 0.0, 0.02);
   for (double w : imu.gyro_rad_s) EXPECT_NEAR(w, 0.0, 1e-3);
-  EXPECT_NEAR(imu.attitude_truth_wxyz[0], 1.0, 1e-4);
+  EXPECT_NEAR(sim.truth().X_W_waist.linear()(2, 2), 1.0, 1e-8);  // upright: the truth, not a sensor
 }
 
 TEST(Sensors, EncodersReadTheInitialPosture) {
