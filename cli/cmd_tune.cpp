@@ -2,9 +2,15 @@
 // `biped tune record` walks a suite through the sweep engine with every case's log kept and the
 // detection in observe-only mode (controller.reactive.observe_only): the logged admittance
 // displacements and foot forces around each impact are free of the reaction they would trigger,
-// and /truth says when and where each foot really touched something.
+// and /truth (every tick in these logs) says when and where each foot really touched something.
+// `biped tune thresholds LOGS...` tunes the detection thresholds of eqs. (22)-(23) from such logs
+// (calib/threshold_tuning.h) and writes the report, its figures (plot/tuning_figures.h: OpenCV
+// stays in plot/) and the YAML snippet.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -13,18 +19,113 @@
 
 #include "app/config.h"
 #include "base/input_error.h"
+#include "calib/threshold_tuning.h"
 #include "cli/commands.h"
+#include "plot/tuning_figures.h"
 #include "sweep/runner.h"
 #include "sweep/suite.h"
 
 namespace biped::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// LOGS as given: a folder stands for its *.mcap files, in name order.
+std::vector<std::string> expand_logs(const std::vector<std::string>& args) {
+  std::vector<std::string> out;
+  for (const std::string& a : args) {
+    std::error_code ec;
+    if (fs::is_directory(a, ec)) {
+      std::vector<std::string> in_dir;
+      for (const fs::directory_entry& e : fs::directory_iterator(a, ec)) {
+        if (e.path().extension() == ".mcap") in_dir.push_back(e.path().string());
+      }
+      if (in_dir.empty()) throw InputError(a + ": a folder without .mcap logs (expected probe logs of `biped tune record`)");
+      std::sort(in_dir.begin(), in_dir.end());
+      out.insert(out.end(), in_dir.begin(), in_dir.end());
+    } else {
+      out.push_back(a);
+    }
+  }
+  return out;
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+  f.close();
+  if (!f) throw InputError(path + ": cannot write");
+}
+
+plot::ThresholdCurve curve_of(const calib::SignalTuning& s, double bound) {
+  const bool h = s.signal == calib::Signal::kHorizontal;
+  const double k = h ? 1e3 : 1.0;  // mm on the axis
+  plot::ThresholdCurve c;
+  c.title = (h ? "horizontal collision (eq. 22): " : "vertical contact (eq. 23): ") + s.key_detect;
+  c.axis_label = s.key_detect.substr(s.key_detect.rfind('.') + 1);
+  c.axis_unit = h ? "mm" : "N";
+  for (const calib::CurvePoint& p : s.curve) {
+    c.threshold.push_back(k * p.threshold);
+    c.predicted_false_per_1000.push_back(p.predicted_false_per_1000);
+    c.measured_false_per_1000.push_back(p.measured.false_per_1000);
+    c.predicted_mean_delay_ms.push_back(p.predicted_mean_delay_ms);
+    c.measured_median_delay_ms.push_back(p.measured.delay_median_ms);
+    c.measured_p90_delay_ms.push_back(p.measured.delay_p90_ms);
+  }
+  c.current = k * s.current_detect;
+  c.tuned = k * s.choice.detect;
+  c.bound_per_1000 = bound;
+  return c;
+}
+
+std::vector<std::string> write_figures(const calib::ThresholdTuning& t, const std::string& dir) {
+  std::vector<std::string> names;
+  for (const calib::SignalTuning& s : t.signals) {
+    const std::string name = s.signal == calib::Signal::kHorizontal ? "horizontal_curve.png" : "vertical_curve.png";
+    plot::Figure f = plot::threshold_curve_figure(curve_of(s, t.max_false_per_1000));
+    f.save_png(dir + "/" + name);
+    names.push_back(name);
+  }
+  std::vector<plot::ResidualPanel> panels;
+  for (const calib::SignalTuning& s : t.signals) {
+    const bool h = s.signal == calib::Signal::kHorizontal;
+    plot::ResidualPanel free;
+    free.title = std::string(h ? "x_c (x and y)" : "F_z") + " in free swing: standardised residual of the noise model";
+    free.xlabel = "|planned swing acceleration|";
+    free.xunit = "m/s^2";
+    free.ylabel = "residual / sigma";
+    for (const auto& r : s.noise_residuals) {
+      free.x.push_back(r[0]);
+      free.y.push_back(r[1]);
+    }
+    plot::ResidualPanel rise;
+    rise.title = std::string(h ? "x_c after a collision" : "F_z after a landing") + ": residual of the rise model";
+    rise.xlabel = "time after the true contact";
+    rise.xunit = "ms";
+    rise.ylabel = "residual";
+    rise.yunit = h ? "mm" : "N";
+    for (const auto& r : s.rise_residuals) {
+      rise.x.push_back(r[0]);
+      rise.y.push_back(h ? 1e3 * r[1] : r[1]);
+    }
+    panels.push_back(free);
+    panels.push_back(rise);
+  }
+  plot::Figure f = plot::residual_figure(panels, "biped tune thresholds: fit residuals");
+  f.save_png(dir + "/fit_residuals.png");
+  names.push_back("fit_residuals.png");
+  return names;
+}
+
+}  // namespace
 
 void add_tune_command(CLI::App& cli, int& rc) {
   static std::string suite_path, out;
   static std::vector<std::string> sets;
   static int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   static bool resume = false;
-  auto* cmd = cli.add_subcommand("tune", "Tune detection thresholds and gains from recorded walks (subcommands: record)");
+  auto* cmd = cli.add_subcommand("tune",
+                                 "Tune detection thresholds and gains from recorded walks (subcommands: record, thresholds)");
   cmd->require_subcommand(1);
   auto* record = cmd->add_subcommand(
       "record", "Walk a suite with every case's log kept (DIR/logs) and the detection observing only, not acting");
@@ -43,6 +144,7 @@ void add_tune_command(CLI::App& cli, int& rc) {
     o.out_dir = out;
     o.resume = resume;
     o.log_dir = out + "/logs";
+    o.truth_period_ticks = 1;  // the true contact times to the control tick
     std::printf("tune record %s: %zu probe walks (detection observing only), %d at once -> %s/logs\n", s.name.c_str(),
                 s.cases.size(), jobs, out.c_str());
     std::fflush(stdout);
@@ -50,6 +152,43 @@ void add_tune_command(CLI::App& cli, int& rc) {
     std::printf("  %d walks: %d already done, %d walked, %d fell, %d time ran out, %d errors; logs %s/logs\n", r.total,
                 r.skipped, r.walked, r.fell, r.timeout, r.error, out.c_str());
     rc = r.error > 0 ? 1 : 0;
+  });
+
+  static std::vector<std::string> logs;
+  static double max_false = calib::TuningOptions{}.max_false_per_1000;
+  static std::string yaml_out, report_dir;
+  auto* thr = cmd->add_subcommand(
+      "thresholds",
+      "Tune controller.reactive's detection thresholds (eqs. (22)-(23)) from probe logs: true contacts from /truth, "
+      "Ceres fits of the free-swing noise and of the rise after a contact, the fastest thresholds within a false-detection "
+      "bound, checked by re-running the controller's detector on the logged signals");
+  thr->add_option("LOGS", logs, "probe logs of `biped tune record` (files, or folders of .mcap files)")->required();
+  thr->add_option("--max-false-per-1000-swings", max_false,
+                  "bound on the predicted false detections per 1000 swings, [0, 1000] (default 1)");
+  thr->add_option("--out", yaml_out, "write the tuned controller.reactive thresholds to this YAML file");
+  thr->add_option("--report", report_dir, "write report.md and its figures (PNG) into this folder");
+  thr->callback([&rc] {
+    calib::TuningOptions o;
+    o.max_false_per_1000 = max_false;
+    if (!std::isfinite(max_false) || max_false < 0.0 || max_false > 1000.0) {
+      throw InputError("--max-false-per-1000-swings " + std::to_string(max_false) + ": expected a number in [0, 1000]");
+    }
+    const std::vector<std::string> paths = expand_logs(logs);
+    const calib::ThresholdTuning t = calib::tune_thresholds(paths, o);
+    std::fputs(calib::format_tuning(t).c_str(), stdout);
+    if (!report_dir.empty()) {
+      std::error_code ec;
+      fs::create_directories(report_dir, ec);
+      if (ec) throw InputError(report_dir + ": cannot create the report folder (" + ec.message() + ")");
+      const std::vector<std::string> figures = write_figures(t, report_dir);
+      write_text(report_dir + "/report.md", calib::tuning_report_markdown(t, figures));
+      std::printf("wrote %s/report.md and %zu figures\n", report_dir.c_str(), figures.size());
+    }
+    if (!yaml_out.empty()) {
+      write_text(yaml_out, calib::tuned_yaml(t));
+      std::printf("wrote %s\n", yaml_out.c_str());
+    }
+    rc = 0;
   });
 }
 

@@ -46,8 +46,8 @@ ReactiveSwing::ReactiveSwing(const ReactiveParams& params, const ReleaseParams& 
       com_height_m_(com_height_m),
       timing_(params.timing(kControlPeriod_s)),
       swing_(swing),
-      feet_{Foot{make_admittance(params), ContactDetector(params.detector()), Eigen::Vector3d::Zero(), Obstacle{}},
-            Foot{make_admittance(params), ContactDetector(params.detector()), Eigen::Vector3d::Zero(), Obstacle{}}} {}
+      feet_{Foot{make_admittance(params), ContactDetector(params.detector()), Eigen::Vector3d::Zero(), Obstacle{}, {}},
+            Foot{make_admittance(params), ContactDetector(params.detector()), Eigen::Vector3d::Zero(), Obstacle{}, {}}} {}
 
 FootMode ReactiveSwing::swing_mode() const {
   if (mode_ != FootMode::kSwing) return mode_;
@@ -132,6 +132,18 @@ Reaction ReactiveSwing::react(const ReactiveInput& in, WalkSchedule& schedule, c
     } else {
       ft.admittance.set_gains(descending ? rp.descent_gains() : rp.swing_gains());
     }
+    DetectorInput& seen = ft.input;
+    seen = DetectorInput{};
+    seen.swinging = swinging;
+    seen.airborne = airborne;
+    seen.descending = descending;
+    seen.contact_n = k.contact_n;
+    if (swinging) {
+      seen.swing_velocity_m_s = swing_.state().velocity_m_s;
+      seen.swing_acceleration_m_s2 = swing_.state().acceleration_m_s2;
+      seen.lift_height_m = swing_.state().position_m.z() - swing_start_z_m_;
+      seen.clear_of_ground = seen.lift_height_m > kAirborneClearance_m;
+    }
     if (!airborne) {
       ft.x_c = ft.admittance.step(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
       continue;
@@ -139,7 +151,9 @@ Reaction ReactiveSwing::react(const ReactiveInput& in, WalkSchedule& schedule, c
     // Eq. (17): the foot applies -contact to the environment, the reference is no force.
     ft.x_c = ft.admittance.step(Eigen::Vector3d::Zero(), -k.contact_n);
     // Vertical contact is looked for once the foot comes down (not while it leaves the ground).
-    const ContactEvents ev = ft.detector.step(ft.x_c.head<2>(), descending ? k.contact_n.z() : 0.0);
+    seen.horizontal_m = ft.x_c.head<2>();
+    seen.vertical_n = descending ? k.contact_n.z() : 0.0;
+    const ContactEvents ev = ft.detector.step(seen.horizontal_m, seen.vertical_n);
     for (int i = 0; i < ev.count; ++i) {
       const ContactEvent& e = ev.event[static_cast<std::size_t>(i)];
       const int axis = static_cast<int>(e.axis);

@@ -42,6 +42,27 @@ struct ReactiveInput {
   std::array<Eigen::Vector3d, 2> planned_soles_m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
 };
 
+/// What one foot's detector was given on the last react(), for reading the signals of eqs.
+/// (22)-(23) back from a replayed log exactly as the detector saw them (tuning; nothing in the
+/// controller reads it).
+struct DetectorInput {
+  bool swinging = false;    ///< the single support's swing foot, before its touchdown
+  bool airborne = false;    ///< mode kSwing: the detector was stepped this tick
+  bool descending = false;  ///< vertical phase descent or constant: F_z is watched
+  Eigen::Vector2d horizontal_m = Eigen::Vector2d::Zero();  ///< x_c (world x, y) given to the detector, m
+  double vertical_n = 0.0;  ///< value given for eq. (23): contact F_z while descending, else 0, N
+  /// Contact-force estimate (the reading minus what the foot's weight and planned acceleration
+  /// account for), sole frame, N.
+  Eigen::Vector3d contact_n = Eigen::Vector3d::Zero();
+  /// The swing trajectory's desired state the estimate used (world), m/s and m/s^2.
+  Eigen::Vector3d swing_velocity_m_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d swing_acceleration_m_s2 = Eigen::Vector3d::Zero();
+  double lift_height_m = 0.0;  ///< swing trajectory height above its lift-off height, m
+  /// lift_height_m is past the clearance after which a foot whose contact F_z is below
+  /// controller.reactive.vertical_release_n becomes airborne (kLiftOff -> kSwing)
+  bool clear_of_ground = false;
+};
+
 /// What it did.
 struct Reaction {
   bool replan = false;    ///< the landing position or timing changed: replan the pattern
@@ -79,6 +100,8 @@ class ReactiveSwing {
   void end_horizontal_wait() { swing_.end_horizontal_wait(); }
   const Eigen::Vector3d& admittance_m(int foot) const { return feet_[static_cast<std::size_t>(foot)].x_c; }
   const ContactDetector& detector(int foot) const { return feet_[static_cast<std::size_t>(foot)].detector; }
+  /// What `foot`'s detector was given on the last react().
+  const DetectorInput& detector_input(int foot) const { return feet_[static_cast<std::size_t>(foot)].input; }
 
  private:
   /// Obstacle a foot was stopped by and landed in front of (sole xy where it landed, top height).
@@ -92,6 +115,7 @@ class ReactiveSwing {
     ContactDetector detector;
     Eigen::Vector3d x_c = Eigen::Vector3d::Zero();  ///< admittance displacement
     Obstacle obstacle;                              ///< until its next lift-off
+    DetectorInput input;                            ///< of the last react(), read only by tuning
   };
   /// What the current swing met, for the obstacle memory (reset at each lift-off).
   struct SwingRecord {

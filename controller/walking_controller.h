@@ -61,6 +61,8 @@ class WalkingController {
   /// What `foot` is doing now.
   FootMode foot_mode(int foot) const;
   const ControllerParams& params() const { return params_; }
+  /// The reactive swing control, read only (e.g. what its detectors were given this tick).
+  const ReactiveSwing& reactive() const { return reactive_; }
 
  private:
   EventSink event_sink(double t_s);

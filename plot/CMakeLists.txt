@@ -1,7 +1,7 @@
 # Plotting layer on OpenCV's drawing primitives (the only folder that links OpenCV; the public
 # headers are OpenCV-free, so users of biped::plot need not see it).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-biped_library(plot SOURCES style.cpp ticks.cpp figure.cpp series.cpp demo.cpp sweep_figures.cpp
+biped_library(plot SOURCES style.cpp ticks.cpp figure.cpp series.cpp demo.cpp sweep_figures.cpp tuning_figures.cpp
               PUBLIC_LIBS biped::base LIBS ${OpenCV_LIBS})
 target_include_directories(biped_plot SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 

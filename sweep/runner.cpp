@@ -309,11 +309,12 @@ std::string case_log_name(const std::string& id) {
   return name + ".mcap";
 }
 
-json walk_case(const Case& c, app::WalkSummary* summary, const std::string& log_path) {
+json walk_case(const Case& c, app::WalkSummary* summary, const std::string& log_path, int truth_period_ticks) {
   const app::Scenario sc = app::scenario_from_text(c.scenario_yaml, "case " + c.id);
   const app::ParamSet params = app::load_params_for(sc);
   app::WalkOptions wo;
   wo.log_path = log_path;
+  wo.truth_period_ticks = truth_period_ticks;
   const app::WalkSummary s = app::run_walk(sc, params, model_for(sc.robot.urdf_path), wo);
   if (summary) *summary = s;
   return result_line(c, s);
@@ -436,7 +437,7 @@ SweepRun run_sweep(const Suite& suite, const SweepOptions& o) {
         if (nfd >= 0) dup2(nfd, 1);
         int rc = 0;
         try {
-          const json j = walk_case(c, nullptr, o.log_dir.empty() ? "" : o.log_dir + "/" + case_log_name(c.id));
+          const json j = walk_case(c, nullptr, o.log_dir.empty() ? "" : o.log_dir + "/" + case_log_name(c.id), o.truth_period_ticks);
           std::ofstream out(base + ".json.tmp", std::ios::binary);
           out << j.dump();
           out.close();

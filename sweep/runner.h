@@ -35,6 +35,10 @@ struct SweepOptions {
   /// Each case's walk log (MCAP) into this folder, as case_log_name(id); empty: no logs (the
   /// results are the same either way).
   std::string log_dir;
+  /// /truth (and /tf) in those logs every this many control ticks [1, 200]
+  /// (app::WalkOptions::truth_period_ticks); probe walks for tuning take 1, so that the true
+  /// contact times are known to the control tick.
+  int truth_period_ticks = app::WalkOptions{}.truth_period_ticks;
 };
 
 /// The log file name of case `id` in SweepOptions::log_dir: the id with '/' as "__", ".mcap".
@@ -60,7 +64,8 @@ SweepRun run_sweep(const Suite& suite, const SweepOptions& options);
 
 /// Walks one case in this process and returns its result line (without wall_time_s). `summary`
 /// receives the walk's summary when not null.
-nlohmann::ordered_json walk_case(const Case& c, app::WalkSummary* summary = nullptr, const std::string& log_path = "");
+nlohmann::ordered_json walk_case(const Case& c, app::WalkSummary* summary = nullptr, const std::string& log_path = "",
+                                 int truth_period_ticks = app::WalkOptions{}.truth_period_ticks);
 
 /// The result line of a case from its walk's summary: id, variant, outcome (walked / fell /
 /// timeout), the summary's figures, the first collision and, for the phase map, its cell.

@@ -4,3 +4,5 @@ biped_test(calib_foot_sensor_fit_test SOURCES foot_sensor_fit_test.cpp LIBS bipe
 biped_test(calib_log_calibration_test SOURCES log_calibration_test.cpp LIBS biped::calib LABELS calib TIMEOUT 120)
 # The CLI is exercised through the real binary.
 add_dependencies(calib_log_calibration_test biped)
+biped_test(calib_threshold_tuning_test SOURCES threshold_tuning_test.cpp LIBS biped::calib LABELS calib TIMEOUT 180)
+add_dependencies(calib_threshold_tuning_test biped)

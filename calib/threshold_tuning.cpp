@@ -1,0 +1,1231 @@
+#include "calib/threshold_tuning.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include <ceres/ceres.h>
+
+#include "app/config.h"
+#include "app/log_input.h"
+#include "app/log_schema.h"
+#include "app/params.h"
+#include "app/scenario.h"
+#include "base/input_error.h"
+#include "calib/foot_sensor_fit.h"
+#include "controller/telemetry.h"
+#include "controller/walk_schedule.h"
+#include "controller/walking_controller.h"
+#include "recorder/mcap_reader.h"
+#include "robot/robot_model.h"
+#include "robot/sensor_frame.h"
+
+namespace biped::calib {
+namespace {
+
+using controller::ContactDetector;
+using controller::ContactDetectorParams;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Impact speeds below this give no usable rise (the foot was at rest when it touched).
+constexpr double kMinImpactSpeed_m_s = 1e-3;
+
+void range(const std::string& key, double v, double lo, double hi, bool open_lo = false) {
+  if (std::isfinite(v) && (open_lo ? v > lo : v >= lo) && v <= hi) return;
+  std::ostringstream os;
+  os << key << " = " << v << ": expected a number in " << (open_lo ? "(" : "[") << lo << ", " << hi << "]";
+  throw InputError(os.str());
+}
+
+std::string fmt(const char* f, double a) {
+  char b[96];
+  std::snprintf(b, sizeof b, f, a);
+  return b;
+}
+
+double normal_q(double z) { return 0.5 * std::erfc(z / std::sqrt(2.0)); }  // P(e >= z)
+
+// z with normal_q(z) = p, p in (0, 0.5]: bisection (deterministic, no table).
+double normal_quantile_upper(double p) {
+  double lo = 0.0, hi = 40.0;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (normal_q(mid) > p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+double sorted_quantile(std::vector<double> v, double q) {  // nearest rank
+  if (v.empty()) return kNaN;
+  std::sort(v.begin(), v.end());
+  const double rank = std::ceil(q * static_cast<double>(v.size()));
+  const std::size_t i = rank < 1.0 ? 0 : static_cast<std::size_t>(rank) - 1;
+  return v[std::min(i, v.size() - 1)];
+}
+
+ceres::Solver::Options solver_options(int max_iterations) {
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = max_iterations;
+  so.num_threads = 1;  // deterministic
+  so.logging_type = ceres::SILENT;
+  so.minimizer_progress_to_stdout = false;
+  so.function_tolerance = 1e-12;
+  so.gradient_tolerance = 1e-14;
+  so.parameter_tolerance = 1e-12;
+  return so;
+}
+
+// value ~ b0 + b1 a + b2 v, residual scaled by s.
+struct MeanResidual {
+  MeanResidual(double value, double a, double v, double s) : value_(value), a_(a), v_(v), s_(s) {}
+  template <class T>
+  bool operator()(const T* b, T* r) const {
+    r[0] = (T(value_) - (b[0] + b[1] * T(a_) + b[2] * T(v_))) / T(s_);
+    return true;
+  }
+  double value_, a_, v_, s_;
+};
+
+// |r| ~ sqrt(2 / pi) (c0 + c1 |a|), residual scaled by s.
+struct SpreadResidual {
+  SpreadResidual(double abs_r, double abs_a, double s) : abs_r_(abs_r), abs_a_(abs_a), s_(s) {}
+  template <class T>
+  bool operator()(const T* c, T* r) const {
+    r[0] = (T(abs_r_) - T(std::sqrt(2.0 / M_PI)) * (c[0] + c[1] * T(abs_a_))) / T(s_);
+    return true;
+  }
+  double abs_r_, abs_a_, s_;
+};
+
+// rise ~ v (j + k tau).
+struct RiseResidual {
+  RiseResidual(double rise, double v, double tau, double s) : rise_(rise), v_(v), tau_(tau), s_(s) {}
+  template <class T>
+  bool operator()(const T* p, T* r) const {
+    r[0] = (T(rise_) - T(v_) * (p[0] + p[1] * T(tau_))) / T(s_);
+    return true;
+  }
+  double rise_, v_, tau_, s_;
+};
+
+double safe_scale(double s, double fallback) { return std::isfinite(s) && s > 0.0 ? s : fallback; }
+
+// ---- reading -----------------------------------------------------------------------------
+
+struct ReplayedTick {
+  std::uint64_t t_ns = 0;
+  std::int32_t phase = 0, swing_foot = -1;
+  double single_support_s = 0.0;
+  std::array<controller::DetectorInput, 2> input{};
+  std::array<double, 6> admittance_m{};
+};
+struct LoggedTick {
+  std::array<double, 6> contact_state{};
+  std::array<double, 6> admittance_m{};
+};
+struct TruthSample {
+  std::uint64_t t_ns = 0;
+  std::array<int, 2> count{};
+  std::array<Eigen::Vector3d, 2> force_n{};
+  std::array<Eigen::Vector3d, 2> sole_m{};
+};
+
+std::string robot_identity(const RobotModel& m) {
+  double total = 0.0;
+  for (const Link& l : m.links) total += l.mass_kg;
+  const double foot = m.links[static_cast<std::size_t>(m.frame(FrameNames::kRightSole).link)].mass_kg;
+  return "'" + m.name + "' (" + fmt("%.4f", total) + " kg, foot " + fmt("%.4f", foot) + " kg)";
+}
+
+bool is_free(const TruthSample& s, int f) { return s.count[static_cast<std::size_t>(f)] == 0; }
+
+void label_swing(Swing& sw, const std::vector<TruthSample>& truth, const std::map<std::uint64_t, int>& index_of_ns,
+                 double truth_period_s, const LabelOptions& o) {
+  const int f = sw.foot;
+  TruthContact& c = sw.contact;
+  if (sw.free_from < 0) {
+    c.kind = ContactKind::kNeverFree;
+    return;
+  }
+  const std::uint64_t free_ns = sw.ticks[static_cast<std::size_t>(sw.free_from)].tick * kControlPeriod_ns;
+  const auto end_ns = static_cast<std::uint64_t>(std::llround((sw.planned_landing_s + o.late_window_s) * 1e9));
+  auto it = std::lower_bound(truth.begin(), truth.end(), free_ns,
+                             [](const TruthSample& s, std::uint64_t t) { return s.t_ns < t; });
+  for (; it != truth.end() && it->t_ns <= end_ns; ++it) {
+    if (is_free(*it, f)) continue;
+    const TruthSample& prev = *(it - 1);  // free_ns is a free sample, so `it` is past it
+    const auto fi = static_cast<std::size_t>(f);
+    c.time_s = static_cast<double>(it->t_ns) * 1e-9;
+    c.last_free_s = static_cast<double>(prev.t_ns) * 1e-9;
+    c.force_n = it->force_n[fi];
+    const double dt = c.time_s - c.last_free_s;
+    const Eigen::Vector3d vel = (it->sole_m[fi] - prev.sole_m[fi]) / dt;
+    const double horizontal = c.force_n.head<2>().norm();
+    if (horizontal >= o.collision_force_ratio * std::fabs(c.force_n.z())) {
+      c.kind = ContactKind::kCollision;
+      c.impact_speed_m_s = vel.head<2>().norm();
+    } else {
+      const double tol = std::max(o.on_time_tolerance_s, truth_period_s);
+      const double late = c.time_s - sw.planned_landing_s;
+      c.kind = late < -tol ? ContactKind::kEarlyLanding : (late > tol ? ContactKind::kLateLanding : ContactKind::kOnTimeLanding);
+      c.impact_speed_m_s = std::max(0.0, -vel.z());
+    }
+    auto idx = [&](std::uint64_t t_ns) {
+      const auto j = index_of_ns.find(t_ns);
+      return j == index_of_ns.end() ? -1 : j->second;
+    };
+    c.tick_index = idx(it->t_ns);
+    c.last_free_index = idx(prev.t_ns);
+    return;
+  }
+  c.kind = ContactKind::kNone;
+}
+
+// The free (watched, truth-free) tick range of a swing: [first, last], or first > last.
+std::pair<int, int> free_range(const Swing& sw) {
+  if (sw.free_from < 0 || sw.contact.kind == ContactKind::kNeverFree) return {0, -1};
+  int last = static_cast<int>(sw.ticks.size()) - 1;
+  if (sw.contact.tick_index >= 0) last = sw.contact.last_free_index;
+  return {sw.free_from, last};
+}
+
+double horizontal_signal(const SwingTick& t) { return std::max(std::fabs(t.horizontal_m.x()), std::fabs(t.horizontal_m.y())); }
+
+bool is_landing_target(const Swing& sw) {
+  const ContactKind k = sw.contact.kind;
+  return (k == ContactKind::kEarlyLanding || k == ContactKind::kOnTimeLanding || k == ContactKind::kLateLanding) &&
+         sw.contact.tick_index >= 0;
+}
+
+bool is_collision_target(const Swing& sw) {
+  return sw.contact.kind == ContactKind::kCollision && sw.contact.tick_index >= 0 &&
+         !sw.ticks[static_cast<std::size_t>(sw.contact.tick_index)].extension;
+}
+
+// Watched by the signal: the horizontal test on airborne ticks, the vertical one on descending
+// airborne ticks and on extension ticks.
+bool watched(const SwingTick& t, Signal s) {
+  if (s == Signal::kHorizontal) return t.airborne;
+  return (t.airborne && t.descending) || t.extension;
+}
+
+}  // namespace
+
+const char* contact_kind_name(ContactKind kind) {
+  switch (kind) {
+    case ContactKind::kNone: return "none";
+    case ContactKind::kCollision: return "collision";
+    case ContactKind::kEarlyLanding: return "early";
+    case ContactKind::kOnTimeLanding: return "on_time";
+    case ContactKind::kLateLanding: return "late";
+    case ContactKind::kNeverFree: return "never_free";
+  }
+  return "unknown";
+}
+
+void LabelOptions::validate() const {
+  range("on_time_tolerance_s", on_time_tolerance_s, 0.0, 1.0);
+  range("late_window_s", late_window_s, 0.0, 5.0);
+  range("collision_force_ratio", collision_force_ratio, 0.0, 100.0, true);
+}
+
+TuningLog read_tuning_log(const std::string& path, const LabelOptions& options) {
+  options.validate();
+  TuningLog out;
+  out.path = path;
+  recorder::McapReader reader;
+  reader.open(path);  // InputError naming the path: missing file, not MCAP
+
+  const std::vector<recorder::MetadataRecord> metadata = reader.metadata();
+  const recorder::MetadataRecord* md_params = app::find_metadata(metadata, app::MetadataNames::kParams);
+  if (md_params == nullptr || md_params->values.empty()) {
+    throw InputError(path + ": no '" + std::string(app::MetadataNames::kParams) +
+                     "' metadata record: not a biped walk log (the controller cannot be rebuilt from it)");
+  }
+  const recorder::MetadataRecord* md_scenario = app::find_metadata(metadata, app::MetadataNames::kScenario);
+  if (md_scenario == nullptr || md_scenario->values.count("effective_yaml") == 0) {
+    throw InputError(path + ": no '" + std::string(app::MetadataNames::kScenario) +
+                     "' metadata record with 'effective_yaml': the walk plan cannot be rebuilt from this log");
+  }
+  const RobotModel model = app::robot_model_from_log(reader, path);
+  out.robot = robot_identity(model);
+  const app::Scenario scenario = app::scenario_from_text(md_scenario->values.at("effective_yaml"),
+                                                         path + " (scenario metadata)", {});
+  app::LogParams lp = app::read_log_params(metadata, path);
+  out.warnings = lp.notes;
+  const controller::ControllerParams cp = app::bind_controller_params(lp.params);
+  const controller::WalkPlanParams plan = app::walk_plan(scenario);
+  controller::WalkingController ctrl(model, cp, plan);
+  out.current = ctrl.params().reactive.detector();
+  out.observe_only = ctrl.params().reactive.observe_only;
+
+  const recorder::MessageSpec spec_sensors = app::sensors_spec(), spec_tel = app::telemetry_spec(),
+                              spec_truth = app::truth_spec(), spec_event = app::event_spec();
+  const app::InChannel in_sensors = app::open_channel(reader, path, app::Topics::kSensors, &spec_sensors, true);
+  const app::InChannel in_tel = app::open_channel(reader, path, app::Topics::kController, &spec_tel, true);
+  const app::InChannel in_truth = app::open_channel(reader, path, app::Topics::kTruth, &spec_truth, false);
+  const app::InChannel in_events = app::open_channel(reader, path, app::Topics::kEvents, &spec_event, false);
+  {
+    const auto& counts = reader.statistics().channel_message_counts;
+    const auto n = [&](const app::InChannel& c) -> std::uint64_t {
+      if (c.info == nullptr) return 0;
+      const auto it = counts.find(c.id);
+      return it == counts.end() ? 0 : it->second;
+    };
+    if (in_truth.info == nullptr || (reader.indexed() && n(in_truth) == 0)) {
+      throw InputError(path + ": no " + std::string(app::Topics::kTruth) +
+                       " messages (the simulator's ground truth): the true contacts cannot be labelled; record probe "
+                       "logs with `biped tune record`");
+    }
+  }
+
+  std::vector<ReplayedTick> replayed;
+  std::map<std::uint64_t, LoggedTick> logged;
+  std::vector<TruthSample> truth;
+  std::vector<controller::Event> events;
+  SensorFrame frame{};
+  controller::Telemetry tm{};
+  app::TruthRecord tr{};
+  controller::Event ev{};
+  std::vector<recorder::MessageView> batch;
+  while (reader.next_batch_views(&batch)) {
+    for (const recorder::MessageView& m : batch) {
+      if (m.channel_id == in_sensors.id) {
+        app::decode_message_into(in_sensors, m, app::visit_sensors, path, frame);
+        const controller::ControllerOutput& o = ctrl.step(frame);
+        ReplayedTick r;
+        r.t_ns = m.log_time_ns;
+        r.phase = o.telemetry.phase;
+        r.swing_foot = o.telemetry.swing_foot;
+        r.single_support_s = o.telemetry.single_support_duration_s;
+        r.admittance_m = o.telemetry.admittance_m;
+        for (int f = 0; f < 2; ++f) r.input[static_cast<std::size_t>(f)] = ctrl.reactive().detector_input(f);
+        replayed.push_back(r);
+      } else if (m.channel_id == in_tel.id) {
+        app::decode_message_into(in_tel, m, app::visit_telemetry, path, tm);
+        logged[m.log_time_ns] = LoggedTick{tm.contact_state, tm.admittance_m};
+      } else if (m.channel_id == in_truth.id) {
+        app::decode_message_into(in_truth, m, app::visit_truth, path, tr);
+        TruthSample s;
+        s.t_ns = m.log_time_ns;
+        s.count = {static_cast<int>(tr.contact_count[0]), static_cast<int>(tr.contact_count[1])};
+        s.force_n = {Eigen::Vector3d(tr.right_contact_force_n[0], tr.right_contact_force_n[1], tr.right_contact_force_n[2]),
+                     Eigen::Vector3d(tr.left_contact_force_n[0], tr.left_contact_force_n[1], tr.left_contact_force_n[2])};
+        s.sole_m = {Eigen::Vector3d(tr.right_sole_pose[0], tr.right_sole_pose[1], tr.right_sole_pose[2]),
+                    Eigen::Vector3d(tr.left_sole_pose[0], tr.left_sole_pose[1], tr.left_sole_pose[2])};
+        truth.push_back(s);
+      } else if (in_events.info != nullptr && m.channel_id == in_events.id) {
+        app::decode_message_into(in_events, m, app::visit_event, path, ev);
+        events.push_back(ev);
+      }
+    }
+  }
+  out.ticks = replayed.size();
+  if (truth.empty()) {
+    throw InputError(path + ": no " + std::string(app::Topics::kTruth) +
+                     " messages (the simulator's ground truth): the true contacts cannot be labelled; record probe "
+                     "logs with `biped tune record`");
+  }
+  std::sort(truth.begin(), truth.end(), [](const TruthSample& a, const TruthSample& b) { return a.t_ns < b.t_ns; });
+  out.truth_period_s = truth.size() > 1 ? static_cast<double>(truth[1].t_ns - truth[0].t_ns) * 1e-9 : kControlPeriod_s;
+  std::map<std::uint64_t, std::size_t> truth_at;
+  for (std::size_t i = 0; i < truth.size(); ++i) truth_at[truth[i].t_ns] = i;
+  for (const ReplayedTick& r : replayed) {
+    const auto it = logged.find(r.t_ns);
+    if (it == logged.end() || it->second.admittance_m != r.admittance_m) ++out.replay_mismatch_ticks;
+  }
+  if (out.replay_mismatch_ticks > 0) {
+    out.warnings.push_back(path + ": the replayed admittance differs from the logged one on " +
+                           std::to_string(out.replay_mismatch_ticks) +
+                           " ticks (a log of another build?): the detector inputs read back are the replay's");
+  }
+
+  // ---- swings --------------------------------------------------------------------------------
+  const auto single = static_cast<std::int32_t>(controller::WalkPhase::kSingleSupport);
+  std::array<int, 2> numbers{};
+  for (std::size_t b = 0; b < replayed.size();) {
+    const ReplayedTick& rb = replayed[b];
+    if (rb.phase != single || rb.swing_foot < 0 || rb.swing_foot > 1) {
+      ++b;
+      continue;
+    }
+    const int f = rb.swing_foot;
+    const auto fi = static_cast<std::size_t>(f);
+    std::size_t e = b + 1;
+    while (e < replayed.size() && replayed[e].phase == single && replayed[e].swing_foot == f &&
+           replayed[e].t_ns - replayed[e - 1].t_ns == kControlPeriod_ns) {
+      ++e;
+    }
+    Swing sw;
+    sw.log = path;
+    sw.foot = f;
+    sw.number = numbers[fi]++;
+    sw.lift_off_s = static_cast<double>(rb.t_ns) * 1e-9;
+    sw.planned_landing_s = sw.lift_off_s + rb.single_support_s;
+    std::map<std::uint64_t, int> index_of_ns;
+    for (std::size_t k = b; k < e; ++k) {
+      const ReplayedTick& r = replayed[k];
+      const controller::DetectorInput& in = r.input[fi];
+      SwingTick t;
+      t.tick = r.t_ns / kControlPeriod_ns;
+      t.time_s = static_cast<double>(r.t_ns) * 1e-9;
+      t.airborne = in.airborne;
+      t.descending = in.descending;
+      t.horizontal_m = in.horizontal_m;
+      t.vertical_n = in.vertical_n;
+      t.contact_fz_n = in.contact_n.z();
+      t.clear_of_ground = in.clear_of_ground;
+      t.swing_velocity_m_s = in.swing_velocity_m_s;
+      t.swing_acceleration_m_s2 = in.swing_acceleration_m_s2;
+      const auto lt = logged.find(r.t_ns);
+      if (lt != logged.end()) {
+        for (int a = 0; a < 3; ++a) t.logged_state[static_cast<std::size_t>(a)] = lt->second.contact_state[3 * fi + static_cast<std::size_t>(a)] != 0.0;
+      }
+      const auto ts = truth_at.find(r.t_ns);
+      if (ts != truth_at.end()) t.truth = is_free(truth[ts->second], f) ? 0 : 1;
+      index_of_ns[r.t_ns] = static_cast<int>(sw.ticks.size());
+      sw.ticks.push_back(t);
+    }
+    for (std::size_t i = 0; i < sw.ticks.size(); ++i) {
+      if (sw.ticks[i].airborne) {
+        sw.first_airborne = static_cast<int>(i);
+        break;
+      }
+    }
+    // The extension: the ticks after the planned end while an acting controller would still watch.
+    const int extension_ticks = sw.first_airborne < 0 ? 0 : controller::to_ticks(ctrl.params().reactive.max_extension_s);
+    for (std::size_t k = e; k < replayed.size() && k < e + static_cast<std::size_t>(extension_ticks); ++k) {
+      const ReplayedTick& r = replayed[k];
+      if (r.swing_foot == f || r.t_ns - replayed[k - 1].t_ns != kControlPeriod_ns) break;
+      SwingTick t;
+      t.tick = r.t_ns / kControlPeriod_ns;
+      t.time_s = static_cast<double>(r.t_ns) * 1e-9;
+      t.extension = true;
+      t.descending = true;
+      t.vertical_n = r.input[fi].contact_n.z();  // not swinging: no acceleration taken out
+      t.contact_fz_n = t.vertical_n;
+      const auto ts = truth_at.find(r.t_ns);
+      if (ts != truth_at.end()) t.truth = is_free(truth[ts->second], f) ? 0 : 1;
+      index_of_ns[r.t_ns] = static_cast<int>(sw.ticks.size());
+      sw.ticks.push_back(t);
+    }
+    // The foot is off the ground from the first tick the truth shows it free, watched or not
+    // yet (a block can be hit while the controller still waits for the lift-off clearance).
+    if (sw.first_airborne >= 0) {
+      for (std::size_t i = 0; i < sw.ticks.size() && !sw.ticks[i].extension; ++i) {
+        if (sw.ticks[i].truth == 0) {
+          sw.free_from = static_cast<int>(i);
+          break;
+        }
+      }
+    }
+    for (const controller::Event& x : events) {
+      if (x.foot != f) continue;
+      if (x.kind != static_cast<int>(controller::EventKind::kHorizontalContact) &&
+          x.kind != static_cast<int>(controller::EventKind::kHorizontalRelease)) {
+        continue;
+      }
+      const auto t_ns = static_cast<std::uint64_t>(std::llround(x.t_s * 1e9));
+      const auto it = index_of_ns.find(t_ns);
+      if (it != index_of_ns.end()) sw.logged_events.push_back({it->second, x.axis, x.kind});
+    }
+    label_swing(sw, truth, index_of_ns, out.truth_period_s, options);
+    out.swings.push_back(std::move(sw));
+    b = e;
+  }
+  return out;
+}
+
+// ---- re-detection ------------------------------------------------------------------------
+
+Redetection redetect(const Swing& swing, const ContactDetectorParams& params) {
+  Redetection r;
+  ContactDetector det(params);
+  det.reset(false);
+  int watch = -1;
+  for (std::size_t i = 0; i < swing.ticks.size(); ++i) {
+    const SwingTick& t = swing.ticks[i];
+    if (t.clear_of_ground && t.contact_fz_n < params.vertical_release_n) {
+      watch = static_cast<int>(i);
+      break;
+    }
+  }
+  r.watch_start_moved = watch != swing.first_airborne;
+  for (std::size_t i = 0; i < swing.ticks.size(); ++i) {
+    const SwingTick& t = swing.ticks[i];
+    if (t.extension && (r.vertical_index >= 0 || swing.first_airborne < 0)) break;
+    if (!t.airborne && !t.extension) continue;
+    const controller::ContactEvents ev = det.step(t.horizontal_m, t.vertical_n);
+    for (int k = 0; k < ev.count; ++k) {
+      const controller::ContactEvent& e = ev.event[static_cast<std::size_t>(k)];
+      if (e.kind != controller::ContactEventKind::kDetected) continue;
+      if (e.axis == controller::ContactAxis::kZ) {
+        if (r.vertical_index < 0) r.vertical_index = static_cast<int>(i);
+      } else if (r.horizontal_index < 0) {
+        r.horizontal_index = static_cast<int>(i);
+        r.horizontal_axis = static_cast<int>(e.axis);
+      }
+    }
+  }
+  return r;
+}
+
+RedetectionCheck check_redetection(const TuningLog& log) {
+  RedetectionCheck c;
+  auto note = [&](const Swing& sw, std::size_t i, const std::string& what) {
+    if (!c.first_mismatch.empty()) return;
+    c.first_mismatch = log.path + ": " + foot_name(sw.foot) + " swing " + std::to_string(sw.number) + ", tick " +
+                       std::to_string(i < sw.ticks.size() ? sw.ticks[i].tick : 0) + ": " + what;
+  };
+  for (const Swing& sw : log.swings) {
+    ++c.swings;
+    ContactDetector det(log.current);
+    det.reset(false);
+    std::vector<std::array<int, 3>> events;
+    for (std::size_t i = 0; i < sw.ticks.size(); ++i) {
+      const SwingTick& t = sw.ticks[i];
+      if (t.extension) break;  // not watched by the logged controller
+      bool vertical_now = false;
+      if (t.airborne) {
+        const controller::ContactEvents ev = det.step(t.horizontal_m, t.vertical_n);
+        for (int k = 0; k < ev.count; ++k) {
+          const controller::ContactEvent& e = ev.event[static_cast<std::size_t>(k)];
+          if (e.axis == controller::ContactAxis::kZ) {
+            vertical_now = vertical_now || e.kind == controller::ContactEventKind::kDetected;
+            continue;
+          }
+          events.push_back({static_cast<int>(i), static_cast<int>(e.axis),
+                            static_cast<int>(e.kind == controller::ContactEventKind::kDetected
+                                                 ? controller::EventKind::kHorizontalContact
+                                                 : controller::EventKind::kHorizontalRelease)});
+        }
+      }
+      // A controller that acts on its detection ends the swing at a vertical one (its detector
+      // is reset at that tick's landing): compared up to there.
+      if (vertical_now && !log.observe_only) break;
+      ++c.ticks;
+      const std::array<bool, 3> state = {det.horizontal_contact(0), det.horizontal_contact(1), det.vertical_contact()};
+      if (state != t.logged_state) {
+        ++c.mismatched_ticks;
+        note(sw, i, std::string("re-detected state (x, y, z) = (") + (state[0] ? "1" : "0") + ", " + (state[1] ? "1" : "0") +
+                        ", " + (state[2] ? "1" : "0") + "), logged (" + (t.logged_state[0] ? "1" : "0") + ", " +
+                        (t.logged_state[1] ? "1" : "0") + ", " + (t.logged_state[2] ? "1" : "0") + ")");
+      }
+    }
+    const std::size_t n = std::min(events.size(), sw.logged_events.size());
+    std::size_t same = 0;
+    for (std::size_t k = 0; k < n; ++k) same += events[k] == sw.logged_events[k] ? 1 : 0;
+    const std::size_t diff = std::max(events.size(), sw.logged_events.size()) - same;
+    if (diff > 0 && log.observe_only) {
+      c.mismatched_events += diff;
+      note(sw, 0, std::to_string(events.size()) + " re-detected horizontal events, " +
+                      std::to_string(sw.logged_events.size()) + " logged, " + std::to_string(same) + " the same");
+    }
+  }
+  return c;
+}
+
+// ---- scoring -----------------------------------------------------------------------------
+
+SwingScore score(const Swing& swing, const Redetection& r, Signal signal) {
+  SwingScore s;
+  const auto [first, last] = free_range(swing);
+  s.has_free = first <= last;
+  if (swing.contact.kind == ContactKind::kNeverFree) return s;
+  const int d = signal == Signal::kHorizontal ? r.horizontal_index : r.vertical_index;
+  // A crossing at or before the last tick the truth shows free came before any true contact.
+  const int last_free = swing.contact.tick_index >= 0 ? swing.contact.last_free_index : static_cast<int>(swing.ticks.size()) - 1;
+  s.false_detection = d >= 0 && d <= last_free;
+  s.target = signal == Signal::kHorizontal ? is_collision_target(swing) : is_landing_target(swing);
+  if (s.target && d > last_free) {
+    s.detected = true;
+    s.delay_s = swing.ticks[static_cast<std::size_t>(d)].time_s - swing.contact.time_s;
+  }
+  return s;
+}
+
+ScoreSummary summarise(const std::vector<const Swing*>& swings, const ContactDetectorParams& params, Signal signal) {
+  ScoreSummary out;
+  std::vector<double> delays_ms;
+  for (const Swing* sw : swings) {
+    const Redetection r = redetect(*sw, params);
+    const SwingScore s = score(*sw, r, signal);
+    if (r.watch_start_moved) ++out.watch_start_moved;
+    if (s.has_free) {
+      ++out.swings;
+      if (s.false_detection) ++out.false_detections;
+    }
+    if (s.target && !s.false_detection) {
+      ++out.targets;
+      if (s.detected) {
+        ++out.detected;
+        delays_ms.push_back(1e3 * s.delay_s);
+      } else {
+        ++out.missed;
+      }
+    }
+  }
+  out.false_per_1000 = out.swings > 0 ? 1000.0 * static_cast<double>(out.false_detections) / static_cast<double>(out.swings) : 0.0;
+  out.delay_median_ms = sorted_quantile(delays_ms, 0.5);
+  out.delay_p90_ms = sorted_quantile(delays_ms, 0.9);
+  out.delay_max_ms = delays_ms.empty() ? kNaN : *std::max_element(delays_ms.begin(), delays_ms.end());
+  return out;
+}
+
+// ---- fits --------------------------------------------------------------------------------
+
+double NoiseFit::sigma(double a) const { return sigma_floor + sigma_per_accel * std::fabs(a); }
+
+void FitOptions::validate() const {
+  range("huber_scale", huber_scale, 0.0, 100.0, true);
+  range("cauchy_scale", cauchy_scale, 0.0, 100.0, true);
+  range("min_samples", static_cast<double>(min_samples), 4.0, 1e9);
+  range("max_iterations", max_iterations, 1.0, 10000.0);
+}
+
+NoiseFit fit_noise(const std::vector<NoiseSample>& samples, const std::string& what, const FitOptions& options) {
+  options.validate();
+  if (samples.size() < options.min_samples) {
+    throw InputError(what + ": " + std::to_string(samples.size()) + " free-swing samples, expected at least " +
+                     std::to_string(options.min_samples));
+  }
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const NoiseSample& s = samples[i];
+    if (!std::isfinite(s.value) || !std::isfinite(s.accel_m_s2) || !std::isfinite(s.velocity_m_s)) {
+      throw InputError(what + ": free-swing sample " + std::to_string(i) + " is not finite");
+    }
+  }
+  NoiseFit fit;
+  fit.samples = samples.size();
+  // Start: ordinary least squares (a tiny ridge keeps a regressor that never varies harmless).
+  Eigen::Matrix3d A = Eigen::Matrix3d::Identity() * 1e-12;
+  Eigen::Vector3d y = Eigen::Vector3d::Zero();
+  std::vector<double> values;
+  values.reserve(samples.size());
+  for (const NoiseSample& s : samples) {
+    const Eigen::Vector3d x(1.0, s.accel_m_s2, s.velocity_m_s);
+    A += x * x.transpose();
+    y += x * s.value;
+    values.push_back(s.value);
+  }
+  Eigen::Vector3d b0 = A.ldlt().solve(y);
+  double b[3] = {b0[0], b0[1], b0[2]};
+  // Two passes: the Huber scale first from the values' spread, then from the residuals' (so that
+  // the loss turns linear at huber_scale spreads of the noise itself, not of the motion's effect).
+  double scale = safe_scale(robust_spread(values), 1.0);
+  fit.converged = true;
+  for (int pass = 0; pass < 2; ++pass) {
+    ceres::Problem::Options po;
+    po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    ceres::Problem problem(po);
+    ceres::HuberLoss loss(options.huber_scale);
+    for (const NoiseSample& s : samples) {
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<MeanResidual, 1, 3>(
+                                   new MeanResidual(s.value, s.accel_m_s2, s.velocity_m_s, scale)),
+                               &loss, b);
+    }
+    ceres::Solver::Summary summary;
+    ceres::Solve(solver_options(options.max_iterations), &problem, &summary);
+    fit.converged = fit.converged && summary.termination_type == ceres::CONVERGENCE;
+    std::vector<double> r(samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      r[i] = samples[i].value - (b[0] + b[1] * samples[i].accel_m_s2 + b[2] * samples[i].velocity_m_s);
+    }
+    scale = safe_scale(robust_spread(r), scale);
+  }
+  fit.mean_offset = b[0];
+  fit.mean_per_accel = b[1];
+  fit.mean_per_velocity = b[2];
+  std::vector<double> abs_r(samples.size());
+  double sq = 0.0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const double r = samples[i].value - fit.mean(samples[i].accel_m_s2, samples[i].velocity_m_s);
+    abs_r[i] = std::fabs(r);
+    sq += r * r;
+  }
+  fit.residual_rms = std::sqrt(sq / static_cast<double>(samples.size()));
+  // The spread: a robust scale from the residuals (floor), refined with its dependence on |a|.
+  // Two passes: each |r| scaled by a common spread first, then by its own tick's fitted sigma, so
+  // that the Cauchy loss discounts outliers alike at every |a| and is near quadratic for the bulk
+  // (the mean of |r|, not its median, is sqrt(2 / pi) sigma).
+  const double spread0 = safe_scale(1.4826 * sorted_quantile(abs_r, 0.5), scale * 1e-6 + 1e-300);
+  double c[2] = {spread0, 0.0};
+  for (int pass = 0; pass < 2; ++pass) {
+    const double c0 = c[0], c1 = c[1];
+    ceres::Problem::Options po;
+    po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    ceres::Problem problem(po);
+    ceres::CauchyLoss loss(options.cauchy_scale);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const double abs_a = std::fabs(samples[i].accel_m_s2);
+      const double s_i = pass == 0 ? spread0 : c0 + c1 * abs_a;
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SpreadResidual, 1, 2>(new SpreadResidual(abs_r[i], abs_a, s_i)),
+                               &loss, c);
+    }
+    problem.SetParameterLowerBound(c, 0, spread0 * 1e-3);
+    problem.SetParameterLowerBound(c, 1, 0.0);
+    ceres::Solver::Summary summary;
+    ceres::Solve(solver_options(options.max_iterations), &problem, &summary);
+    fit.converged = fit.converged && summary.termination_type == ceres::CONVERGENCE;
+  }
+  fit.sigma_floor = c[0];
+  fit.sigma_per_accel = c[1];
+  fit.standardised.resize(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    fit.standardised[i] =
+        (samples[i].value - fit.mean(samples[i].accel_m_s2, samples[i].velocity_m_s)) / fit.sigma(samples[i].accel_m_s2);
+  }
+  // Lag-1 correlation over consecutive pairs of a run, both within kOutlierZ (a gross outlier
+  // would otherwise stand for the whole sum).
+  constexpr double kOutlierZ = 5.0;
+  double num = 0.0, den = 0.0;
+  std::size_t runs = samples.empty() ? 0 : 1;
+  for (std::size_t i = 0; i + 1 < samples.size(); ++i) {
+    if (samples[i + 1].run != samples[i].run) {
+      ++runs;
+      continue;
+    }
+    const double z0 = fit.standardised[i], z1 = fit.standardised[i + 1];
+    if (std::fabs(z0) > kOutlierZ || std::fabs(z1) > kOutlierZ) continue;
+    num += z0 * z1;
+    den += 0.5 * (z0 * z0 + z1 * z1);
+  }
+  fit.runs = runs;
+  fit.lag1_correlation = den > 0.0 ? std::clamp(num / den, 0.0, 0.999) : 0.0;
+  return fit;
+}
+
+RiseFit fit_rise(const std::vector<RiseSample>& samples, const std::string& what, const FitOptions& options) {
+  options.validate();
+  std::vector<int> ids;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const RiseSample& s = samples[i];
+    if (!std::isfinite(s.tau_s) || !std::isfinite(s.rise) || !std::isfinite(s.impact_speed_m_s)) {
+      throw InputError(what + ": rise sample " + std::to_string(i) + " is not finite");
+    }
+    ids.push_back(s.contact);
+  }
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  if (ids.empty() || samples.size() < 3) {
+    throw InputError(what + ": " + std::to_string(ids.size()) + " true contacts with " + std::to_string(samples.size()) +
+                     " samples after them, expected at least 1 contact and 3 samples (probe walks that hit something)");
+  }
+  RiseFit fit;
+  fit.samples = samples.size();
+  fit.contacts = ids.size();
+  Eigen::Matrix2d A = Eigen::Matrix2d::Identity() * 1e-12;
+  Eigen::Vector2d y = Eigen::Vector2d::Zero();
+  std::vector<double> rises;
+  for (const RiseSample& s : samples) {
+    const Eigen::Vector2d x(s.impact_speed_m_s, s.impact_speed_m_s * s.tau_s);
+    A += x * x.transpose();
+    y += x * s.rise;
+    rises.push_back(s.rise);
+  }
+  const Eigen::Vector2d p0 = A.ldlt().solve(y);
+  double p[2] = {p0[0], p0[1]};
+  const double scale = safe_scale(robust_spread(rises), 1.0);
+  {
+    ceres::Problem::Options po;
+    po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    ceres::Problem problem(po);
+    ceres::CauchyLoss loss(options.cauchy_scale);
+    for (const RiseSample& s : samples) {
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RiseResidual, 1, 2>(
+                                   new RiseResidual(s.rise, s.impact_speed_m_s, s.tau_s, scale)),
+                               &loss, p);
+    }
+    ceres::Solver::Summary summary;
+    ceres::Solve(solver_options(options.max_iterations), &problem, &summary);
+    fit.converged = summary.termination_type == ceres::CONVERGENCE;
+  }
+  fit.jump_per_speed = p[0];
+  fit.rate_per_speed = p[1];
+  double sq = 0.0;
+  for (const RiseSample& s : samples) {
+    const double r = s.rise - fit.rise(s.impact_speed_m_s, s.tau_s);
+    fit.residuals.push_back(r);
+    sq += r * r;
+  }
+  fit.residual_rms = std::sqrt(sq / static_cast<double>(samples.size()));
+  return fit;
+}
+
+// ---- the choice --------------------------------------------------------------------------
+
+double predicted_false_per_1000(const SignalModel& m, double theta) {
+  if (m.free_swings.empty()) return 0.0;
+  const int axes = m.signal == Signal::kHorizontal ? 2 : 1;
+  double rho = 1.0;
+  for (int j = 0; j < axes; ++j) rho = std::min(rho, m.noise[static_cast<std::size_t>(j)].lag1_correlation);
+  const double independent_fraction = (1.0 - rho) / (1.0 + rho);
+  double sum = 0.0;
+  for (const std::vector<FreeTick>& sw : m.free_swings) {
+    double log_survive = 0.0;
+    for (const FreeTick& t : sw) {
+      double survive = 1.0;
+      for (int j = 0; j < axes; ++j) {
+        const auto ji = static_cast<std::size_t>(j);
+        const NoiseFit& n = m.noise[ji];
+        const double mu = n.mean(t.accel_m_s2[ji], t.velocity_m_s[ji]);
+        const double sd = n.sigma(t.accel_m_s2[ji]);
+        double p = normal_q((theta - mu) / sd);
+        if (m.signal == Signal::kHorizontal) p += normal_q((theta + mu) / sd);  // |x| >= theta
+        survive *= 1.0 - std::min(p, 1.0);
+      }
+      log_survive += survive > 0.0 ? std::log(survive) : -std::numeric_limits<double>::max();
+    }
+    sum += -std::expm1(independent_fraction * log_survive);
+  }
+  return 1000.0 * sum / static_cast<double>(m.free_swings.size());
+}
+
+double predicted_mean_delay_s(const SignalModel& m, double theta) {
+  if (m.contacts.empty()) return kNaN;
+  double sum = 0.0;
+  const double T = m.tick_s;
+  for (const ContactForDelay& c : m.contacts) {
+    const double need = theta - c.level_before - m.rise.rise(c.impact_speed_m_s, 0.0);
+    double n = 0.0;
+    if (need > 0.0) {
+      const double per_tick = c.impact_speed_m_s * m.rise.rate_per_speed * T;
+      if (!(per_tick > 0.0)) return kInf;
+      n = std::ceil(need / per_tick - 1e-9);
+    }
+    sum += c.wait_s + (n + static_cast<double>(m.detect_ticks - 1)) * T;
+  }
+  return sum / static_cast<double>(m.contacts.size());
+}
+
+void ChoiceOptions::validate() const {
+  range("max_false_per_1000", max_false_per_1000, 0.0, 1000.0);
+  if (!(release_quantile > 0.5 && release_quantile < 1.0)) {
+    throw InputError("release_quantile = " + fmt("%g", release_quantile) + ": expected a number in (0.5, 1)");
+  }
+  range("release_min_fraction", release_min_fraction, 0.0, 1.0);
+  range("release_max_fraction", release_max_fraction, release_min_fraction, 1.0);
+  if (!(std::isfinite(search_min) && std::isfinite(search_max) && search_max > search_min)) {
+    throw InputError("search_min = " + fmt("%g", search_min) + ", search_max = " + fmt("%g", search_max) +
+                     ": expected finite numbers with search_max > search_min");
+  }
+  range("tolerance", tolerance, 0.0, search_max - search_min, true);
+}
+
+ThresholdChoice choose_threshold(const SignalModel& m, const ChoiceOptions& o) {
+  o.validate();
+  ThresholdChoice c;
+  const double bound = o.max_false_per_1000;
+  double lo = o.search_min, hi = o.search_max;
+  if (predicted_false_per_1000(m, lo) <= bound) {
+    c.detect = lo;
+  } else if (predicted_false_per_1000(m, hi) > bound) {
+    c.detect = hi;
+    c.feasible = false;
+  } else {
+    while (hi - lo > o.tolerance) {  // invariant: lo infeasible, hi feasible
+      const double mid = 0.5 * (lo + hi);
+      (predicted_false_per_1000(m, mid) <= bound ? hi : lo) = mid;
+    }
+    c.detect = hi;
+  }
+  const double z = normal_quantile_upper(1.0 - o.release_quantile);
+  const int axes = m.signal == Signal::kHorizontal ? 2 : 1;
+  double worst = 0.0;
+  for (const std::vector<FreeTick>& sw : m.free_swings) {
+    for (const FreeTick& t : sw) {
+      for (int j = 0; j < axes; ++j) {
+        const auto ji = static_cast<std::size_t>(j);
+        const NoiseFit& n = m.noise[ji];
+        const double mu = n.mean(t.accel_m_s2[ji], t.velocity_m_s[ji]);
+        worst = std::max(worst, (m.signal == Signal::kHorizontal ? std::fabs(mu) : mu) + z * n.sigma(t.accel_m_s2[ji]));
+      }
+    }
+  }
+  c.release = std::clamp(worst, o.release_min_fraction * c.detect, o.release_max_fraction * c.detect);
+  c.predicted_false_per_1000 = predicted_false_per_1000(m, c.detect);
+  c.predicted_mean_delay_s = predicted_mean_delay_s(m, c.detect);
+  return c;
+}
+
+// ---- the whole tuning --------------------------------------------------------------------
+
+void TuningOptions::validate() const {
+  label.validate();
+  fit.validate();
+  range("max_false_per_1000", max_false_per_1000, 0.0, 1000.0);
+  range("rise_window_s", rise_window_s, 0.0, 1.0, true);
+  range("curve_points", curve_points, 3.0, 1000.0);
+}
+
+namespace {
+
+// The data of one signal over all swings: noise samples per axis, free ticks, rise samples.
+SignalModel build_model(Signal signal, const std::vector<const Swing*>& swings, const TuningOptions& o,
+                        const ContactDetectorParams& current, std::array<std::vector<NoiseSample>, 2>* noise,
+                        std::vector<RiseSample>* rise) {
+  SignalModel m;
+  m.signal = signal;
+  m.tick_s = kControlPeriod_s;
+  m.detect_ticks = signal == Signal::kHorizontal ? current.horizontal_detect_ticks : current.vertical_detect_ticks;
+  int run = 0;
+  int contact_id = 0;
+  for (const Swing* sw : swings) {
+    const auto [first, last] = free_range(*sw);
+    std::vector<FreeTick> free;
+    for (int i = first; i <= last; ++i) {
+      const SwingTick& t = sw->ticks[static_cast<std::size_t>(i)];
+      if (!watched(t, signal)) continue;  // e.g. F_z while rising: given 0
+      FreeTick ft;
+      if (signal == Signal::kHorizontal) {
+        for (int j = 0; j < 2; ++j) {
+          const auto ji = static_cast<std::size_t>(j);
+          ft.accel_m_s2[ji] = t.swing_acceleration_m_s2[j];
+          ft.velocity_m_s[ji] = t.swing_velocity_m_s[j];
+          (*noise)[ji].push_back({t.horizontal_m[j], ft.accel_m_s2[ji], ft.velocity_m_s[ji], run});
+        }
+      } else {
+        ft.accel_m_s2[0] = t.swing_acceleration_m_s2.z();
+        ft.velocity_m_s[0] = t.swing_velocity_m_s.z();
+        (*noise)[0].push_back({t.vertical_n, ft.accel_m_s2[0], ft.velocity_m_s[0], run});
+      }
+      free.push_back(ft);
+    }
+    ++run;
+    // Every swing with a free part can detect falsely, also one whose free ticks the vertical
+    // test does not watch (it then cannot cross).
+    if (first <= last) m.free_swings.push_back(std::move(free));
+    const bool target = signal == Signal::kHorizontal ? is_collision_target(*sw) : is_landing_target(*sw);
+    if (!target || sw->contact.last_free_index < 0) continue;
+    if (sw->contact.impact_speed_m_s < kMinImpactSpeed_m_s) continue;
+    // The signal rises from the contact, or from the first tick the test watches after it (a
+    // block hit during the lift-off is seen once the foot is airborne: the wait adds to the delay).
+    std::size_t start = static_cast<std::size_t>(sw->contact.tick_index);
+    while (start < sw->ticks.size() && !watched(sw->ticks[start], signal)) ++start;
+    if (start >= sw->ticks.size()) continue;
+    const SwingTick& before = sw->ticks[start - 1];  // start > last_free_index >= 0
+    const double level = !watched(before, signal) ? 0.0 : (signal == Signal::kHorizontal ? horizontal_signal(before) : before.vertical_n);
+    const double t0 = sw->ticks[start].time_s;
+    m.contacts.push_back({level, sw->contact.impact_speed_m_s, t0 - sw->contact.time_s});
+    for (std::size_t i = start; i < sw->ticks.size(); ++i) {
+      const SwingTick& t = sw->ticks[i];
+      const double tau = t.time_s - t0;
+      if (tau > o.rise_window_s + 1e-9 || !watched(t, signal)) break;
+      const double s = signal == Signal::kHorizontal ? horizontal_signal(t) : t.vertical_n;
+      rise->push_back({tau, s - level, sw->contact.impact_speed_m_s, contact_id});
+    }
+    ++contact_id;
+  }
+  return m;
+}
+
+// x rounded up to a multiple of 1 / per_unit, as the decimal the snippet prints parses back.
+double ceil_to(double x, double per_unit) { return std::ceil(x * per_unit - 1e-9) / per_unit; }
+
+}  // namespace
+
+ThresholdTuning tune_thresholds(const std::vector<std::string>& paths, const TuningOptions& options) {
+  options.validate();
+  if (paths.empty()) throw InputError("tune thresholds: no logs given (expected one or more probe logs of `biped tune record`)");
+  std::vector<TuningLog> logs;
+  for (const std::string& p : paths) logs.push_back(read_tuning_log(p, options.label));
+  return tune_thresholds(logs, options);
+}
+
+ThresholdTuning tune_thresholds(const std::vector<TuningLog>& logs, const TuningOptions& options) {
+  options.validate();
+  if (logs.empty()) throw InputError("tune thresholds: no logs given (expected one or more probe logs of `biped tune record`)");
+  ThresholdTuning t;
+  t.max_false_per_1000 = options.max_false_per_1000;
+  const TuningLog& first = logs.front();
+  t.robot = first.robot;
+  t.current = first.current;
+  std::vector<const Swing*> swings;
+  for (const TuningLog& log : logs) {
+    t.logs.push_back(log.path);
+    if (log.robot != first.robot) {
+      throw InputError(log.path + ": robot " + log.robot + " differs from " + first.path + "'s " + first.robot +
+                       ": thresholds are tuned for one robot at a time");
+    }
+    const ContactDetectorParams& a = log.current;
+    const ContactDetectorParams& b = first.current;
+    auto same = [&](const char* key, double x, double y) {
+      if (x == y) return;
+      throw InputError(log.path + ": controller.reactive." + key + " = " + fmt("%.17g", x) + " differs from " + first.path +
+                       "'s " + fmt("%.17g", y) + ": the logs' current thresholds must be the same");
+    };
+    same("horizontal_detect_m", a.horizontal_detect_m, b.horizontal_detect_m);
+    same("horizontal_release_m", a.horizontal_release_m, b.horizontal_release_m);
+    same("vertical_detect_n", a.vertical_detect_n, b.vertical_detect_n);
+    same("vertical_release_n", a.vertical_release_n, b.vertical_release_n);
+    same("horizontal_release_ticks", a.horizontal_release_ticks, b.horizontal_release_ticks);
+    same("min_hold_ticks", a.min_hold_ticks, b.min_hold_ticks);
+    if (!log.observe_only) {
+      throw InputError(log.path + ": controller.reactive.observe_only = false: after a detection the controller reacted, "
+                                  "so the logged signals are not what a detection at another threshold would have seen; "
+                                  "record probe logs with `biped tune record`");
+    }
+    bool any_free = false;
+    for (const Swing& sw : log.swings) {
+      const auto [lo, hi] = free_range(sw);
+      any_free = any_free || lo <= hi;
+    }
+    if (!any_free) {
+      throw InputError(log.path + ": no free-swing samples (no single support in which the detector watched the foot "
+                                  "while /truth shows it free): a standing log, or a walk without steps?");
+    }
+    t.truth_period_s = std::max(t.truth_period_s, log.truth_period_s);
+    for (const std::string& w : log.warnings) t.warnings.push_back(w);
+    for (const Swing& sw : log.swings) {
+      swings.push_back(&sw);
+      ++t.labels.swings;
+      switch (sw.contact.kind) {
+        case ContactKind::kNeverFree: ++t.labels.never_free; break;
+        case ContactKind::kNone: ++t.labels.none; break;
+        case ContactKind::kCollision: ++t.labels.collision; break;
+        case ContactKind::kEarlyLanding: ++t.labels.early; break;
+        case ContactKind::kOnTimeLanding: ++t.labels.on_time; break;
+        case ContactKind::kLateLanding: ++t.labels.late; break;
+      }
+    }
+    t.checks.push_back(check_redetection(log));
+  }
+  if (t.truth_period_s > kControlPeriod_s + 1e-12) {
+    t.warnings.push_back("/truth every " + fmt("%.0f", t.truth_period_s * 1e3) +
+                         " ms: true contact times, hence delays, are known only to that (`biped tune record` logs it every tick)");
+  }
+
+  t.tuned = t.current;
+  for (int si = 0; si < 2; ++si) {
+    const Signal sig = static_cast<Signal>(si);
+    SignalTuning& st = t.signals[static_cast<std::size_t>(si)];
+    st.signal = sig;
+    const bool h = sig == Signal::kHorizontal;
+    st.key_detect = h ? "controller.reactive.horizontal_detect_m" : "controller.reactive.vertical_detect_n";
+    st.key_release = h ? "controller.reactive.horizontal_release_m" : "controller.reactive.vertical_release_n";
+    st.unit = h ? "m" : "N";
+    st.current_detect = h ? t.current.horizontal_detect_m : t.current.vertical_detect_n;
+    st.current_release = h ? t.current.horizontal_release_m : t.current.vertical_release_n;
+    std::array<std::vector<NoiseSample>, 2> noise;
+    std::vector<RiseSample> rise;
+    st.model = build_model(sig, swings, options, t.current, &noise, &rise);
+    const char* axis_names[2] = {"x", "y"};
+    for (int j = 0; j < (h ? 2 : 1); ++j) {
+      const std::string what = h ? std::string("horizontal x_c (") + axis_names[j] + ") in free swing" : "vertical F_z in free swing (descending)";
+      st.model.noise[static_cast<std::size_t>(j)] = fit_noise(noise[static_cast<std::size_t>(j)], what, options.fit);
+      const NoiseFit& nf = st.model.noise[static_cast<std::size_t>(j)];
+      for (std::size_t i = 0; i < nf.standardised.size(); ++i) {
+        st.noise_residuals.push_back({std::fabs(noise[static_cast<std::size_t>(j)][i].accel_m_s2), nf.standardised[i]});
+      }
+    }
+    st.model.rise = fit_rise(rise, h ? "horizontal x_c after a collision" : "vertical F_z after a landing", options.fit);
+    for (std::size_t i = 0; i < rise.size(); ++i) st.rise_residuals.push_back({1e3 * rise[i].tau_s, st.model.rise.residuals[i]});
+
+    ChoiceOptions co;
+    co.max_false_per_1000 = options.max_false_per_1000;
+    // The horizontal displacement saturates at the admittance's limit; forces above a few
+    // hundred newtons are the robot's weight.
+    co.search_min = h ? 1e-4 : 1.0;
+    co.search_max = h ? 0.04 : 500.0;
+    co.tolerance = h ? 1e-6 : 1e-3;
+    const double step = h ? 1e4 : 2.0;  // 0.1 mm, 0.5 N: rounded up, so still within the bound
+    st.choice = choose_threshold(st.model, co);
+    st.choice.detect = std::min(co.search_max, ceil_to(st.choice.detect, step));
+    st.choice.release = std::min(st.choice.detect, ceil_to(st.choice.release, step));
+    st.choice.predicted_false_per_1000 = predicted_false_per_1000(st.model, st.choice.detect);
+    st.choice.predicted_mean_delay_s = predicted_mean_delay_s(st.model, st.choice.detect);
+    st.current_predicted_false_per_1000 = predicted_false_per_1000(st.model, st.current_detect);
+    st.current_predicted_mean_delay_ms = 1e3 * predicted_mean_delay_s(st.model, st.current_detect);
+    if (h) {
+      t.tuned.horizontal_detect_m = st.choice.detect;
+      t.tuned.horizontal_release_m = st.choice.release;
+    } else {
+      t.tuned.vertical_detect_n = st.choice.detect;
+      t.tuned.vertical_release_n = st.choice.release;
+    }
+    // The curve: one threshold changed at a time, the log's release kept (the release moves the
+    // start of the vertical watch, not the first crossing).
+    const double lo = 0.5 * std::min(st.current_detect, st.choice.detect);
+    const double hi = 2.0 * std::max(st.current_detect, st.choice.detect);
+    for (int k = 0; k < options.curve_points; ++k) {
+      const double th = lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(options.curve_points - 1);
+      ContactDetectorParams p = t.current;
+      if (h) {
+        p.horizontal_detect_m = th;
+        p.horizontal_release_m = std::min(p.horizontal_release_m, th);
+      } else {
+        p.vertical_detect_n = th;
+        p.vertical_release_n = std::min(p.vertical_release_n, th);
+      }
+      CurvePoint cp;
+      cp.threshold = th;
+      cp.predicted_false_per_1000 = predicted_false_per_1000(st.model, th);
+      cp.predicted_mean_delay_ms = 1e3 * predicted_mean_delay_s(st.model, th);
+      cp.measured = summarise(swings, p, sig);
+      st.curve.push_back(cp);
+    }
+  }
+  t.tuned.validate();
+  for (int si = 0; si < 2; ++si) {
+    SignalTuning& st = t.signals[static_cast<std::size_t>(si)];
+    st.current_score = summarise(swings, t.current, st.signal);
+    st.tuned_score = summarise(swings, t.tuned, st.signal);
+  }
+  return t;
+}
+
+// ---- output ------------------------------------------------------------------------------
+
+namespace {
+
+std::string ms(double v) { return std::isfinite(v) ? fmt("%.1f", v) : std::string("-"); }
+
+std::string value_text(const SignalTuning& s, double v) {
+  return s.signal == Signal::kHorizontal ? fmt("%.1f mm", 1e3 * v) : fmt("%.1f N", v);
+}
+
+std::string score_row(const char* name, const std::string& detect, const std::string& release, const ScoreSummary& s,
+                      double pred_false, double pred_delay_ms) {
+  std::ostringstream o;
+  o << "| " << name << " | " << detect << " | " << release << " | " << ms(s.delay_median_ms) << " | " << ms(s.delay_p90_ms)
+    << " | " << ms(s.delay_max_ms) << " | " << s.false_detections << " / " << s.swings << " = " << fmt("%.1f", s.false_per_1000)
+    << " | " << s.missed << " / " << s.targets << " | " << fmt("%.2f", pred_false) << " | " << ms(pred_delay_ms) << " |\n";
+  return o.str();
+}
+
+}  // namespace
+
+std::string format_tuning(const ThresholdTuning& t) {
+  std::ostringstream o;
+  o << "tune thresholds: " << t.logs.size() << " logs, robot " << t.robot << "; " << t.labels.swings << " swings: "
+    << t.labels.collision << " collisions, " << t.labels.early << " early, " << t.labels.on_time << " on-time, "
+    << t.labels.late << " late landings, " << t.labels.none << " without contact, " << t.labels.never_free
+    << " never free\n";
+  std::size_t mism = 0, ticks = 0;
+  for (const RedetectionCheck& c : t.checks) {
+    mism += c.mismatched_ticks + c.mismatched_events;
+    ticks += c.ticks;
+  }
+  o << "  re-detection at the logs' own thresholds: " << (mism == 0 ? "matches the logged detector on every one of " : "DIFFERS from the logged detector; compared ")
+    << ticks << " swing ticks\n";
+  for (const RedetectionCheck& c : t.checks) {
+    if (!c.first_mismatch.empty()) o << "    " << c.first_mismatch << "\n";
+  }
+  o << "  bound: " << fmt("%g", t.max_false_per_1000) << " predicted false detections per 1000 swings\n";
+  for (const SignalTuning& s : t.signals) {
+    o << "  " << s.key_detect << ": current " << value_text(s, s.current_detect) << " -> tuned "
+      << value_text(s, s.choice.detect) << (s.choice.feasible ? "" : " (the bound is not reached in the search range)")
+      << "; release " << value_text(s, s.current_release) << " -> " << value_text(s, s.choice.release) << "\n";
+    for (int k = 0; k < 2; ++k) {
+      const ScoreSummary& sc = k == 0 ? s.current_score : s.tuned_score;
+      o << "    " << (k == 0 ? "current" : "tuned  ") << ": delay median " << ms(sc.delay_median_ms) << " ms, p90 "
+        << ms(sc.delay_p90_ms) << " ms, max " << ms(sc.delay_max_ms) << " ms over " << sc.detected << " contacts; false "
+        << sc.false_detections << " / " << sc.swings << " swings (" << fmt("%.1f", sc.false_per_1000) << " per 1000), missed "
+        << sc.missed << " / " << sc.targets << "; predicted false "
+        << fmt("%.3g", k == 0 ? s.current_predicted_false_per_1000 : s.choice.predicted_false_per_1000) << " per 1000\n";
+    }
+  }
+  for (const std::string& w : t.warnings) o << "  warning: " << w << "\n";
+  return o.str();
+}
+
+std::string tuning_report_markdown(const ThresholdTuning& t, const std::vector<std::string>& figures) {
+  std::ostringstream o;
+  o << "# Contact-detection thresholds tuned from probe logs\n\n";
+  o << "`biped tune thresholds` over " << t.logs.size() << " logs (robot " << t.robot << "; /truth every "
+    << fmt("%.0f", t.truth_period_s * 1e3) << " ms). Bound: " << fmt("%g", t.max_false_per_1000)
+    << " predicted false detections per 1000 swings.\n\n";
+  o << "## Swings and their true first contact\n\n";
+  o << "| swings | collision | early landing | on-time landing | late landing | no contact | never free |\n";
+  o << "| --- | --- | --- | --- | --- | --- | --- |\n";
+  o << "| " << t.labels.swings << " | " << t.labels.collision << " | " << t.labels.early << " | " << t.labels.on_time << " | "
+    << t.labels.late << " | " << t.labels.none << " | " << t.labels.never_free << " |\n\n";
+  o << "F_z is re-detected also on the ticks after an observe-only single support's planned end, up to "
+       "controller.reactive.max_extension_s (where an acting controller extends the single support, eq. (15)); the "
+       "probe's foot is held at its planned height there, so those ticks approximate the extension. "
+       "Delays are from the first /truth sample with contact to the detector's first crossing; a false detection is a "
+       "first crossing while /truth still shows the foot free.\n\n";
+  o << "## Current against tuned (exact re-detection on the logged signals)\n\n";
+  o << "| threshold | detect | release | delay median (ms) | p90 (ms) | max (ms) | false / swings = per 1000 | missed / "
+       "contacts | predicted false per 1000 | predicted mean delay (ms) |\n";
+  o << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const SignalTuning& s : t.signals) {
+    const std::string name = s.key_detect.substr(std::string("controller.reactive.").size());
+    o << score_row((name + ", current").c_str(), value_text(s, s.current_detect), value_text(s, s.current_release),
+                   s.current_score, s.current_predicted_false_per_1000, s.current_predicted_mean_delay_ms);
+    o << score_row((name + ", tuned").c_str(), value_text(s, s.choice.detect), value_text(s, s.choice.release), s.tuned_score,
+                   s.choice.predicted_false_per_1000, 1e3 * s.choice.predicted_mean_delay_s);
+  }
+  o << "\n";
+  for (const SignalTuning& s : t.signals) {
+    if (s.tuned_score.watch_start_moved > 0) {
+      o << "With the tuned " << s.key_release << ", the start of the watch (the kLiftOff -> kSwing test) moves in "
+        << s.tuned_score.watch_start_moved << " swings: their re-detection is approximate.\n\n";
+    }
+  }
+  o << "## Fitted models\n\n";
+  o << "Free swing: value = b0 + b_a a + b_v v + (s0 + s_a |a|) e, e standard normal, lag-1 correlation rho (a, v: the "
+       "planned swing acceleration and velocity along the axis). Rise after a true contact: rise = v_impact (j + k tau).\n\n";
+  o << "| signal | samples | b0 | b_a | b_v | s0 | s_a | rho | converged |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const SignalTuning& s : t.signals) {
+    for (int j = 0; j < (s.signal == Signal::kHorizontal ? 2 : 1); ++j) {
+      const NoiseFit& n = s.model.noise[static_cast<std::size_t>(j)];
+      o << "| " << (s.signal == Signal::kHorizontal ? (j == 0 ? "x_c x (m)" : "x_c y (m)") : "F_z (N)") << " | " << n.samples
+        << " | " << fmt("%.4g", n.mean_offset) << " | " << fmt("%.4g", n.mean_per_accel) << " | " << fmt("%.4g", n.mean_per_velocity)
+        << " | " << fmt("%.4g", n.sigma_floor) << " | " << fmt("%.4g", n.sigma_per_accel) << " | " << fmt("%.3f", n.lag1_correlation)
+        << " | " << (n.converged ? "yes" : "no") << " |\n";
+    }
+  }
+  o << "\n| rise | contacts | samples | j (per m/s) | k (per s per m/s) | residual RMS | converged |\n| --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const SignalTuning& s : t.signals) {
+    const RiseFit& r = s.model.rise;
+    o << "| " << (s.signal == Signal::kHorizontal ? "x_c after a collision (m)" : "F_z after a landing (N)") << " | " << r.contacts
+      << " | " << r.samples << " | " << fmt("%.4g", r.jump_per_speed) << " | " << fmt("%.4g", r.rate_per_speed) << " | "
+      << fmt("%.4g", r.residual_rms) << " | " << (r.converged ? "yes" : "no") << " |\n";
+  }
+  o << "\n## Re-detection at the logs' own thresholds\n\n";
+  for (std::size_t i = 0; i < t.checks.size(); ++i) {
+    const RedetectionCheck& c = t.checks[i];
+    o << "- " << t.logs[i] << ": " << c.swings << " swings, " << c.ticks << " ticks, "
+      << (c.mismatched_ticks + c.mismatched_events == 0 ? "identical to the logged detector"
+                                                        : std::to_string(c.mismatched_ticks) + " ticks and " +
+                                                              std::to_string(c.mismatched_events) + " events differ (" +
+                                                              c.first_mismatch + ")")
+      << "\n";
+  }
+  if (!figures.empty()) {
+    o << "\n## Figures\n\n";
+    for (const std::string& f : figures) o << "![" << f << "](" << f << ")\n\n";
+  }
+  if (!t.warnings.empty()) {
+    o << "\n## Warnings\n\n";
+    for (const std::string& w : t.warnings) o << "- " << w << "\n";
+  }
+  o << "\nAdvice to test with a paired sweep, not to adopt as defaults.\n";
+  return o.str();
+}
+
+std::string tuned_yaml(const ThresholdTuning& t) {
+  std::ostringstream o;
+  o << "# Contact-detection thresholds tuned by `biped tune thresholds` (at most " << fmt("%g", t.max_false_per_1000)
+    << " predicted false detections per 1000 swings) from:\n";
+  for (const std::string& p : t.logs) o << "#   " << p << "\n";
+  o << "# Under a scenario's `params:` as it is, or as --set arguments:\n";
+  o << "#   --set controller.reactive.horizontal_detect_m=" << fmt("%.10g", t.tuned.horizontal_detect_m)
+    << " --set controller.reactive.horizontal_release_m=" << fmt("%.10g", t.tuned.horizontal_release_m)
+    << " --set controller.reactive.vertical_detect_n=" << fmt("%.10g", t.tuned.vertical_detect_n)
+    << " --set controller.reactive.vertical_release_n=" << fmt("%.10g", t.tuned.vertical_release_n) << "\n";
+  o << "controller:\n  reactive:\n";
+  o << "    horizontal_detect_m: " << fmt("%.10g", t.tuned.horizontal_detect_m) << "\n";
+  o << "    horizontal_release_m: " << fmt("%.10g", t.tuned.horizontal_release_m) << "\n";
+  o << "    vertical_detect_n: " << fmt("%.10g", t.tuned.vertical_detect_n) << "\n";
+  o << "    vertical_release_n: " << fmt("%.10g", t.tuned.vertical_release_n) << "\n";
+  return o.str();
+}
+
+}  // namespace biped::calib
