@@ -1162,11 +1162,11 @@ std::string tuning_report_markdown(const ThresholdTuning& t, const std::vector<s
                    s.choice.predicted_false_per_1000, 1e3 * s.choice.predicted_mean_delay_s);
   }
   o << "\n";
-  for (const SignalTuning& s : t.signals) {
-    if (s.tuned_score.watch_start_moved > 0) {
-      o << "With the tuned " << s.key_release << ", the start of the watch (the kLiftOff -> kSwing test) moves in "
-        << s.tuned_score.watch_start_moved << " swings: their re-detection is approximate.\n\n";
-    }
+  const std::size_t moved = t.signals[0].tuned_score.watch_start_moved;
+  if (moved > 0) {
+    o << "With the tuned controller.reactive.vertical_release_n, the start of the watch (the kLiftOff -> kSwing test) "
+         "moves in "
+      << moved << " swings: their re-detection at the tuned thresholds is approximate.\n\n";
   }
   o << "## Fitted models\n\n";
   o << "Free swing: value = b0 + b_a a + b_v v + (s0 + s_a |a|) e, e standard normal, lag-1 correlation rho (a, v: the "
