@@ -1,8 +1,10 @@
 #include "calib/threshold_tuning.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -14,6 +16,7 @@
 #include "app/log_schema.h"
 #include "app/params.h"
 #include "app/scenario.h"
+#include "app/walk_loop.h"
 #include "base/input_error.h"
 #include "calib/foot_sensor_fit.h"
 #include "controller/telemetry.h"
@@ -47,18 +50,6 @@ std::string fmt(const char* f, double a) {
   return b;
 }
 
-double normal_q(double z) { return 0.5 * std::erfc(z / std::sqrt(2.0)); }  // P(e >= z)
-
-// z with normal_q(z) = p, p in (0, 0.5]: bisection (deterministic, no table).
-double normal_quantile_upper(double p) {
-  double lo = 0.0, hi = 40.0;
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (normal_q(mid) > p ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
 double sorted_quantile(std::vector<double> v, double q) {  // nearest rank
   if (v.empty()) return kNaN;
   std::sort(v.begin(), v.end());
@@ -80,37 +71,59 @@ ceres::Solver::Options solver_options(int max_iterations) {
   return so;
 }
 
-// value ~ b0 + b1 a + b2 v, residual scaled by s.
-struct MeanResidual {
-  MeanResidual(double value, double a, double v, double s) : value_(value), a_(a), v_(v), s_(s) {}
-  template <class T>
-  bool operator()(const T* b, T* r) const {
-    r[0] = (T(value_) - (b[0] + b[1] * T(a_) + b[2] * T(v_))) / T(s_);
-    return true;
-  }
-  double value_, a_, v_, s_;
-};
-
-// |r| ~ sqrt(2 / pi) (c0 + c1 |a|), residual scaled by s.
-struct SpreadResidual {
-  SpreadResidual(double abs_r, double abs_a, double s) : abs_r_(abs_r), abs_a_(abs_a), s_(s) {}
-  template <class T>
-  bool operator()(const T* c, T* r) const {
-    r[0] = (T(abs_r_) - T(std::sqrt(2.0 / M_PI)) * (c[0] + c[1] * T(abs_a_))) / T(s_);
-    return true;
-  }
-  double abs_r_, abs_a_, s_;
-};
-
-// rise ~ v (j + k tau).
+// rise ~ min(j + r tau, j + h), residual scaled by s.
 struct RiseResidual {
-  RiseResidual(double rise, double v, double tau, double s) : rise_(rise), v_(v), tau_(tau), s_(s) {}
+  RiseResidual(double rise, double tau, double s) : rise_(rise), tau_(tau), s_(s) {}
   template <class T>
   bool operator()(const T* p, T* r) const {
-    r[0] = (T(rise_) - T(v_) * (p[0] + p[1] * T(tau_))) / T(s_);
+    const T ramp = p[0] + p[1] * T(tau_), top = p[0] + p[2];
+    r[0] = (T(rise_) - (ramp < top ? ramp : top)) / T(s_);
     return true;
   }
-  double rise_, v_, tau_, s_;
+  double rise_, tau_, s_;
+};
+
+// The GEV shape from its unbounded parameter: (-0.5, 1).
+template <class T>
+T gev_shape(const T& u) {
+  using std::tanh;
+  return T(0.25) + T(0.75) * tanh(u);
+}
+
+// log of the GEV's t(z) = (1 + xi z)^(-1/xi) (exp(-z) at xi = 0), or false outside the support.
+template <class T>
+bool gev_log_t(const T& z, const T& xi, T* log_t) {
+  using std::log;
+  if (xi * xi < T(1e-16)) {  // Gumbel limit (first order in xi)
+    *log_t = -z + T(0.5) * xi * z * z;
+    return true;
+  }
+  const T w = T(1.0) + xi * z;
+  if (!(w > T(0.0))) return false;
+  *log_t = -log(w) / xi;
+  return true;
+}
+
+// Negative log-likelihood of GEV(mu, exp(log_sigma), gev_shape(u)) over standardised maxima.
+struct GevNegLogLikelihood {
+  explicit GevNegLogLikelihood(const std::vector<double>* x) : x_(x) {}
+  template <class T>
+  bool operator()(const T* p, T* cost) const {
+    using std::exp;
+    const T mu = p[0], log_sigma = p[1], xi = gev_shape(p[2]);
+    const T sigma = exp(log_sigma);
+    T sum(0.0);
+    for (double x : *x_) {
+      const T z = (T(x) - mu) / sigma;
+      T log_t;
+      if (!gev_log_t(z, xi, &log_t)) return false;
+      // -log f = log sigma - (xi + 1) log t + t
+      sum += log_sigma - (xi + T(1.0)) * log_t + exp(log_t);
+    }
+    cost[0] = sum;
+    return true;
+  }
+  const std::vector<double>* x_;
 };
 
 double safe_scale(double s, double fallback) { return std::isfinite(s) && s > 0.0 ? s : fallback; }
@@ -133,6 +146,8 @@ struct TruthSample {
   std::array<int, 2> count{};
   std::array<Eigen::Vector3d, 2> force_n{};
   std::array<Eigen::Vector3d, 2> sole_m{};
+  double tilt_deg = 0.0;   // waist from the vertical
+  double waist_z_m = 0.0;
 };
 
 std::string robot_identity(const RobotModel& m) {
@@ -140,6 +155,15 @@ std::string robot_identity(const RobotModel& m) {
   for (const Link& l : m.links) total += l.mass_kg;
   const double foot = m.links[static_cast<std::size_t>(m.frame(FrameNames::kRightSole).link)].mass_kg;
   return "'" + m.name + "' (" + fmt("%.4f", total) + " kg, foot " + fmt("%.4f", foot) + " kg)";
+}
+
+// The waist's tilt from the vertical, deg: acos of R(2, 2) of its orientation, as walk_loop.cpp
+// measures it for the fall criteria.
+double waist_tilt_deg(const std::array<double, 4>& q_wxyz) {
+  const double w = q_wxyz[0], x = q_wxyz[1], y = q_wxyz[2], z = q_wxyz[3];
+  const double n2 = w * w + x * x + y * y + z * z;
+  const double r22 = n2 > 0.0 ? 1.0 - 2.0 * (x * x + y * y) / n2 : 1.0;
+  return std::acos(std::clamp(r22, -1.0, 1.0)) * 180.0 / M_PI;
 }
 
 bool is_free(const TruthSample& s, int f) { return s.count[static_cast<std::size_t>(f)] == 0; }
@@ -186,24 +210,38 @@ void label_swing(Swing& sw, const std::vector<TruthSample>& truth, const std::ma
   c.kind = ContactKind::kNone;
 }
 
-// The free (watched, truth-free) tick range of a swing: [first, last], or first > last.
+// The free tick range of a swing: [first, last] (first > last: none), from the first tick the truth
+// shows the foot free to the last before its first contact and before the log's cut, all ticks up
+// to there included.
 std::pair<int, int> free_range(const Swing& sw) {
   if (sw.free_from < 0 || sw.contact.kind == ContactKind::kNeverFree) return {0, -1};
   int last = static_cast<int>(sw.ticks.size()) - 1;
   if (sw.contact.tick_index >= 0) last = sw.contact.last_free_index;
+  if (sw.cut_index >= 0) last = std::min(last, sw.cut_index - 1);
   return {sw.free_from, last};
+}
+
+// Scored for false detections: a free part, and no contact at lift-off (whose after-effect on the
+// admittance the free part would carry).
+bool scored(const Swing& sw) {
+  const auto [first, last] = free_range(sw);
+  return first <= last && !sw.lift_off_contact;
 }
 
 double horizontal_signal(const SwingTick& t) { return std::max(std::fabs(t.horizontal_m.x()), std::fabs(t.horizontal_m.y())); }
 
+// The true first contact came before the log's cut (Swing::cut_index).
+bool contact_before_cut(const Swing& sw) { return sw.cut_index < 0 || sw.contact.tick_index < sw.cut_index; }
+
 bool is_landing_target(const Swing& sw) {
   const ContactKind k = sw.contact.kind;
   return (k == ContactKind::kEarlyLanding || k == ContactKind::kOnTimeLanding || k == ContactKind::kLateLanding) &&
-         sw.contact.tick_index >= 0;
+         sw.contact.tick_index >= 0 && contact_before_cut(sw);
 }
 
 bool is_collision_target(const Swing& sw) {
-  return sw.contact.kind == ContactKind::kCollision && sw.contact.tick_index >= 0 &&
+  return sw.contact.kind == ContactKind::kCollision && sw.contact.tick_index >= 0 && !sw.lift_off_contact &&
+         contact_before_cut(sw) &&
          !sw.ticks[static_cast<std::size_t>(sw.contact.tick_index)].extension;
 }
 
@@ -318,6 +356,8 @@ TuningLog read_tuning_log(const std::string& path, const LabelOptions& options) 
                      Eigen::Vector3d(tr.left_contact_force_n[0], tr.left_contact_force_n[1], tr.left_contact_force_n[2])};
         s.sole_m = {Eigen::Vector3d(tr.right_sole_pose[0], tr.right_sole_pose[1], tr.right_sole_pose[2]),
                     Eigen::Vector3d(tr.left_sole_pose[0], tr.left_sole_pose[1], tr.left_sole_pose[2])};
+        s.tilt_deg = waist_tilt_deg(tr.waist_orientation_wxyz);
+        s.waist_z_m = tr.waist_position_m[2];
         truth.push_back(s);
       } else if (in_events.info != nullptr && m.channel_id == in_events.id) {
         app::decode_message_into(in_events, m, app::visit_event, path, ev);
@@ -344,6 +384,47 @@ TuningLog read_tuning_log(const std::string& path, const LabelOptions& options) 
                            std::to_string(out.replay_mismatch_ticks) +
                            " ticks (a log of another build?): the detector inputs read back are the replay's");
   }
+
+  // The fall, as walk_loop.cpp finds it: the first tick past a fall criterion, and the start of the
+  // tilt that led to it (a tilt past kLargeTilt_deg starts an excursion once the waist has been
+  // back below half of it). /truth holds each tick's state before its simulation step, so the
+  // tick a walk that stops on its fall (a sweep's, a probe's) meets the criterion is not logged:
+  // a log ending before its duration is such a fall, at its end.
+  {
+    bool rearmed = true;
+    double excursion_s = -1.0;
+    for (const TruthSample& s : truth) {
+      const double t_s = static_cast<double>(s.t_ns) * 1e-9;
+      if (s.tilt_deg < 0.5 * app::kLargeTilt_deg) rearmed = true;
+      if (s.tilt_deg > app::kLargeTilt_deg && rearmed) {
+        rearmed = false;
+        excursion_s = t_s;
+        if (out.first_large_tilt_s < 0.0) out.first_large_tilt_s = t_s;
+      }
+      if (s.tilt_deg > app::kFallTilt_deg || s.waist_z_m < app::kFallWaistHeight_m) {
+        out.fall_s = t_s;
+        break;
+      }
+    }
+    const recorder::MetadataRecord* md_run = app::find_metadata(metadata, app::MetadataNames::kRun);
+    if (out.fall_s < 0.0 && md_run != nullptr && md_run->values.count("duration_s") > 0 && !replayed.empty()) {
+      const double duration_s = std::strtod(md_run->values.at("duration_s").c_str(), nullptr);
+      const double end_s = static_cast<double>(replayed.back().t_ns + kControlPeriod_ns) * 1e-9;
+      if (std::isfinite(duration_s) && end_s < duration_s - 2.0 * kControlPeriod_s) out.fall_s = end_s;
+    }
+    if (out.fall_s >= 0.0) out.fall_start_s = excursion_s >= 0.0 && !rearmed ? excursion_s : out.fall_s;
+    out.cut_s = out.first_large_tilt_s >= 0.0 ? out.first_large_tilt_s : out.fall_start_s;
+  }
+  auto set_truth = [&](SwingTick& t, std::uint64_t t_ns, int f) {
+    const auto ts = truth_at.find(t_ns);
+    if (ts == truth_at.end()) return;
+    const TruthSample& s = truth[ts->second];
+    const auto fi = static_cast<std::size_t>(f);
+    t.truth = is_free(s, f) ? 0 : 1;
+    t.truth_force_n = s.force_n[fi];
+    t.truth_contacts = s.count[fi];
+    t.waist_tilt_deg = s.tilt_deg;
+  };
 
   // ---- swings --------------------------------------------------------------------------------
   const auto single = static_cast<std::int32_t>(controller::WalkPhase::kSingleSupport);
@@ -386,8 +467,7 @@ TuningLog read_tuning_log(const std::string& path, const LabelOptions& options) 
       if (lt != logged.end()) {
         for (int a = 0; a < 3; ++a) t.logged_state[static_cast<std::size_t>(a)] = lt->second.contact_state[3 * fi + static_cast<std::size_t>(a)] != 0.0;
       }
-      const auto ts = truth_at.find(r.t_ns);
-      if (ts != truth_at.end()) t.truth = is_free(truth[ts->second], f) ? 0 : 1;
+      set_truth(t, r.t_ns, f);
       index_of_ns[r.t_ns] = static_cast<int>(sw.ticks.size());
       sw.ticks.push_back(t);
     }
@@ -409,8 +489,7 @@ TuningLog read_tuning_log(const std::string& path, const LabelOptions& options) 
       t.descending = true;
       t.vertical_n = r.input[fi].contact_n.z();  // not swinging: no acceleration taken out
       t.contact_fz_n = t.vertical_n;
-      const auto ts = truth_at.find(r.t_ns);
-      if (ts != truth_at.end()) t.truth = is_free(truth[ts->second], f) ? 0 : 1;
+      set_truth(t, r.t_ns, f);
       index_of_ns[r.t_ns] = static_cast<int>(sw.ticks.size());
       sw.ticks.push_back(t);
     }
@@ -434,8 +513,32 @@ TuningLog read_tuning_log(const std::string& path, const LabelOptions& options) 
       const auto it = index_of_ns.find(t_ns);
       if (it != index_of_ns.end()) sw.logged_events.push_back({it->second, x.axis, x.kind});
     }
+    // A contact at lift-off: the truth shows the foot touching on a watched tick before it is free.
+    if (sw.first_airborne >= 0) {
+      const std::size_t end_i = sw.free_from >= 0 ? static_cast<std::size_t>(sw.free_from) : sw.ticks.size();
+      for (std::size_t i = static_cast<std::size_t>(sw.first_airborne); i < end_i; ++i) {
+        const SwingTick& t = sw.ticks[i];
+        if (t.extension) break;
+        if (t.airborne && t.truth == 1) {
+          sw.lift_off_contact = true;
+          break;
+        }
+      }
+    }
     label_swing(sw, truth, index_of_ns, out.truth_period_s, options);
-    out.swings.push_back(std::move(sw));
+    if (out.cut_s >= 0.0) {
+      for (std::size_t i = 0; i < sw.ticks.size(); ++i) {
+        if (sw.ticks[i].time_s >= out.cut_s - 1e-9) {
+          sw.cut_index = static_cast<int>(i);
+          break;
+        }
+      }
+    }
+    if (sw.cut_index == 0 || (sw.cut_index > 0 && sw.first_airborne >= 0 && sw.cut_index <= sw.first_airborne)) {
+      ++out.swings_cut;
+    } else {
+      out.swings.push_back(std::move(sw));
+    }
     b = e;
   }
   return out;
@@ -534,15 +637,26 @@ RedetectionCheck check_redetection(const TuningLog& log) {
 
 SwingScore score(const Swing& swing, const Redetection& r, Signal signal) {
   SwingScore s;
-  const auto [first, last] = free_range(swing);
-  s.has_free = first <= last;
+  s.has_free = scored(swing);
   if (swing.contact.kind == ContactKind::kNeverFree) return s;
   const int d = signal == Signal::kHorizontal ? r.horizontal_index : r.vertical_index;
   // A crossing at or before the last tick the truth shows free came before any true contact.
   const int last_free = swing.contact.tick_index >= 0 ? swing.contact.last_free_index : static_cast<int>(swing.ticks.size()) - 1;
-  s.false_detection = d >= 0 && d <= last_free;
   s.target = signal == Signal::kHorizontal ? is_collision_target(swing) : is_landing_target(swing);
-  if (s.target && d > last_free) {
+  if (d < 0) return s;
+  if (d <= last_free) {
+    if (swing.free_from < 0 || d < swing.free_from) {
+      s.crossing_in_contact = true;
+    } else if (swing.cut_index >= 0 && d >= swing.cut_index) {
+      s.crossing_after_cut = true;
+    } else if (swing.ticks[static_cast<std::size_t>(d)].extension) {
+      s.crossing_on_extension = true;
+    } else {
+      s.false_detection = s.has_free;
+    }
+    return s;
+  }
+  if (s.target) {
     s.detected = true;
     s.delay_s = swing.ticks[static_cast<std::size_t>(d)].time_s - swing.contact.time_s;
   }
@@ -556,11 +670,16 @@ ScoreSummary summarise(const std::vector<const Swing*>& swings, const ContactDet
     const Redetection r = redetect(*sw, params);
     const SwingScore s = score(*sw, r, signal);
     if (r.watch_start_moved) ++out.watch_start_moved;
+    if (s.crossing_in_contact) ++out.crossings_in_contact;
+    if (s.crossing_on_extension) ++out.crossings_on_extension;
+    if (s.crossing_after_cut) ++out.crossings_after_cut;
     if (s.has_free) {
       ++out.swings;
       if (s.false_detection) ++out.false_detections;
     }
-    if (s.target && !s.false_detection) {
+    // A target whose first crossing came before its contact (falsely, in an earlier contact, or
+    // on the probe's extension) has no delay to measure.
+    if (s.target && !s.false_detection && !s.crossing_in_contact && !s.crossing_on_extension && !s.crossing_after_cut) {
       ++out.targets;
       if (s.detected) {
         ++out.detected;
@@ -577,126 +696,127 @@ ScoreSummary summarise(const std::vector<const Swing*>& swings, const ContactDet
   return out;
 }
 
+std::vector<FalseCrossing> false_crossings(const std::vector<const Swing*>& swings, const ContactDetectorParams& params,
+                                           Signal signal) {
+  std::vector<FalseCrossing> out;
+  for (const Swing* sw : swings) {
+    const Redetection r = redetect(*sw, params);
+    if (!score(*sw, r, signal).false_detection) continue;
+    const bool h = signal == Signal::kHorizontal;
+    const SwingTick& t = sw->ticks[static_cast<std::size_t>(h ? r.horizontal_index : r.vertical_index)];
+    out.push_back({sw->log, sw->foot, sw->number, t.time_s, t.time_s - sw->lift_off_s,
+                   h ? std::fabs(t.horizontal_m[r.horizontal_axis]) : t.vertical_n, t.waist_tilt_deg});
+  }
+  return out;
+}
+
+double free_swing_maximum(const Swing& swing, Signal signal, int detect_ticks) {
+  assert(detect_ticks >= 1);
+  if (!scored(swing)) return kNaN;
+  const auto [first, last] = free_range(swing);
+  const int axes = signal == Signal::kHorizontal ? 2 : 1;
+  double best = -kInf;
+  for (int j = 0; j < axes; ++j) {
+    // The detector confirms after detect_ticks consecutive ticks at or above the threshold: the
+    // largest value held that long is the largest minimum over a window of consecutive watched ticks.
+    std::vector<double> run;
+    for (int i = first; i <= last; ++i) {
+      const SwingTick& t = swing.ticks[static_cast<std::size_t>(i)];
+      if (t.extension || !watched(t, signal)) {
+        run.clear();
+        continue;
+      }
+      run.push_back(signal == Signal::kHorizontal ? std::fabs(t.horizontal_m[j]) : t.vertical_n);
+      if (static_cast<int>(run.size()) >= detect_ticks) {
+        best = std::max(best, *std::min_element(run.end() - detect_ticks, run.end()));
+      }
+    }
+  }
+  return best;
+}
+
 // ---- fits --------------------------------------------------------------------------------
 
-double NoiseFit::sigma(double a) const { return sigma_floor + sigma_per_accel * std::fabs(a); }
-
 void FitOptions::validate() const {
-  range("huber_scale", huber_scale, 0.0, 100.0, true);
   range("cauchy_scale", cauchy_scale, 0.0, 100.0, true);
-  range("min_samples", static_cast<double>(min_samples), 4.0, 1e9);
+  range("min_swings", static_cast<double>(min_swings), 4.0, 1e9);
   range("max_iterations", max_iterations, 1.0, 10000.0);
 }
 
-NoiseFit fit_noise(const std::vector<NoiseSample>& samples, const std::string& what, const FitOptions& options) {
+double TailFit::cdf(double m) const {
+  double log_t = 0.0;
+  if (!gev_log_t((m - location) / scale, shape, &log_t)) return shape > 0.0 ? 0.0 : 1.0;  // below / above the support
+  return std::exp(-std::exp(log_t));
+}
+
+double TailFit::quantile(double p) const {
+  assert(p > 0.0 && p < 1.0);
+  const double y = -std::log(p);  // t(m) = y
+  if (std::fabs(shape) < 1e-8) return location - scale * std::log(y);
+  return location + scale * (std::pow(y, -shape) - 1.0) / shape;
+}
+
+double TailFit::false_probability(double theta) const {
+  // P(M >= theta) = 1 - exp(-t): expm1 keeps the far tail's small probabilities exact.
+  double log_t = 0.0;
+  const double above = gev_log_t((theta - location) / scale, shape, &log_t) ? -std::expm1(-std::exp(log_t))
+                                                                            : (shape > 0.0 ? 1.0 : 0.0);
+  return watched_fraction * above;
+}
+
+TailFit fit_tail(const std::vector<double>& maxima, std::size_t unwatched, const std::string& what, const FitOptions& options) {
   options.validate();
-  if (samples.size() < options.min_samples) {
-    throw InputError(what + ": " + std::to_string(samples.size()) + " free-swing samples, expected at least " +
-                     std::to_string(options.min_samples));
+  if (maxima.size() < options.min_swings) {
+    throw InputError(what + ": " + std::to_string(maxima.size()) + " free-swing maxima (scored swings watching a free tick), "
+                     "expected at least " + std::to_string(options.min_swings) + " (more probe walks)");
   }
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const NoiseSample& s = samples[i];
-    if (!std::isfinite(s.value) || !std::isfinite(s.accel_m_s2) || !std::isfinite(s.velocity_m_s)) {
-      throw InputError(what + ": free-swing sample " + std::to_string(i) + " is not finite");
-    }
+  for (std::size_t i = 0; i < maxima.size(); ++i) {
+    if (!std::isfinite(maxima[i])) throw InputError(what + ": free-swing maximum " + std::to_string(i) + " is not finite");
   }
-  NoiseFit fit;
-  fit.samples = samples.size();
-  // Start: ordinary least squares (a tiny ridge keeps a regressor that never varies harmless).
-  Eigen::Matrix3d A = Eigen::Matrix3d::Identity() * 1e-12;
-  Eigen::Vector3d y = Eigen::Vector3d::Zero();
-  std::vector<double> values;
-  values.reserve(samples.size());
-  for (const NoiseSample& s : samples) {
-    const Eigen::Vector3d x(1.0, s.accel_m_s2, s.velocity_m_s);
-    A += x * x.transpose();
-    y += x * s.value;
-    values.push_back(s.value);
+  TailFit fit;
+  fit.swings = maxima.size();
+  fit.unwatched = unwatched;
+  fit.watched_fraction = static_cast<double>(maxima.size()) / static_cast<double>(maxima.size() + unwatched);
+  // Standardised data: the solver works on numbers of order one whatever the unit.
+  std::vector<double> sorted(maxima);
+  std::sort(sorted.begin(), sorted.end());
+  const double centre = sorted_quantile(sorted, 0.5);
+  const double spread = safe_scale(robust_spread(sorted), safe_scale(sorted.back() - sorted.front(), 1.0));
+  std::vector<double> x(maxima.size());
+  double mean = 0.0, sq = 0.0;
+  for (std::size_t i = 0; i < maxima.size(); ++i) {
+    x[i] = (maxima[i] - centre) / spread;
+    mean += x[i];
   }
-  Eigen::Vector3d b0 = A.ldlt().solve(y);
-  double b[3] = {b0[0], b0[1], b0[2]};
-  // Two passes: the Huber scale first from the values' spread, then from the residuals' (so that
-  // the loss turns linear at huber_scale spreads of the noise itself, not of the motion's effect).
-  double scale = safe_scale(robust_spread(values), 1.0);
-  fit.converged = true;
-  for (int pass = 0; pass < 2; ++pass) {
-    ceres::Problem::Options po;
-    po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    ceres::Problem problem(po);
-    ceres::HuberLoss loss(options.huber_scale);
-    for (const NoiseSample& s : samples) {
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<MeanResidual, 1, 3>(
-                                   new MeanResidual(s.value, s.accel_m_s2, s.velocity_m_s, scale)),
-                               &loss, b);
-    }
-    ceres::Solver::Summary summary;
-    ceres::Solve(solver_options(options.max_iterations), &problem, &summary);
-    fit.converged = fit.converged && summary.termination_type == ceres::CONVERGENCE;
-    std::vector<double> r(samples.size());
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      r[i] = samples[i].value - (b[0] + b[1] * samples[i].accel_m_s2 + b[2] * samples[i].velocity_m_s);
-    }
-    scale = safe_scale(robust_spread(r), scale);
+  mean /= static_cast<double>(x.size());
+  for (double v : x) sq += (v - mean) * (v - mean);
+  const double sd = std::max(std::sqrt(sq / static_cast<double>(x.size())), 1e-3);
+  // Start: the Gumbel of the same mean and variance, with a slightly heavy tail (xi = 0.1), its
+  // location moved down until every maximum is inside the support.
+  const double sigma0 = std::sqrt(6.0) * sd / M_PI;
+  double p[3] = {mean - 0.5772 * sigma0, std::log(sigma0), std::atanh((0.1 - 0.25) / 0.75)};
+  const GevNegLogLikelihood nll(&x);
+  for (int k = 0; k < 60; ++k) {
+    double c = 0.0;
+    if (nll(p, &c) && std::isfinite(c)) break;
+    p[1] += std::log(2.0);
   }
-  fit.mean_offset = b[0];
-  fit.mean_per_accel = b[1];
-  fit.mean_per_velocity = b[2];
-  std::vector<double> abs_r(samples.size());
-  double sq = 0.0;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const double r = samples[i].value - fit.mean(samples[i].accel_m_s2, samples[i].velocity_m_s);
-    abs_r[i] = std::fabs(r);
-    sq += r * r;
-  }
-  fit.residual_rms = std::sqrt(sq / static_cast<double>(samples.size()));
-  // The spread: a robust scale from the residuals (floor), refined with its dependence on |a|.
-  // Two passes: each |r| scaled by a common spread first, then by its own tick's fitted sigma, so
-  // that the Cauchy loss discounts outliers alike at every |a| and is near quadratic for the bulk
-  // (the mean of |r|, not its median, is sqrt(2 / pi) sigma).
-  const double spread0 = safe_scale(1.4826 * sorted_quantile(abs_r, 0.5), scale * 1e-6 + 1e-300);
-  double c[2] = {spread0, 0.0};
-  for (int pass = 0; pass < 2; ++pass) {
-    const double c0 = c[0], c1 = c[1];
-    ceres::Problem::Options po;
-    po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    ceres::Problem problem(po);
-    ceres::CauchyLoss loss(options.cauchy_scale);
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      const double abs_a = std::fabs(samples[i].accel_m_s2);
-      const double s_i = pass == 0 ? spread0 : c0 + c1 * abs_a;
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SpreadResidual, 1, 2>(new SpreadResidual(abs_r[i], abs_a, s_i)),
-                               &loss, c);
-    }
-    problem.SetParameterLowerBound(c, 0, spread0 * 1e-3);
-    problem.SetParameterLowerBound(c, 1, 0.0);
-    ceres::Solver::Summary summary;
-    ceres::Solve(solver_options(options.max_iterations), &problem, &summary);
-    fit.converged = fit.converged && summary.termination_type == ceres::CONVERGENCE;
-  }
-  fit.sigma_floor = c[0];
-  fit.sigma_per_accel = c[1];
-  fit.standardised.resize(samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    fit.standardised[i] =
-        (samples[i].value - fit.mean(samples[i].accel_m_s2, samples[i].velocity_m_s)) / fit.sigma(samples[i].accel_m_s2);
-  }
-  // Lag-1 correlation over consecutive pairs of a run, both within kOutlierZ (a gross outlier
-  // would otherwise stand for the whole sum).
-  constexpr double kOutlierZ = 5.0;
-  double num = 0.0, den = 0.0;
-  std::size_t runs = samples.empty() ? 0 : 1;
-  for (std::size_t i = 0; i + 1 < samples.size(); ++i) {
-    if (samples[i + 1].run != samples[i].run) {
-      ++runs;
-      continue;
-    }
-    const double z0 = fit.standardised[i], z1 = fit.standardised[i + 1];
-    if (std::fabs(z0) > kOutlierZ || std::fabs(z1) > kOutlierZ) continue;
-    num += z0 * z1;
-    den += 0.5 * (z0 * z0 + z1 * z1);
-  }
-  fit.runs = runs;
-  fit.lag1_correlation = den > 0.0 ? std::clamp(num / den, 0.0, 0.999) : 0.0;
+  ceres::GradientProblemSolver::Options so;
+  so.max_num_iterations = options.max_iterations;
+  so.logging_type = ceres::SILENT;
+  so.minimizer_progress_to_stdout = false;
+  so.function_tolerance = 1e-12;
+  so.gradient_tolerance = 1e-10;
+  so.parameter_tolerance = 1e-12;
+  ceres::GradientProblem problem(new ceres::AutoDiffFirstOrderFunction<GevNegLogLikelihood, 3>(new GevNegLogLikelihood(&x)));
+  ceres::GradientProblemSolver::Summary summary;
+  ceres::Solve(so, problem, p, &summary);
+  fit.converged = summary.termination_type == ceres::CONVERGENCE;
+  fit.location = centre + spread * p[0];
+  fit.scale = spread * std::exp(p[1]);
+  fit.shape = gev_shape(p[2]);
+  // Per swing and in the data's units (the standardisation adds log(spread) to each term).
+  fit.neg_log_likelihood = summary.final_cost / static_cast<double>(x.size()) + std::log(spread);
   return fit;
 }
 
@@ -705,7 +825,7 @@ RiseFit fit_rise(const std::vector<RiseSample>& samples, const std::string& what
   std::vector<int> ids;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const RiseSample& s = samples[i];
-    if (!std::isfinite(s.tau_s) || !std::isfinite(s.rise) || !std::isfinite(s.impact_speed_m_s)) {
+    if (!std::isfinite(s.tau_s) || !std::isfinite(s.rise)) {
       throw InputError(what + ": rise sample " + std::to_string(i) + " is not finite");
     }
     ids.push_back(s.contact);
@@ -719,37 +839,47 @@ RiseFit fit_rise(const std::vector<RiseSample>& samples, const std::string& what
   RiseFit fit;
   fit.samples = samples.size();
   fit.contacts = ids.size();
-  Eigen::Matrix2d A = Eigen::Matrix2d::Identity() * 1e-12;
-  Eigen::Vector2d y = Eigen::Vector2d::Zero();
-  std::vector<double> rises;
+  // Start: the jump from the first samples, the plateau from the highest, the rate from the
+  // samples in between (least squares through the jump).
+  std::vector<double> first, all;
+  double tau_max = 0.0;
   for (const RiseSample& s : samples) {
-    const Eigen::Vector2d x(s.impact_speed_m_s, s.impact_speed_m_s * s.tau_s);
-    A += x * x.transpose();
-    y += x * s.rise;
-    rises.push_back(s.rise);
+    all.push_back(s.rise);
+    if (s.tau_s < 1e-9) first.push_back(s.rise);
+    tau_max = std::max(tau_max, s.tau_s);
   }
-  const Eigen::Vector2d p0 = A.ldlt().solve(y);
-  double p[2] = {p0[0], p0[1]};
-  const double scale = safe_scale(robust_spread(rises), 1.0);
+  const double j0 = first.empty() ? sorted_quantile(all, 0.1) : sorted_quantile(first, 0.5);
+  const double top0 = std::max(j0, sorted_quantile(all, 0.9));
+  double num = 0.0, den = 0.0;
+  for (const RiseSample& s : samples) {
+    if (s.rise >= top0 || s.tau_s <= 0.0) continue;
+    num += s.tau_s * (s.rise - j0);
+    den += s.tau_s * s.tau_s;
+  }
+  const double scale = safe_scale(robust_spread(all), safe_scale(top0 - j0, 1.0));
+  double p[3] = {j0, den > 0.0 ? std::max(0.0, num / den) : 0.0, top0 - j0};
+  if (!(p[1] > 0.0)) p[1] = (top0 - j0) / std::max(tau_max, kControlPeriod_s);
   {
     ceres::Problem::Options po;
     po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     ceres::Problem problem(po);
     ceres::CauchyLoss loss(options.cauchy_scale);
     for (const RiseSample& s : samples) {
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RiseResidual, 1, 2>(
-                                   new RiseResidual(s.rise, s.impact_speed_m_s, s.tau_s, scale)),
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RiseResidual, 1, 3>(new RiseResidual(s.rise, s.tau_s, scale)),
                                &loss, p);
     }
+    problem.SetParameterLowerBound(p, 1, 0.0);
+    problem.SetParameterLowerBound(p, 2, 0.0);
     ceres::Solver::Summary summary;
     ceres::Solve(solver_options(options.max_iterations), &problem, &summary);
     fit.converged = summary.termination_type == ceres::CONVERGENCE;
   }
-  fit.jump_per_speed = p[0];
-  fit.rate_per_speed = p[1];
+  fit.jump = p[0];
+  fit.rate_per_s = p[1];
+  fit.plateau = p[0] + p[2];
   double sq = 0.0;
   for (const RiseSample& s : samples) {
-    const double r = s.rise - fit.rise(s.impact_speed_m_s, s.tau_s);
+    const double r = s.rise - fit.rise(s.tau_s);
     fit.residuals.push_back(r);
     sq += r * r;
   }
@@ -759,31 +889,13 @@ RiseFit fit_rise(const std::vector<RiseSample>& samples, const std::string& what
 
 // ---- the choice --------------------------------------------------------------------------
 
-double predicted_false_per_1000(const SignalModel& m, double theta) {
-  if (m.free_swings.empty()) return 0.0;
-  const int axes = m.signal == Signal::kHorizontal ? 2 : 1;
-  double rho = 1.0;
-  for (int j = 0; j < axes; ++j) rho = std::min(rho, m.noise[static_cast<std::size_t>(j)].lag1_correlation);
-  const double independent_fraction = (1.0 - rho) / (1.0 + rho);
-  double sum = 0.0;
-  for (const std::vector<FreeTick>& sw : m.free_swings) {
-    double log_survive = 0.0;
-    for (const FreeTick& t : sw) {
-      double survive = 1.0;
-      for (int j = 0; j < axes; ++j) {
-        const auto ji = static_cast<std::size_t>(j);
-        const NoiseFit& n = m.noise[ji];
-        const double mu = n.mean(t.accel_m_s2[ji], t.velocity_m_s[ji]);
-        const double sd = n.sigma(t.accel_m_s2[ji]);
-        double p = normal_q((theta - mu) / sd);
-        if (m.signal == Signal::kHorizontal) p += normal_q((theta + mu) / sd);  // |x| >= theta
-        survive *= 1.0 - std::min(p, 1.0);
-      }
-      log_survive += survive > 0.0 ? std::log(survive) : -std::numeric_limits<double>::max();
-    }
-    sum += -std::expm1(independent_fraction * log_survive);
-  }
-  return 1000.0 * sum / static_cast<double>(m.free_swings.size());
+double predicted_false_per_1000(const SignalModel& m, double theta) { return 1000.0 * m.tail.false_probability(theta); }
+
+double empirical_false_per_1000(const SignalModel& m, double theta) {
+  if (m.swing_maxima.empty()) return 0.0;
+  std::size_t n = 0;
+  for (double v : m.swing_maxima) n += v >= theta ? 1 : 0;
+  return 1000.0 * static_cast<double>(n) / static_cast<double>(m.swing_maxima.size());
 }
 
 double predicted_mean_delay_s(const SignalModel& m, double theta) {
@@ -791,12 +903,11 @@ double predicted_mean_delay_s(const SignalModel& m, double theta) {
   double sum = 0.0;
   const double T = m.tick_s;
   for (const ContactForDelay& c : m.contacts) {
-    const double need = theta - c.level_before - m.rise.rise(c.impact_speed_m_s, 0.0);
+    const double need = theta - c.level_before;
     double n = 0.0;
-    if (need > 0.0) {
-      const double per_tick = c.impact_speed_m_s * m.rise.rate_per_speed * T;
-      if (!(per_tick > 0.0)) return kInf;
-      n = std::ceil(need / per_tick - 1e-9);
+    if (need > m.rise.jump) {
+      if (!(need <= m.rise.plateau) || !(m.rise.rate_per_s > 0.0)) return kInf;
+      n = std::ceil((need - m.rise.jump) / (m.rise.rate_per_s * T) - 1e-9);
     }
     sum += c.wait_s + (n + static_cast<double>(m.detect_ticks - 1)) * T;
   }
@@ -834,19 +945,7 @@ ThresholdChoice choose_threshold(const SignalModel& m, const ChoiceOptions& o) {
     }
     c.detect = hi;
   }
-  const double z = normal_quantile_upper(1.0 - o.release_quantile);
-  const int axes = m.signal == Signal::kHorizontal ? 2 : 1;
-  double worst = 0.0;
-  for (const std::vector<FreeTick>& sw : m.free_swings) {
-    for (const FreeTick& t : sw) {
-      for (int j = 0; j < axes; ++j) {
-        const auto ji = static_cast<std::size_t>(j);
-        const NoiseFit& n = m.noise[ji];
-        const double mu = n.mean(t.accel_m_s2[ji], t.velocity_m_s[ji]);
-        worst = std::max(worst, (m.signal == Signal::kHorizontal ? std::fabs(mu) : mu) + z * n.sigma(t.accel_m_s2[ji]));
-      }
-    }
-  }
+  const double worst = m.tail.quantile(o.release_quantile);
   c.release = std::clamp(worst, o.release_min_fraction * c.detect, o.release_max_fraction * c.detect);
   c.predicted_false_per_1000 = predicted_false_per_1000(m, c.detect);
   c.predicted_mean_delay_s = predicted_mean_delay_s(m, c.detect);
@@ -865,41 +964,19 @@ void TuningOptions::validate() const {
 
 namespace {
 
-// The data of one signal over all swings: noise samples per axis, free ticks, rise samples.
+// The data of one signal over all swings: the scored swings' maxima, the contacts and their rise samples.
 SignalModel build_model(Signal signal, const std::vector<const Swing*>& swings, const TuningOptions& o,
-                        const ContactDetectorParams& current, std::array<std::vector<NoiseSample>, 2>* noise,
-                        std::vector<RiseSample>* rise) {
+                        const ContactDetectorParams& current, std::vector<RiseSample>* rise) {
   SignalModel m;
   m.signal = signal;
   m.tick_s = kControlPeriod_s;
   m.detect_ticks = signal == Signal::kHorizontal ? current.horizontal_detect_ticks : current.vertical_detect_ticks;
-  int run = 0;
   int contact_id = 0;
   for (const Swing* sw : swings) {
-    const auto [first, last] = free_range(*sw);
-    std::vector<FreeTick> free;
-    for (int i = first; i <= last; ++i) {
-      const SwingTick& t = sw->ticks[static_cast<std::size_t>(i)];
-      if (!watched(t, signal)) continue;  // e.g. F_z while rising: given 0
-      FreeTick ft;
-      if (signal == Signal::kHorizontal) {
-        for (int j = 0; j < 2; ++j) {
-          const auto ji = static_cast<std::size_t>(j);
-          ft.accel_m_s2[ji] = t.swing_acceleration_m_s2[j];
-          ft.velocity_m_s[ji] = t.swing_velocity_m_s[j];
-          (*noise)[ji].push_back({t.horizontal_m[j], ft.accel_m_s2[ji], ft.velocity_m_s[ji], run});
-        }
-      } else {
-        ft.accel_m_s2[0] = t.swing_acceleration_m_s2.z();
-        ft.velocity_m_s[0] = t.swing_velocity_m_s.z();
-        (*noise)[0].push_back({t.vertical_n, ft.accel_m_s2[0], ft.velocity_m_s[0], run});
-      }
-      free.push_back(ft);
-    }
-    ++run;
-    // Every swing with a free part can detect falsely, also one whose free ticks the vertical
-    // test does not watch (it then cannot cross).
-    if (first <= last) m.free_swings.push_back(std::move(free));
+    // Every scored swing can detect falsely, also one whose free ticks the vertical test does not
+    // watch (-inf: it cannot cross).
+    const double top = free_swing_maximum(*sw, signal, m.detect_ticks);
+    if (!std::isnan(top)) m.swing_maxima.push_back(top);
     const bool target = signal == Signal::kHorizontal ? is_collision_target(*sw) : is_landing_target(*sw);
     if (!target || sw->contact.last_free_index < 0) continue;
     if (sw->contact.impact_speed_m_s < kMinImpactSpeed_m_s) continue;
@@ -911,13 +988,14 @@ SignalModel build_model(Signal signal, const std::vector<const Swing*>& swings, 
     const SwingTick& before = sw->ticks[start - 1];  // start > last_free_index >= 0
     const double level = !watched(before, signal) ? 0.0 : (signal == Signal::kHorizontal ? horizontal_signal(before) : before.vertical_n);
     const double t0 = sw->ticks[start].time_s;
-    m.contacts.push_back({level, sw->contact.impact_speed_m_s, t0 - sw->contact.time_s});
+    m.contacts.push_back({level, t0 - sw->contact.time_s});
+    double running = -kInf;
     for (std::size_t i = start; i < sw->ticks.size(); ++i) {
       const SwingTick& t = sw->ticks[i];
       const double tau = t.time_s - t0;
       if (tau > o.rise_window_s + 1e-9 || !watched(t, signal)) break;
-      const double s = signal == Signal::kHorizontal ? horizontal_signal(t) : t.vertical_n;
-      rise->push_back({tau, s - level, sw->contact.impact_speed_m_s, contact_id});
+      running = std::max(running, (signal == Signal::kHorizontal ? horizontal_signal(t) : t.vertical_n) - level);
+      rise->push_back({tau, running, contact_id});
     }
     ++contact_id;
   }
@@ -975,15 +1053,24 @@ ThresholdTuning tune_thresholds(const std::vector<TuningLog>& logs, const Tuning
       const auto [lo, hi] = free_range(sw);
       any_free = any_free || lo <= hi;
     }
-    if (!any_free) {
+    if (!any_free && log.swings_cut == 0) {
       throw InputError(log.path + ": no free-swing samples (no single support in which the detector watched the foot "
                                   "while /truth shows it free): a standing log, or a walk without steps?");
+    }
+    if (log.fall_s >= 0.0) ++t.labels.logs_fell;
+    if (log.first_large_tilt_s >= 0.0) ++t.labels.logs_tilted;
+    t.labels.cut += log.swings_cut;
+    if (!any_free) {
+      t.warnings.push_back(log.path + ": every swing reaches its first large tilt or fall (" + fmt("%.3f", log.cut_s) +
+                           " s): nothing of this log is used");
     }
     t.truth_period_s = std::max(t.truth_period_s, log.truth_period_s);
     for (const std::string& w : log.warnings) t.warnings.push_back(w);
     for (const Swing& sw : log.swings) {
       swings.push_back(&sw);
       ++t.labels.swings;
+      if (sw.lift_off_contact) ++t.labels.lift_off_contact;
+      if (sw.cut_index >= 0) ++t.labels.truncated;
       switch (sw.contact.kind) {
         case ContactKind::kNeverFree: ++t.labels.never_free; break;
         case ContactKind::kNone: ++t.labels.none; break;
@@ -1011,16 +1098,19 @@ ThresholdTuning tune_thresholds(const std::vector<TuningLog>& logs, const Tuning
     st.unit = h ? "m" : "N";
     st.current_detect = h ? t.current.horizontal_detect_m : t.current.vertical_detect_n;
     st.current_release = h ? t.current.horizontal_release_m : t.current.vertical_release_n;
-    std::array<std::vector<NoiseSample>, 2> noise;
     std::vector<RiseSample> rise;
-    st.model = build_model(sig, swings, options, t.current, &noise, &rise);
-    const char* axis_names[2] = {"x", "y"};
-    for (int j = 0; j < (h ? 2 : 1); ++j) {
-      const std::string what = h ? std::string("horizontal x_c (") + axis_names[j] + ") in free swing" : "vertical F_z in free swing (descending)";
-      st.model.noise[static_cast<std::size_t>(j)] = fit_noise(noise[static_cast<std::size_t>(j)], what, options.fit);
-      const NoiseFit& nf = st.model.noise[static_cast<std::size_t>(j)];
-      for (std::size_t i = 0; i < nf.standardised.size(); ++i) {
-        st.noise_residuals.push_back({std::fabs(noise[static_cast<std::size_t>(j)][i].accel_m_s2), nf.standardised[i]});
+    st.model = build_model(sig, swings, options, t.current, &rise);
+    {
+      std::vector<double> maxima;
+      std::size_t unwatched = 0;
+      for (double v : st.model.swing_maxima) (std::isfinite(v) ? maxima.push_back(v) : static_cast<void>(++unwatched));
+      st.model.tail = fit_tail(maxima, unwatched,
+                               h ? "horizontal |x_c| in free swing (largest per swing)" : "vertical F_z in free swing (largest per swing, descending)",
+                               options.fit);
+      std::sort(maxima.begin(), maxima.end());
+      for (std::size_t i = 0; i < maxima.size(); ++i) {
+        const double pp = (static_cast<double>(i) + 0.5) / static_cast<double>(maxima.size());
+        st.tail_quantiles.push_back({st.model.tail.quantile(pp), maxima[i]});
       }
     }
     st.model.rise = fit_rise(rise, h ? "horizontal x_c after a collision" : "vertical F_z after a landing", options.fit);
@@ -1050,7 +1140,9 @@ ThresholdTuning tune_thresholds(const std::vector<TuningLog>& logs, const Tuning
     }
     // The curve: one threshold changed at a time, the log's release kept (the release moves the
     // start of the vertical watch, not the first crossing).
-    const double lo = 0.5 * std::min(st.current_detect, st.choice.detect);
+    // From where half the swings cross (the tail model checked against re-detection where it
+    // counts many) to twice the larger of the two thresholds.
+    const double lo = std::max(co.search_min, std::min({0.5 * st.current_detect, 0.5 * st.choice.detect, st.model.tail.quantile(0.5)}));
     const double hi = 2.0 * std::max(st.current_detect, st.choice.detect);
     for (int k = 0; k < options.curve_points; ++k) {
       const double th = lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(options.curve_points - 1);
@@ -1067,6 +1159,12 @@ ThresholdTuning tune_thresholds(const std::vector<TuningLog>& logs, const Tuning
       cp.predicted_false_per_1000 = predicted_false_per_1000(st.model, th);
       cp.predicted_mean_delay_ms = 1e3 * predicted_mean_delay_s(st.model, th);
       cp.measured = summarise(swings, p, sig);
+      const double n = static_cast<double>(cp.measured.swings);
+      const double q = cp.predicted_false_per_1000 / 1000.0;
+      const double count = static_cast<double>(cp.measured.false_detections);
+      const double sd = std::sqrt(n * q * (1.0 - q));
+      cp.false_z = sd > 0.0 ? (count - n * q) / sd : (count == n * q ? 0.0 : kInf);
+      st.max_abs_false_z = std::max(st.max_abs_false_z, std::fabs(cp.false_z));
       st.curve.push_back(cp);
     }
   }
@@ -1075,6 +1173,8 @@ ThresholdTuning tune_thresholds(const std::vector<TuningLog>& logs, const Tuning
     SignalTuning& st = t.signals[static_cast<std::size_t>(si)];
     st.current_score = summarise(swings, t.current, st.signal);
     st.tuned_score = summarise(swings, t.tuned, st.signal);
+    st.current_false = false_crossings(swings, t.current, st.signal);
+    st.tuned_false = false_crossings(swings, t.tuned, st.signal);
   }
   return t;
 }
@@ -1105,7 +1205,10 @@ std::string format_tuning(const ThresholdTuning& t) {
   o << "tune thresholds: " << t.logs.size() << " logs, robot " << t.robot << "; " << t.labels.swings << " swings: "
     << t.labels.collision << " collisions, " << t.labels.early << " early, " << t.labels.on_time << " on-time, "
     << t.labels.late << " late landings, " << t.labels.none << " without contact, " << t.labels.never_free
-    << " never free\n";
+    << " never free; " << t.labels.lift_off_contact << " with a contact at lift-off (not scored)\n";
+  o << "  " << t.labels.logs_tilted << " logs tilted past " << fmt("%.0f", app::kLargeTilt_deg) << " deg (" << t.labels.logs_fell
+    << " of them fell): " << t.labels.cut << " swings from the first large tilt on left out, " << t.labels.truncated
+    << " in progress there cut\n";
   std::size_t mism = 0, ticks = 0;
   for (const RedetectionCheck& c : t.checks) {
     mism += c.mismatched_ticks + c.mismatched_events;
@@ -1129,10 +1232,34 @@ std::string format_tuning(const ThresholdTuning& t) {
         << sc.missed << " / " << sc.targets << "; predicted false "
         << fmt("%.3g", k == 0 ? s.current_predicted_false_per_1000 : s.choice.predicted_false_per_1000) << " per 1000\n";
     }
+    const TailFit& f = s.model.tail;
+    o << "    tail: GEV of " << f.swings << " swing maxima (" << f.unwatched << " unwatched), shape "
+      << fmt("%.3f", f.shape) << "; predicted against re-detected false detections over the curve: largest |z| "
+      << fmt("%.2f", s.max_abs_false_z) << "\n";
   }
   for (const std::string& w : t.warnings) o << "  warning: " << w << "\n";
   return o.str();
 }
+
+namespace {
+
+std::string base_name(const std::string& path) {
+  const std::size_t p = path.find_last_of('/');
+  return p == std::string::npos ? path : path.substr(p + 1);
+}
+
+void false_list(std::ostringstream& o, const SignalTuning& s, const char* which, double th,
+                const std::vector<FalseCrossing>& list) {
+  o << "- " << s.key_detect.substr(std::string("controller.reactive.").size()) << " " << which << " ("
+    << value_text(s, th) << "): " << list.size() << (list.empty() ? "\n" : ":\n");
+  for (const FalseCrossing& c : list) {
+    o << "  - " << base_name(c.log) << ", " << foot_name(c.foot) << " swing " << c.swing << ", t = " << fmt("%.3f", c.time_s)
+      << " s (" << fmt("%.0f", 1e3 * c.since_lift_off_s) << " ms after lift-off), " << value_text(s, c.value)
+      << ", waist tilt " << fmt("%.1f", c.waist_tilt_deg) << " deg\n";
+  }
+}
+
+}  // namespace
 
 std::string tuning_report_markdown(const ThresholdTuning& t, const std::vector<std::string>& figures) {
   std::ostringstream o;
@@ -1141,15 +1268,26 @@ std::string tuning_report_markdown(const ThresholdTuning& t, const std::vector<s
     << fmt("%.0f", t.truth_period_s * 1e3) << " ms). Bound: " << fmt("%g", t.max_false_per_1000)
     << " predicted false detections per 1000 swings.\n\n";
   o << "## Swings and their true first contact\n\n";
-  o << "| swings | collision | early landing | on-time landing | late landing | no contact | never free |\n";
-  o << "| --- | --- | --- | --- | --- | --- | --- |\n";
+  o << "| swings | collision | early landing | on-time landing | late landing | no contact | never free | contact at "
+       "lift-off | logs tilted (fell) | swings left out (large tilt) | swings cut there |\n";
+  o << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   o << "| " << t.labels.swings << " | " << t.labels.collision << " | " << t.labels.early << " | " << t.labels.on_time << " | "
-    << t.labels.late << " | " << t.labels.none << " | " << t.labels.never_free << " |\n\n";
-  o << "F_z is re-detected also on the ticks after an observe-only single support's planned end, up to "
-       "controller.reactive.max_extension_s (where an acting controller extends the single support, eq. (15)); the "
-       "probe's foot is held at its planned height there, so those ticks approximate the extension. "
-       "Delays are from the first /truth sample with contact to the detector's first crossing; a false detection is a "
-       "first crossing while /truth still shows the foot free.\n\n";
+    << t.labels.late << " | " << t.labels.none << " | " << t.labels.never_free << " | " << t.labels.lift_off_contact << " | "
+    << t.labels.logs_tilted << " (" << t.labels.logs_fell << ") | " << t.labels.cut << " | " << t.labels.truncated << " |\n\n";
+  o << "Each log is cut at its first large tilt (from /truth: the first tick the waist tilts past "
+    << fmt("%.0f", app::kLargeTilt_deg) << " deg, beyond what a walk reaches; else at its fall): a swing lifting off after it "
+       "is left out, one in progress keeps its ticks before it as free ticks and its first contact if that came "
+       "before it (the contact that tipped the robot, typically). "
+       "An observe-only probe does not react to what it hits, so what follows is a near-fall or a fall an acting "
+       "controller would not have had, and the swing foot's signals there carry the body's tipping. A swing "
+       "with a contact at lift-off (the truth shows the foot touching on a watched tick before it is free) is scored "
+       "for no false detection: the admittance still carries that contact on its first free ticks. "
+       "A false detection is a first crossing on a free tick (the truth shows the foot free, and it has not touched "
+       "anything since it left the ground) of the single support itself; F_z is re-detected also on the ticks after "
+       "an observe-only single support's planned end, up to controller.reactive.max_extension_s (where an acting "
+       "controller extends the single support, eq. (15)) for the delays of late landings, but a crossing there while "
+       "the foot is free is the probe's own transition to double support and is not scored. "
+       "Delays are from the first /truth sample with contact to the detector's first crossing.\n\n";
   o << "## Current against tuned (exact re-detection on the logged signals)\n\n";
   o << "| threshold | detect | release | delay median (ms) | p90 (ms) | max (ms) | false / swings = per 1000 | missed / "
        "contacts | predicted false per 1000 | predicted mean delay (ms) |\n";
@@ -1161,32 +1299,59 @@ std::string tuning_report_markdown(const ThresholdTuning& t, const std::vector<s
     o << score_row((name + ", tuned").c_str(), value_text(s, s.choice.detect), value_text(s, s.choice.release), s.tuned_score,
                    s.choice.predicted_false_per_1000, 1e3 * s.choice.predicted_mean_delay_s);
   }
-  o << "\n";
+  o << "\nFirst crossings not scored (current / tuned): ";
+  for (const SignalTuning& s : t.signals) {
+    o << (s.signal == Signal::kHorizontal ? "horizontal " : "; vertical ") << s.current_score.crossings_in_contact << " / "
+      << s.tuned_score.crossings_in_contact << " while the truth showed the foot touching, "
+      << s.current_score.crossings_on_extension << " / " << s.tuned_score.crossings_on_extension << " on a free extension tick, "
+      << s.current_score.crossings_after_cut << " / " << s.tuned_score.crossings_after_cut << " free after the log's cut";
+  }
+  o << ".\n\n";
   const std::size_t moved = t.signals[0].tuned_score.watch_start_moved;
   if (moved > 0) {
     o << "With the tuned controller.reactive.vertical_release_n, the start of the watch (the kLiftOff -> kSwing test) "
          "moves in "
       << moved << " swings: their re-detection at the tuned thresholds is approximate.\n\n";
   }
-  o << "## Fitted models\n\n";
-  o << "Free swing: value = b0 + b_a a + b_v v + (s0 + s_a |a|) e, e standard normal, lag-1 correlation rho (a, v: the "
-       "planned swing acceleration and velocity along the axis). Rise after a true contact: rise = v_impact (j + k tau).\n\n";
-  o << "| signal | samples | b0 | b_a | b_v | s0 | s_a | rho | converged |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  o << "## False detections\n\n";
   for (const SignalTuning& s : t.signals) {
-    for (int j = 0; j < (s.signal == Signal::kHorizontal ? 2 : 1); ++j) {
-      const NoiseFit& n = s.model.noise[static_cast<std::size_t>(j)];
-      o << "| " << (s.signal == Signal::kHorizontal ? (j == 0 ? "x_c x (m)" : "x_c y (m)") : "F_z (N)") << " | " << n.samples
-        << " | " << fmt("%.4g", n.mean_offset) << " | " << fmt("%.4g", n.mean_per_accel) << " | " << fmt("%.4g", n.mean_per_velocity)
-        << " | " << fmt("%.4g", n.sigma_floor) << " | " << fmt("%.4g", n.sigma_per_accel) << " | " << fmt("%.3f", n.lag1_correlation)
-        << " | " << (n.converged ? "yes" : "no") << " |\n";
-    }
+    false_list(o, s, "current", s.current_detect, s.current_false);
+    false_list(o, s, "tuned", s.choice.detect, s.tuned_false);
   }
-  o << "\n| rise | contacts | samples | j (per m/s) | k (per s per m/s) | residual RMS | converged |\n| --- | --- | --- | --- | --- | --- | --- |\n";
+  o << "\n## Fitted models\n\n";
+  o << "Free swing: the largest value M of each scored swing (|x_c| on either axis; F_z while descending) follows a "
+       "generalised extreme-value law P(M <= m) = exp(-(1 + xi (m - mu) / sigma)^(-1/xi)), fitted by maximum likelihood; "
+       "a scored swing detects falsely at theta with probability (watched fraction) P(M >= theta). z: re-detected "
+       "minus predicted false detections over the binomial standard deviation, the largest |z| over the curve's "
+       "thresholds. Rise after a true contact (running maximum above the level before it): min(jump + rate tau, plateau).\n\n";
+  o << "| signal | swing maxima | unwatched | mu | sigma | xi | NLL per swing | converged | largest abs z |\n";
+  o << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const SignalTuning& s : t.signals) {
+    const TailFit& f = s.model.tail;
+    const bool h = s.signal == Signal::kHorizontal;
+    const double k = h ? 1e3 : 1.0;
+    o << "| " << (h ? "abs x_c (mm)" : "F_z (N)") << " | " << f.swings << " | " << f.unwatched << " | "
+      << fmt("%.4g", k * f.location) << " | " << fmt("%.4g", k * f.scale) << " | " << fmt("%.3f", f.shape) << " | "
+      << fmt("%.4g", f.neg_log_likelihood) << " | " << (f.converged ? "yes" : "no") << " | " << fmt("%.2f", s.max_abs_false_z)
+      << " |\n";
+  }
+  o << "\n| rise | contacts | samples | jump | rate (per s) | plateau | residual RMS | converged |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const SignalTuning& s : t.signals) {
     const RiseFit& r = s.model.rise;
-    o << "| " << (s.signal == Signal::kHorizontal ? "x_c after a collision (m)" : "F_z after a landing (N)") << " | " << r.contacts
-      << " | " << r.samples << " | " << fmt("%.4g", r.jump_per_speed) << " | " << fmt("%.4g", r.rate_per_speed) << " | "
-      << fmt("%.4g", r.residual_rms) << " | " << (r.converged ? "yes" : "no") << " |\n";
+    const bool h = s.signal == Signal::kHorizontal;
+    const double k = h ? 1e3 : 1.0;
+    o << "| " << (h ? "x_c after a collision (mm)" : "F_z after a landing (N)") << " | " << r.contacts << " | " << r.samples
+      << " | " << fmt("%.4g", k * r.jump) << " | " << fmt("%.4g", k * r.rate_per_s) << " | " << fmt("%.4g", k * r.plateau)
+      << " | " << fmt("%.4g", k * r.residual_rms) << " | " << (r.converged ? "yes" : "no") << " |\n";
+  }
+  o << "\n## The tail model against re-detection\n\n";
+  o << "| threshold | predicted false per 1000 | re-detected false / swings | z |\n| --- | --- | --- | --- |\n";
+  for (const SignalTuning& s : t.signals) {
+    for (std::size_t i = 0; i < s.curve.size(); i += std::max<std::size_t>(1, s.curve.size() / 10)) {
+      const CurvePoint& c = s.curve[i];
+      o << "| " << value_text(s, c.threshold) << " | " << fmt("%.2f", c.predicted_false_per_1000) << " | "
+        << c.measured.false_detections << " / " << c.measured.swings << " | " << fmt("%.2f", c.false_z) << " |\n";
+    }
   }
   o << "\n## Re-detection at the logs' own thresholds\n\n";
   for (std::size_t i = 0; i < t.checks.size(); ++i) {

@@ -7,13 +7,15 @@
 //    them, with the planned swing motion the contact estimate used). The swings are the single
 //    supports of the logged walk phase; the true first contact of each comes from /truth (the
 //    simulator's contact force on that foot) and is labelled a horizontal collision or an early,
-//    on-time or late landing against the plan's landing time.
-// 2. Fits (Ceres, robust losses): per signal, the free-swing noise (mean and spread against the
-//    planned swing acceleration and velocity, and the tick-to-tick correlation) and the rise after
-//    a true contact (jump and rate per unit impact speed).
+//    on-time or late landing against the plan's landing time. A log is cut at its first large
+//    waist tilt (from /truth): the swings from there on are a near-fall's or a fall's.
+// 2. Fits (Ceres): per signal, the tail of the free swing (a generalised extreme-value law of each
+//    swing's largest free-swing value, by maximum likelihood: a false detection is a swing whose
+//    largest value reaches the threshold, so this predicts what re-detection counts) and the rise
+//    after a true contact (a jump, a linear rise, a plateau).
 // 3. Choice: the smallest threshold whose predicted false detections per 1000 swings stay within
 //    the bound (the predicted delay grows with the threshold, the false rate falls, so that is the
-//    delay-optimal feasible one); the release from the free-swing spread.
+//    delay-optimal feasible one); the release at a high quantile of the swing maxima.
 // 4. Check: the controller's own ContactDetector run over every swing's logged signals, first
 //    crossing per swing, at the log's thresholds (it must reproduce the logged detector tick for
 //    tick) and at the tuned ones.
@@ -23,6 +25,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -65,6 +68,11 @@ struct SwingTick {
   /// held at its planned height meanwhile, so this part of the signal is an approximation.
   bool extension = false;
   int truth = -1;  ///< -1: no /truth sample at this tick; 0: the foot free; 1: in contact
+  /// The /truth contact force on this foot at this tick (world, zero without a sample), N, and
+  /// its number of contact points.
+  Eigen::Vector3d truth_force_n = Eigen::Vector3d::Zero();
+  int truth_contacts = 0;
+  double waist_tilt_deg = 0.0;  ///< /truth waist tilt from the vertical at this tick, deg
 };
 
 /// The true first contact of a swing.
@@ -87,6 +95,14 @@ struct Swing {
   double planned_landing_s = 0.0;  ///< lift-off + the single support's planned duration, s
   std::vector<SwingTick> ticks;    ///< every tick of the single support, then its extension ticks
   int first_airborne = -1;  ///< index of the first airborne tick (-1: never)
+  /// The truth shows the foot touching something on an airborne (watched) tick before its free
+  /// part: a contact at lift-off (a toe on a tile's edge, a sole against a block's face). The
+  /// admittance is still displaced by it on the first free ticks, so this swing is scored for no
+  /// false detection and its horizontal signal is neither fitted nor a collision target.
+  bool lift_off_contact = false;
+  /// Index of the first tick at or after the log's cut (TuningLog::cut_s; -1: none): later ticks
+  /// are no free ticks, and a first contact there is no target.
+  int cut_index = -1;
   /// First tick index the truth shows the foot off the ground (-1: none, or never airborne); it
   /// may come before first_airborne: the foot can hit something before the controller watches it.
   int free_from = -1;
@@ -120,7 +136,20 @@ struct TuningLog {
   /// Ticks on which the replayed x_c differs from the logged admittance_m (0: the replay is the
   /// walk's; another build may differ).
   std::size_t replay_mismatch_ticks = 0;
-  std::vector<Swing> swings;
+  std::vector<Swing> swings;  ///< the walk's, up to its first large tilt
+  /// The fall (/truth, the criteria of app/walk_loop.h): its time (waist tilt over kFallTilt_deg
+  /// or waist below kFallWaistHeight_m; the end of a log that stopped before its duration, as a
+  /// walk stopping on its fall does) and its start (the first tick past kLargeTilt_deg after the
+  /// waist was last below half of it), s; -1: the walk did not fall.
+  double fall_s = -1.0, fall_start_s = -1.0;
+  /// The first tick the waist tilts past kLargeTilt_deg (-1: never), s. An observe-only probe
+  /// does not react to what it hits: from there on it is in a near-fall (or a fall) that an acting
+  /// controller would not have had, and its swing foot's signals carry the body's tipping.
+  double first_large_tilt_s = -1.0;
+  /// Where the log is cut: first_large_tilt_s, else fall_start_s (-1: not cut), s.
+  double cut_s = -1.0;
+  /// Swings lifting off (first airborne tick) at or after cut_s: left out of `swings`.
+  std::size_t swings_cut = 0;
   std::vector<std::string> warnings;
 };
 
@@ -166,15 +195,28 @@ enum class Signal { kHorizontal = 0, kVertical = 1 };
 
 /// A swing scored for one signal.
 struct SwingScore {
-  bool has_free = false;   ///< the foot was free while watched (false detections can be counted)
+  /// Scored for false detections: the foot was free while watched, and no contact at lift-off.
+  bool has_free = false;
   bool target = false;     ///< a true contact this signal should detect in the watch window
-  bool false_detection = false;  ///< a first crossing before the true first contact
+  /// The first crossing on a scored free tick: from the first tick the truth shows the foot
+  /// free to the last before its first contact, in the single support itself.
+  bool false_detection = false;
+  /// The first crossing while the truth showed the foot touching, before its free part: no false
+  /// detection (and no detection of the labelled contact either).
+  bool crossing_in_contact = false;
+  /// The first crossing on a free tick after the single support's planned end (an extension
+  /// tick): an observe-only probe has ended its single support there, and the F_z it logs is its
+  /// own transition to double support, not what an acting controller would see. Not scored.
+  bool crossing_on_extension = false;
+  /// The first crossing on a free tick at or after the log's cut (Swing::cut_index): not scored.
+  bool crossing_after_cut = false;
   bool detected = false;   ///< target and detected after the last free truth sample
   double delay_s = 0.0;    ///< detection time minus the truth contact time (detected), s
 };
 
-/// Scores `r` for `signal`: horizontal targets are collisions inside the single support, vertical
-/// ones landings inside the single support or its extension ticks.
+/// Scores `r` for `signal`: horizontal targets are collisions inside the single support of swings
+/// without a contact at lift-off, vertical ones landings inside the single support or its
+/// extension ticks.
 SwingScore score(const Swing& swing, const Redetection& r, Signal signal);
 
 /// Scores of a set of swings at one set of thresholds.
@@ -185,6 +227,8 @@ struct ScoreSummary {
   std::size_t targets = 0, detected = 0, missed = 0;
   double delay_median_ms = 0.0, delay_p90_ms = 0.0, delay_max_ms = 0.0;  ///< NaN when none detected
   std::size_t watch_start_moved = 0;  ///< swings whose re-detection is approximate (see Redetection)
+  /// First crossings not scored (SwingScore).
+  std::size_t crossings_in_contact = 0, crossings_on_extension = 0, crossings_after_cut = 0;
 };
 
 /// Re-detects every swing at `params` and summarises `signal`.
@@ -193,113 +237,116 @@ ScoreSummary summarise(const std::vector<const Swing*>& swings, const controller
 
 // ---- fits --------------------------------------------------------------------------------
 
-/// One free-swing sample of a signal with the planned swing motion along its axis.
-struct NoiseSample {
-  double value = 0.0;          ///< signed signal (x_c axis in m, F_z in N)
-  double accel_m_s2 = 0.0;     ///< planned swing acceleration along the axis
-  double velocity_m_s = 0.0;   ///< planned swing velocity along the axis
-  int run = 0;                 ///< consecutive samples of one swing share a run id
-};
+/// The largest value a swing's scored free ticks (SwingScore::has_free: from the first tick the
+/// truth shows the foot free to the last before its first contact, in the single support, the
+/// ticks the signal's test watches) hold for `detect_ticks` consecutive watched ticks: per axis
+/// |x_c| for the horizontal test (the larger axis), F_z for the vertical one. A first crossing of
+/// threshold theta is a false detection exactly when this reaches theta. -inf when no scored tick
+/// is watched (the swing cannot detect falsely); NaN when the swing is not scored.
+double free_swing_maximum(const Swing& swing, Signal signal, int detect_ticks);
 
-/// The free-swing model of a signal: value = mean + sigma * e, e standard normal with lag-1
-/// correlation rho between consecutive samples of a run, where
-///   mean  = mean_offset + mean_per_accel * a + mean_per_velocity * v,
-///   sigma = sigma_floor + sigma_per_accel * |a|.
-struct NoiseFit {
-  double mean_offset = 0.0, mean_per_accel = 0.0, mean_per_velocity = 0.0;  ///< signal unit, per m/s^2, per m/s
-  double sigma_floor = 0.0, sigma_per_accel = 0.0;  ///< signal unit, per m/s^2
-  double lag1_correlation = 0.0;  ///< of the standardised residuals, [0, 1)
-  std::size_t samples = 0, runs = 0;
-  double residual_rms = 0.0;      ///< of the mean fit, signal unit
-  bool converged = false;
-  std::vector<double> standardised;  ///< (value - mean) / sigma per sample, in sample order
-  double mean(double a, double v) const { return mean_offset + mean_per_accel * a + mean_per_velocity * v; }
-  double sigma(double a) const;
-};
-
-/// Options of the robust fits.
+/// Options of the fits.
 struct FitOptions {
-  /// Huber loss scale of the mean fit, in robust spreads of the residuals, (0, 100]
-  double huber_scale = 1.5;
-  /// Cauchy loss scale of the spread and rise fits, in the residuals' expected spread, (0, 100]
+  /// Cauchy loss scale of the rise fit, in robust spreads of the rises, (0, 100]
   double cauchy_scale = 3.0;
-  std::size_t min_samples = 30;  ///< fewer is an InputError, [4, 1e9]
-  int max_iterations = 100;   ///< Ceres iterations, [1, 10000]
+  std::size_t min_swings = 8;  ///< fewer swing maxima is an InputError, [4, 1e9]
+  int max_iterations = 200;    ///< Ceres iterations, [1, 10000]
   void validate() const;
 };
 
-/// Fits NoiseFit with Ceres: the mean by Huber-robust least squares, then the spread from the
-/// absolute residuals (E|r| = sqrt(2/pi) sigma) with a Cauchy loss, then rho (pairs of
-/// consecutive samples of a run within 5 sigma). Deterministic.
-/// Throws biped::InputError when there are fewer than min_samples samples or one is not finite;
-/// `what` names the signal in the message.
-NoiseFit fit_noise(const std::vector<NoiseSample>& samples, const std::string& what, const FitOptions& options = {});
+/// The free-swing tail of a signal: the maxima M of the scored swings that watch a free tick
+/// follow a generalised extreme-value law
+///   P(M <= m) = exp(-(1 + shape (m - location) / scale)^(-1 / shape))   (Gumbel at shape 0),
+/// heavy-tailed for shape > 0 (a Frechet tail: an exceedance falls as a power of the threshold),
+/// bounded above for shape < 0. A scored swing detects falsely at threshold theta with
+/// probability watched_fraction * P(M >= theta).
+struct TailFit {
+  double location = 0.0;  ///< signal unit (m or N)
+  double scale = 1.0;     ///< signal unit, > 0
+  double shape = 0.0;     ///< xi, fitted in (-0.5, 1)
+  double watched_fraction = 1.0;  ///< of the scored swings, those with a watched free tick
+  std::size_t swings = 0;         ///< maxima fitted
+  std::size_t unwatched = 0;      ///< scored swings without a watched free tick
+  double neg_log_likelihood = 0.0;  ///< at the fit, per swing, in the data's units
+  bool converged = false;
+  /// P(M <= m).
+  double cdf(double m) const;
+  /// m with P(M <= m) = p, p in (0, 1).
+  double quantile(double p) const;
+  /// Per scored swing: the probability of a first crossing on a free tick at threshold theta.
+  double false_probability(double theta) const;
+};
 
-/// The signal of one true contact over the ticks after it.
+/// Fits TailFit by maximum likelihood (Ceres' gradient solver, L-BFGS, the data standardised by
+/// its median and spread first, the shape bounded through a tanh). `unwatched` scored swings have
+/// no watched free tick. Deterministic. Throws biped::InputError for fewer than min_swings maxima
+/// or one that is not finite; `what` names the signal.
+TailFit fit_tail(const std::vector<double>& maxima, std::size_t unwatched, const std::string& what,
+                 const FitOptions& options = {});
+
+/// One sample of the signal after a true contact.
 struct RiseSample {
   /// time since the rise's start, s (>= 0): the truth contact sample, or the first tick after it
   /// that the test watches
   double tau_s = 0.0;
-  double rise = 0.0;           ///< signal minus its level on the tick before the start (signal unit)
-  double impact_speed_m_s = 0.0;
-  int contact = 0;             ///< contact id
+  /// the running maximum since the rise's start of the signal minus its level on the tick before
+  /// it (signal unit): a threshold is first crossed where the running maximum reaches it
+  double rise = 0.0;
+  int contact = 0;  ///< contact id
 };
 
-/// rise = v * (jump_per_speed + rate_per_speed * tau) for impact speed v and time tau after it.
+/// rise(tau) = min(jump + rate_per_s tau, plateau), plateau >= jump, rate_per_s >= 0: a jump
+/// within the first watched tick, a linear rise, a plateau (the admittance's displacement limit;
+/// the impact force at once, plateau = jump, for a landing).
 struct RiseFit {
-  double jump_per_speed = 0.0;  ///< signal unit per m/s
-  double rate_per_speed = 0.0;  ///< signal unit per s per m/s
+  double jump = 0.0;        ///< signal unit
+  double rate_per_s = 0.0;  ///< signal unit per s
+  double plateau = 0.0;     ///< signal unit
   std::size_t samples = 0, contacts = 0;
   double residual_rms = 0.0;
   bool converged = false;
   std::vector<double> residuals;  ///< per sample, signal unit
-  double rise(double v, double tau) const { return v * (jump_per_speed + rate_per_speed * tau); }
+  double rise(double tau_s) const { return std::min(jump + rate_per_s * tau_s, plateau); }
 };
 
-/// Fits RiseFit with Ceres (Cauchy loss). Throws biped::InputError for no contact or fewer than
-/// 3 samples, or a sample that is not finite.
+/// Fits RiseFit with Ceres (Cauchy loss; rate and plateau - jump bounded below by 0). Throws
+/// biped::InputError for no contact or fewer than 3 samples, or a sample that is not finite.
 RiseFit fit_rise(const std::vector<RiseSample>& samples, const std::string& what, const FitOptions& options = {});
 
 // ---- the choice --------------------------------------------------------------------------
 
-/// The regressors of one free tick for the false-detection prediction: per axis the planned
-/// acceleration and velocity (horizontal: x and y; vertical: z in [0]).
-struct FreeTick {
-  std::array<double, 2> accel_m_s2{};
-  std::array<double, 2> velocity_m_s{};
-};
-
 /// One true contact for the delay prediction.
 struct ContactForDelay {
   double level_before = 0.0;   ///< signal on the tick before the rise starts (0 if not watched)
-  double impact_speed_m_s = 0.0;
   /// From the truth contact to the first tick the test watches (the rise's start), s
   double wait_s = 0.0;
 };
 
-/// What the prediction of one signal needs: the models and the data's free ticks and contacts.
+/// What the prediction of one signal needs: the models and the data's swing maxima and contacts.
 struct SignalModel {
   Signal signal = Signal::kHorizontal;
-  std::array<NoiseFit, 2> noise;  ///< horizontal: x, y; vertical: [0]
+  TailFit tail;
   RiseFit rise;
-  std::vector<std::vector<FreeTick>> free_swings;  ///< per swing with a free part, its free ticks
+  std::vector<double> swing_maxima;  ///< free_swing_maximum of each scored swing (-inf: none watched)
   std::vector<ContactForDelay> contacts;
   int detect_ticks = 1;           ///< consecutive ticks to confirm (adds detect_ticks - 1 ticks)
   double tick_s = 0.005;          ///< control period, s
 };
 
-/// Predicted false detections per 1000 swings at threshold `theta`: per swing
-/// 1 - prod(1 - p_i)^((1 - rho) / (1 + rho)) over its free ticks, p_i the model's probability that
-/// tick i crosses (|x_c| on either axis, or F_z, at or above theta), averaged over the swings.
+/// Predicted false detections per 1000 scored swings at threshold `theta`: 1000
+/// tail.false_probability(theta).
 double predicted_false_per_1000(const SignalModel& m, double theta);
+/// Measured on the model's data: 1000 times the fraction of swing_maxima at or above `theta`
+/// (what re-detection counts on the same swings).
+double empirical_false_per_1000(const SignalModel& m, double theta);
 /// Predicted mean delay at `theta`, s: per contact its wait plus the first tick n >= 0 with
-/// level_before + rise(v, n T) >= theta, plus detect_ticks - 1 ticks; +inf if the rise never gets there.
+/// level_before + rise(n T) >= theta, plus detect_ticks - 1 ticks; +inf if the rise never gets there.
 double predicted_mean_delay_s(const SignalModel& m, double theta);
 
 /// The choice rule.
 struct ChoiceOptions {
   double max_false_per_1000 = 1.0;  ///< bound on predicted false detections per 1000 swings, [0, 1000]
-  double release_quantile = 0.99;   ///< the release sits at this free-swing quantile of the worst tick, (0.5, 1)
+  double release_quantile = 0.99;   ///< the release sits at this quantile of the swing maxima, (0.5, 1)
   double release_min_fraction = 0.25;  ///< release at least this fraction of the threshold, [0, 1]
   double release_max_fraction = 0.8;   ///< and at most this fraction, [0, 1]
   double search_min = 0.0;   ///< the search interval of the threshold (signal unit); > search_min
@@ -319,8 +366,8 @@ struct ThresholdChoice {
 
 /// The smallest threshold in [search_min, search_max] with predicted_false_per_1000 <= the bound
 /// (bisection: the prediction falls with the threshold), and its release: the release_quantile
-/// level of the free tick with the widest spread (|mean| + z sigma), clamped to
-/// [release_min_fraction, release_max_fraction] of the threshold.
+/// of the swing maxima (tail.quantile), clamped to [release_min_fraction, release_max_fraction]
+/// of the threshold.
 ThresholdChoice choose_threshold(const SignalModel& m, const ChoiceOptions& options);
 
 // ---- the whole tuning --------------------------------------------------------------------
@@ -330,7 +377,7 @@ struct TuningOptions {
   LabelOptions label;
   FitOptions fit;
   double max_false_per_1000 = 1.0;  ///< see ChoiceOptions, [0, 1000]
-  double rise_window_s = 0.03;      ///< ticks after a true contact that the rise fit uses, s, (0, 1]
+  double rise_window_s = 0.05;      ///< ticks after a true contact that the rise fit uses, s, (0, 1]
   int curve_points = 41;            ///< thresholds on each curve, [3, 1000]
   void validate() const;
 };
@@ -341,7 +388,25 @@ struct CurvePoint {
   double predicted_false_per_1000 = 0.0;
   double predicted_mean_delay_ms = 0.0;
   ScoreSummary measured;
+  /// The measured false detections against the predicted: (measured - predicted count) over the
+  /// binomial standard deviation of the predicted count (0 when both are 0).
+  double false_z = 0.0;
 };
+
+/// One false detection (the first crossing on a scored free tick), for the report.
+struct FalseCrossing {
+  std::string log;
+  int foot = 0;          ///< Foot index
+  int swing = 0;         ///< Swing::number
+  double time_s = 0.0;   ///< of the crossing tick
+  double since_lift_off_s = 0.0;
+  double value = 0.0;    ///< the crossing value: |x_c| on its axis (m) or F_z (N)
+  double waist_tilt_deg = 0.0;  ///< /truth at that tick
+};
+
+/// The first crossings of `params` that are false detections of `signal`, in swing order.
+std::vector<FalseCrossing> false_crossings(const std::vector<const Swing*>& swings,
+                                           const controller::ContactDetectorParams& params, Signal signal);
 
 /// The tuning of one signal.
 struct SignalTuning {
@@ -352,17 +417,26 @@ struct SignalTuning {
   ThresholdChoice choice;
   double current_detect = 0.0, current_release = 0.0;  ///< the first log's
   ScoreSummary current_score, tuned_score;  ///< exact re-detection
+  std::vector<FalseCrossing> current_false, tuned_false;  ///< the false detections counted there
   double current_predicted_false_per_1000 = 0.0, current_predicted_mean_delay_ms = 0.0;
   std::vector<CurvePoint> curve;
-  /// Fit residual samples for the figures: standardised free-swing residuals against |a| (per
-  /// noise axis) and the rise residuals against the time after contact.
-  std::vector<std::array<double, 2>> noise_residuals;  ///< (|a|, standardised residual)
-  std::vector<std::array<double, 2>> rise_residuals;   ///< (tau ms, residual)
+  /// The largest |false_z| over the curve's thresholds (how far the tail model is from what
+  /// re-detection measures, in binomial standard deviations).
+  double max_abs_false_z = 0.0;
+  /// Fit residuals for the figures: the sorted swing maxima against the model's quantile at their
+  /// plotting positions (i - 0.5) / n, and the rise residuals against the time after contact.
+  std::vector<std::array<double, 2>> tail_quantiles;  ///< (model quantile, observed maximum), signal unit
+  std::vector<std::array<double, 2>> rise_residuals;  ///< (tau ms, residual)
 };
 
 /// Labels of the swings by kind, over all logs.
 struct LabelCounts {
   std::size_t swings = 0, never_free = 0, none = 0, collision = 0, early = 0, on_time = 0, late = 0;
+  std::size_t lift_off_contact = 0;  ///< of `swings`, with a contact at lift-off (Swing::lift_off_contact)
+  std::size_t cut = 0;          ///< left out: lifting off after the log's cut (TuningLog::cut_s)
+  std::size_t truncated = 0;    ///< of `swings`, those in progress at the cut (Swing::cut_index)
+  std::size_t logs_tilted = 0;  ///< logs with a large tilt (TuningLog::first_large_tilt_s)
+  std::size_t logs_fell = 0;    ///< logs that fell
 };
 
 /// What tune_thresholds found.

@@ -89,24 +89,28 @@ std::vector<std::string> write_figures(const calib::ThresholdTuning& t, const st
   std::vector<plot::ResidualPanel> panels;
   for (const calib::SignalTuning& s : t.signals) {
     const bool h = s.signal == calib::Signal::kHorizontal;
+    const double k = h ? 1e3 : 1.0;  // mm on the axes
     plot::ResidualPanel free;
-    free.title = std::string(h ? "x_c (x and y)" : "F_z") + " in free swing: standardised residual of the noise model";
-    free.xlabel = "|planned swing acceleration|";
-    free.xunit = "m/s^2";
-    free.ylabel = "residual / sigma";
-    for (const auto& r : s.noise_residuals) {
-      free.x.push_back(r[0]);
-      free.y.push_back(r[1]);
+    free.title = std::string(h ? "largest abs x_c" : "largest F_z") +
+                 " per free swing: observed minus the tail model's quantile (GEV, plotting positions (i - 0.5) / n)";
+    free.xlabel = "model quantile";
+    free.xunit = h ? "mm" : "N";
+    free.ylabel = "observed - model";
+    free.yunit = free.xunit;
+    for (const auto& q : s.tail_quantiles) {
+      free.x.push_back(k * q[0]);
+      free.y.push_back(k * (q[1] - q[0]));
     }
     plot::ResidualPanel rise;
-    rise.title = std::string(h ? "x_c after a collision" : "F_z after a landing") + ": residual of the rise model";
+    rise.title = std::string(h ? "x_c after a collision" : "F_z after a landing") +
+                 ": residual of the rise model (running maximum, min(jump + rate t, plateau))";
     rise.xlabel = "time after the true contact";
     rise.xunit = "ms";
     rise.ylabel = "residual";
     rise.yunit = h ? "mm" : "N";
     for (const auto& r : s.rise_residuals) {
       rise.x.push_back(r[0]);
-      rise.y.push_back(h ? 1e3 * r[1] : r[1]);
+      rise.y.push_back(k * r[1]);
     }
     panels.push_back(free);
     panels.push_back(rise);
@@ -160,7 +164,7 @@ void add_tune_command(CLI::App& cli, int& rc) {
   auto* thr = cmd->add_subcommand(
       "thresholds",
       "Tune controller.reactive's detection thresholds (eqs. (22)-(23)) from probe logs: true contacts from /truth, "
-      "Ceres fits of the free-swing noise and of the rise after a contact, the fastest thresholds within a false-detection "
+      "Ceres fits of the free-swing tail (extreme values of each swing) and of the rise after a contact, the fastest thresholds within a false-detection "
       "bound, checked by re-running the controller's detector on the logged signals");
   thr->add_option("LOGS", logs, "probe logs of `biped tune record` (files, or folders of .mcap files)")->required();
   thr->add_option("--max-false-per-1000-swings", max_false,

@@ -38,7 +38,7 @@ Figure threshold_curve_figure(const ThresholdCurve& c) {
   a.set_title("false detections (first crossings while the truth shows the foot free)");
   a.set_xlabel(c.axis_label, c.axis_unit);
   a.set_ylabel("false detections per 1000 swings");
-  a.plot(c.threshold, finite_or_nan(c.predicted_false_per_1000), "predicted (fitted noise model)");
+  a.plot(c.threshold, finite_or_nan(c.predicted_false_per_1000), "predicted (fitted tail model)");
   a.plot(c.threshold, finite_or_nan(c.measured_false_per_1000), "measured (re-detection)");
   a.hline(c.bound_per_1000, "bound", grey);
   a.event(c.current, "current");

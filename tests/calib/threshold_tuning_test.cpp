@@ -4,6 +4,7 @@
 // tick, and bad input (no /truth, no free swing, another robot, no logs) names the file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -45,7 +46,8 @@ std::string input_error_of(F f) {
 
 // A short walk of `scenario` recorded as `biped tune record` records it (truth every tick), with
 // the detection observing only unless `acting`.
-std::string record(const std::string& name, const std::string& scenario, std::vector<std::string> sets, bool acting = false) {
+std::string record(const std::string& name, const std::string& scenario, std::vector<std::string> sets, bool acting = false,
+                   app::WalkSummary* summary = nullptr) {
   const std::string dir = scratch(name);
   if (!acting) sets.push_back("controller.reactive.observe_only=true");
   std::vector<app::SetArg> s;
@@ -56,13 +58,15 @@ std::string record(const std::string& name, const std::string& scenario, std::ve
   app::WalkOptions o;
   o.log_path = dir + "/walk.mcap";
   o.truth_period_ticks = 1;
-  app::run_walk(sc, params, model, o);
+  const app::WalkSummary walk = app::run_walk(sc, params, model, o);
+  if (summary != nullptr) *summary = walk;
   return o.log_path;
 }
 
-// paper_2cm and paper_3cm up to just past the block (the right foot's second swing hits it).
+// paper_2cm for a few swings past the block (the right foot's second swing hits it), paper_3cm up to
+// just past it.
 const std::string& probe_2cm() {
-  static const std::string log = record("probe_2cm", "paper_2cm.yaml", {"duration_s=5"});
+  static const std::string log = record("probe_2cm", "paper_2cm.yaml", {"duration_s=9"});
   return log;
 }
 const std::string& probe_3cm() {
@@ -103,66 +107,113 @@ void copy_log(const std::string& in, const std::string& out, const std::string& 
 
 // ---- fits on synthetic signals ---------------------------------------------------------------
 
-TEST(ThresholdTuningFits, NoiseFitRecoversMeanSpreadAndCorrelation) {
-  // value = b0 + b_a a + b_v v + (s0 + s_a |a|) e, e an AR(1) unit-variance sequence per run,
-  // plus 0.5 % gross outliers that the robust losses must not follow.
-  const double b0 = 0.002, b_a = 5e-4, b_v = -1e-3, s0 = 3e-4, s_a = 1e-4, rho = 0.6;
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> ua(-5.0, 5.0), uv(-0.5, 0.5), u01(0.0, 1.0);
-  std::normal_distribution<double> n01(0.0, 1.0);
-  std::vector<NoiseSample> samples;
-  for (int run = 0; run < 60; ++run) {
-    double e = n01(rng);
-    for (int k = 0; k < 100; ++k) {
-      e = rho * e + std::sqrt(1.0 - rho * rho) * n01(rng);
-      const double a = ua(rng), v = uv(rng);
-      double value = b0 + b_a * a + b_v * v + (s0 + s_a * std::fabs(a)) * e;
-      if (u01(rng) < 0.005) value += 0.05;  // about 100 sigma
-      samples.push_back({value, a, v, run});
-    }
+// A draw of GEV(mu, sigma, xi) by inversion.
+double gev_draw(double mu, double sigma, double xi, double u) {
+  const double y = -std::log(u);
+  return std::fabs(xi) < 1e-12 ? mu - sigma * std::log(y) : mu + sigma * (std::pow(y, -xi) - 1.0) / xi;
+}
+
+TEST(ThresholdTuningFits, TailFitRecoversAKnownExtremeValueLaw) {
+  for (const double xi : {-0.2, 0.0, 0.3}) {
+    SCOPED_TRACE(xi);
+    const double mu = 4e-4, sigma = 1.5e-4;  // m: the fit works whatever the unit
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u01(1e-12, 1.0);
+    std::vector<double> maxima;
+    for (int i = 0; i < 3000; ++i) maxima.push_back(gev_draw(mu, sigma, xi, u01(rng)));
+    const TailFit f = fit_tail(maxima, 1000, "synthetic");
+    EXPECT_TRUE(f.converged);
+    EXPECT_EQ(f.swings, 3000u);
+    EXPECT_DOUBLE_EQ(f.watched_fraction, 0.75);
+    // Tolerances: about three standard errors of the maximum-likelihood estimates at n = 3000.
+    EXPECT_NEAR(f.location, mu, 0.03 * sigma * 3.0);
+    EXPECT_NEAR(f.scale, sigma, 0.05 * sigma);
+    EXPECT_NEAR(f.shape, xi, 0.05);
+    // cdf and quantile are inverse to each other.
+    for (double p : {0.01, 0.5, 0.99, 0.9999}) EXPECT_NEAR(f.cdf(f.quantile(p)), p, 1e-9);
   }
-  const NoiseFit f = fit_noise(samples, "synthetic");
+}
+
+TEST(ThresholdTuningFits, TailFitPredictsTheExceedancesOfHeavyTailedNoise) {
+  // Per swing 80 ticks of Student-t noise (3 degrees of freedom: a power-law tail, which a
+  // Gaussian fit of the ticks puts orders of magnitude too low): the swing maxima's tail
+  // predicts how many swings cross a threshold, on the fitted swings and on fresh ones.
+  std::mt19937 rng(9);
+  std::student_t_distribution<double> t3(3.0);
+  auto swing_max = [&] {
+    double m = -1e300;
+    for (int k = 0; k < 80; ++k) m = std::max(m, 2.0 * t3(rng));  // N
+    return m;
+  };
+  std::vector<double> fitted, fresh;
+  for (int i = 0; i < 2000; ++i) fitted.push_back(swing_max());
+  for (int i = 0; i < 20000; ++i) fresh.push_back(swing_max());
+  const TailFit f = fit_tail(fitted, 0, "synthetic F_z");
   EXPECT_TRUE(f.converged);
-  EXPECT_EQ(f.samples, samples.size());
-  EXPECT_EQ(f.runs, 60u);
-  EXPECT_NEAR(f.mean_offset, b0, 2e-5);
-  EXPECT_NEAR(f.mean_per_accel, b_a, 0.03 * b_a);
-  EXPECT_NEAR(f.mean_per_velocity, b_v, 0.05 * std::fabs(b_v));
-  EXPECT_NEAR(f.sigma_floor, s0, 0.10 * s0);
-  EXPECT_NEAR(f.sigma_per_accel, s_a, 0.10 * s_a);
-  EXPECT_NEAR(f.lag1_correlation, rho, 0.05);
+  EXPECT_NEAR(f.shape, 1.0 / 3.0, 0.08);  // the Frechet shape of a t_3 maximum
+  SignalModel m;
+  m.tail = f;
+  m.swing_maxima = fitted;
+  for (const double p_true : {0.2, 0.05, 0.01}) {
+    SCOPED_TRACE(p_true);
+    std::vector<double> sorted(fresh);
+    std::sort(sorted.begin(), sorted.end());
+    const double theta = sorted[static_cast<std::size_t>((1.0 - p_true) * sorted.size())];
+    const double predicted = predicted_false_per_1000(m, theta) / 1000.0;
+    // On the fitted swings: within three binomial standard deviations of what they show.
+    const double n = static_cast<double>(fitted.size());
+    const double measured = empirical_false_per_1000(m, theta) / 1000.0;
+    EXPECT_LE(std::fabs(measured - predicted), 3.0 * std::sqrt(predicted * (1.0 - predicted) / n)) << theta;
+    // Against fresh swings (the truth): within 30 %.
+    EXPECT_NEAR(predicted, p_true, 0.3 * p_true) << theta;
+  }
 }
 
-TEST(ThresholdTuningFits, NoiseFitNeedsEnoughFiniteSamples) {
-  std::vector<NoiseSample> few(10, NoiseSample{1.0, 0.0, 0.0, 0});
-  EXPECT_NE(input_error_of([&] { fit_noise(few, "vertical F_z"); }).find("vertical F_z: 10 free-swing samples"),
+TEST(ThresholdTuningFits, TailFitNeedsEnoughFiniteMaxima) {
+  EXPECT_NE(input_error_of([] { fit_tail(std::vector<double>(5, 1.0), 0, "vertical F_z"); })
+                .find("vertical F_z: 5 free-swing maxima"),
             std::string::npos);
-  std::vector<NoiseSample> bad(40, NoiseSample{1.0, 0.0, 0.0, 0});
-  bad[3].value = std::nan("");
-  EXPECT_NE(input_error_of([&] { fit_noise(bad, "x"); }).find("sample 3 is not finite"), std::string::npos);
+  std::vector<double> bad(40, 1.0);
+  bad[3] = std::nan("");
+  EXPECT_NE(input_error_of([&] { fit_tail(bad, 0, "x"); }).find("maximum 3 is not finite"), std::string::npos);
 }
 
-TEST(ThresholdTuningFits, RiseFitRecoversJumpAndRatePerImpactSpeed) {
-  const double j = 40.0, k = 9000.0;  // N per m/s, N per s per m/s
+TEST(ThresholdTuningFits, RiseFitRecoversJumpRateAndPlateau) {
+  // The horizontal shape: a jump, a linear rise, the admittance's limit; Cauchy-robust.
+  const double jump = 0.004, rate = 0.6, plateau = 0.040;  // m, m/s, m
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> uv(0.05, 0.3);
   std::normal_distribution<double> n01(0.0, 1.0);
   std::vector<RiseSample> samples;
-  for (int c = 0; c < 12; ++c) {
-    const double v = uv(rng);
-    for (int t = 0; t <= 6; ++t) {
+  for (int c = 0; c < 15; ++c) {
+    for (int t = 0; t <= 20; ++t) {
       const double tau = 0.005 * t;
-      samples.push_back({tau, v * (j + k * tau) + 0.5 * n01(rng), v, c});
+      samples.push_back({tau, std::min(jump + rate * tau, plateau) + 5e-4 * n01(rng), c});
     }
   }
-  samples[5].rise += 200.0;  // one gross outlier
+  samples[5].rise += 0.03;  // one gross outlier
   const RiseFit f = fit_rise(samples, "synthetic");
   EXPECT_TRUE(f.converged);
-  EXPECT_EQ(f.contacts, 12u);
-  EXPECT_NEAR(f.jump_per_speed, j, 0.05 * j);
-  EXPECT_NEAR(f.rate_per_speed, k, 0.03 * k);
+  EXPECT_EQ(f.contacts, 15u);
+  EXPECT_NEAR(f.jump, jump, 0.05 * jump);
+  EXPECT_NEAR(f.rate_per_s, rate, 0.03 * rate);
+  EXPECT_NEAR(f.plateau, plateau, 0.01 * plateau);
   ASSERT_EQ(f.residuals.size(), samples.size());
-  EXPECT_GT(std::fabs(f.residuals[5]), 150.0);  // the outlier is left out, not fitted
+  EXPECT_GT(std::fabs(f.residuals[5]), 0.02);  // the outlier is left out, not fitted
+}
+
+TEST(ThresholdTuningFits, RiseFitOfAForceThatJumpsAndSaturatesAtOnce) {
+  // The landing's F_z running maximum: the impact within one tick, nothing higher after it.
+  std::mt19937 rng(13);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::vector<RiseSample> samples;
+  for (int c = 0; c < 20; ++c) {
+    for (int t = 0; t <= 8; ++t) samples.push_back({0.005 * t, 400.0 + 5.0 * n01(rng), c});
+  }
+  const RiseFit f = fit_rise(samples, "synthetic F_z");
+  EXPECT_NEAR(f.jump, 400.0, 3.0);
+  EXPECT_NEAR(f.plateau, 400.0, 3.0);
+  EXPECT_NEAR(f.rise(0.0), 400.0, 3.0);
+  EXPECT_NEAR(f.rise(0.04), 400.0, 3.0);
 }
 
 TEST(ThresholdTuningFits, RiseFitNeedsAContact) {
@@ -171,31 +222,118 @@ TEST(ThresholdTuningFits, RiseFitNeedsAContact) {
             std::string::npos);
 }
 
+// ---- scoring on a hand-made swing -------------------------------------------------------------
+
+// 40 ticks of one swing: airborne from tick 2, descending from tick 20, the truth free from tick
+// `free_from` and in contact from tick 34, the horizontal signal `x` (m) and F_z `fz` (N).
+Swing hand_made_swing(int free_from, const std::vector<double>& x, const std::vector<double>& fz) {
+  Swing sw;
+  sw.first_airborne = 2;
+  sw.free_from = free_from;
+  for (int i = 0; i < 40; ++i) {
+    SwingTick t;
+    t.tick = static_cast<std::uint64_t>(i);
+    t.time_s = 0.005 * i;
+    t.airborne = i >= 2;
+    t.descending = i >= 20;
+    t.horizontal_m = {i < static_cast<int>(x.size()) ? x[static_cast<std::size_t>(i)] : 0.0, 0.0};
+    t.vertical_n = t.descending && i < static_cast<int>(fz.size()) ? fz[static_cast<std::size_t>(i)] : 0.0;
+    t.truth = i < free_from || i >= 34 ? 1 : 0;
+    t.clear_of_ground = true;
+    sw.ticks.push_back(t);
+  }
+  sw.lift_off_contact = free_from > sw.first_airborne;  // as read_tuning_log finds it
+  sw.contact.kind = ContactKind::kOnTimeLanding;
+  sw.contact.tick_index = 34;
+  sw.contact.last_free_index = 33;
+  sw.contact.time_s = 0.17;
+  return sw;
+}
+
+TEST(ThresholdTuningScoring, TheSwingMaximumIsWhatReDetectionCountsAsFalse) {
+  std::mt19937 rng(17);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<double> x(40), fz(40);
+    for (int i = 0; i < 40; ++i) {
+      x[static_cast<std::size_t>(i)] = 1e-3 * n01(rng);
+      fz[static_cast<std::size_t>(i)] = i >= 34 ? 300.0 : 8.0 * n01(rng);
+    }
+    const Swing sw = hand_made_swing(2, x, fz);
+    for (const int ticks : {1, 2}) {
+      controller::ContactDetectorParams p;
+      p.horizontal_detect_ticks = ticks;
+      p.vertical_detect_ticks = ticks;
+
+      const double hmax = free_swing_maximum(sw, Signal::kHorizontal, ticks);
+      const double vmax = free_swing_maximum(sw, Signal::kVertical, ticks);
+      for (double th = 2e-4; th < 4e-3; th += 1e-4) {
+        p.horizontal_detect_m = th;
+        p.horizontal_release_m = 0.5 * th;
+        p.vertical_detect_n = th * 5e3;  // 1 .. 20 N
+        p.vertical_release_n = 0.5 * p.vertical_detect_n;
+        const Redetection r = redetect(sw, p);
+        EXPECT_EQ(score(sw, r, Signal::kHorizontal).false_detection, hmax >= th) << trial << " " << ticks << " " << th;
+        EXPECT_EQ(score(sw, r, Signal::kVertical).false_detection, vmax >= p.vertical_detect_n) << trial << " " << ticks;
+      }
+    }
+  }
+}
+
+TEST(ThresholdTuningScoring, CrossingsWhileTouchingOnTheExtensionOrAfterTheCutAreNotFalse) {
+  std::vector<double> x(40, 0.0), fz(40, 0.0);
+  x[3] = 0.02;  // a contact at lift-off: the truth shows the foot touching until tick 6
+  Swing sw = hand_made_swing(6, x, fz);
+  EXPECT_TRUE(sw.lift_off_contact);
+  controller::ContactDetectorParams p;
+  const Redetection r = redetect(sw, p);
+  ASSERT_EQ(r.horizontal_index, 3);
+  SwingScore s = score(sw, r, Signal::kHorizontal);
+  EXPECT_TRUE(s.crossing_in_contact);
+  EXPECT_FALSE(s.false_detection);
+  EXPECT_FALSE(s.has_free);  // nor is the swing scored
+  EXPECT_TRUE(std::isnan(free_swing_maximum(sw, Signal::kHorizontal, 1)));
+
+  // A crossing on a free tick after the log's cut: not scored; before it: false.
+  x[3] = 0.0;
+  x[25] = 0.02;
+  sw = hand_made_swing(2, x, fz);
+  EXPECT_TRUE(score(sw, redetect(sw, p), Signal::kHorizontal).false_detection);
+  sw.cut_index = 24;
+  s = score(sw, redetect(sw, p), Signal::kHorizontal);
+  EXPECT_FALSE(s.false_detection);
+  EXPECT_TRUE(s.crossing_after_cut);
+  EXPECT_TRUE(s.has_free);
+  EXPECT_LT(free_swing_maximum(sw, Signal::kHorizontal, 1), 0.02);
+
+  // F_z on a free extension tick (the probe's own transition): not scored.
+  sw = hand_made_swing(2, std::vector<double>(40, 0.0), fz);
+  for (int i = 30; i < 40; ++i) {
+    sw.ticks[static_cast<std::size_t>(i)].airborne = false;
+    sw.ticks[static_cast<std::size_t>(i)].extension = true;
+  }
+  sw.ticks[31].vertical_n = 200.0;
+  s = score(sw, redetect(sw, p), Signal::kVertical);
+  EXPECT_TRUE(s.crossing_on_extension);
+  EXPECT_FALSE(s.false_detection);
+}
+
 // ---- the choice against a brute-force search -------------------------------------------------
 
 SignalModel synthetic_model(Signal signal) {
   SignalModel m;
   m.signal = signal;
   const bool h = signal == Signal::kHorizontal;
-  for (int j = 0; j < 2; ++j) {
-    NoiseFit& n = m.noise[static_cast<std::size_t>(j)];
-    n.mean_offset = h ? 2e-4 * (j == 0 ? 1.0 : -1.0) : 3.0;
-    n.mean_per_accel = h ? 1e-4 : 0.8;
-    n.mean_per_velocity = h ? -5e-4 : 2.0;
-    n.sigma_floor = h ? 4e-4 : 2.5;
-    n.sigma_per_accel = h ? 5e-5 : 0.3;
-    n.lag1_correlation = h ? 0.9 : 0.3;
-  }
+  m.tail.location = h ? 4e-4 : 3.5;
+  m.tail.scale = h ? 2e-4 : 2.5;
+  m.tail.shape = h ? -0.2 : 0.15;
+  m.tail.watched_fraction = h ? 1.0 : 0.9;
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> ua(-6.0, 6.0), uv(-0.6, 0.6), us(0.05, 0.4), ul(0.0, h ? 2e-3 : 10.0);
-  for (int s = 0; s < 20; ++s) {
-    std::vector<FreeTick> ticks(60);
-    for (FreeTick& t : ticks) t = {{ua(rng), ua(rng)}, {uv(rng), uv(rng)}};
-    m.free_swings.push_back(ticks);
-  }
-  for (int c = 0; c < 25; ++c) m.contacts.push_back({ul(rng), us(rng), c % 5 == 0 ? 0.03 : 0.0});
-  m.rise.jump_per_speed = h ? 5e-3 : 60.0;
-  m.rise.rate_per_speed = h ? 0.6 : 8000.0;
+  std::uniform_real_distribution<double> us(0.0, 1.0), ul(0.0, h ? 2e-3 : 10.0);
+  for (int c = 0; c < 25; ++c) m.contacts.push_back({ul(rng), c % 5 == 0 ? 0.03 : 0.0});
+  m.rise.jump = h ? 3e-3 : 350.0;
+  m.rise.rate_per_s = h ? 0.7 : 100.0;
+  m.rise.plateau = h ? 0.04 : 900.0;
   return m;
 }
 
@@ -247,13 +385,15 @@ TEST(ThresholdTuningChoice, MatchesABruteForceSearchOnTheSameModel) {
 TEST(ThresholdTuningChoice, PredictionsAreMonotoneInTheThreshold) {
   const SignalModel m = synthetic_model(Signal::kVertical);
   double last_false = 1e300, last_delay = -1.0;
-  for (double th = 1.0; th < 100.0; th += 0.7) {
+  for (double th = 1.0; th < 1000.0; th += 0.7) {
     const double f = predicted_false_per_1000(m, th), d = predicted_mean_delay_s(m, th);
     EXPECT_LE(f, last_false);
     EXPECT_GE(d, last_delay);
     last_false = f;
     last_delay = d;
   }
+  // Past the plateau the rise never gets there.
+  EXPECT_TRUE(std::isinf(predicted_mean_delay_s(m, 1000.0)));
 }
 
 // ---- recorded walks ---------------------------------------------------------------------------
@@ -335,11 +475,49 @@ TEST(ThresholdTuningLogs, TuningIsDeterministicAndWithinItsBound) {
     EXPECT_GT(s.choice.release, 0.0);
     EXPECT_EQ(s.curve.size(), 41u);
     EXPECT_GE(s.model.rise.contacts, 1u);
+    // Cross-check of the two counts: the share of the scored swings whose maximum reaches a
+    // threshold is what re-detection with the controller's own detector counts as false there.
+    for (const CurvePoint& c : s.curve) {
+      EXPECT_EQ(c.measured.swings, s.model.swing_maxima.size());
+      EXPECT_NEAR(empirical_false_per_1000(s.model, c.threshold), c.measured.false_per_1000, 1e-9) << c.threshold;
+    }
+    // Not vacuous: the curve starts where swings do cross (x_c; these noise-free walks' F_z stays
+    // below the 1 N the search starts at).
+    if (s.signal == Signal::kHorizontal) EXPECT_GT(s.curve.front().measured.false_detections, 0u);
   }
   for (const RedetectionCheck& c : a.checks) EXPECT_EQ(c.mismatched_ticks + c.mismatched_events, 0u) << c.first_mismatch;
   EXPECT_EQ(a.current.vertical_detect_n, 60.0);
   EXPECT_EQ(a.signals[0].current_detect, 0.012);
   EXPECT_NE(tuned_yaml(a).find("controller:\n  reactive:\n    horizontal_detect_m: "), std::string::npos);
+}
+
+TEST(ThresholdTuningLogs, AFallIsFoundWhereTheWalkFoundItAndTheSwingsAfterItsTiltLeftOut) {
+  // paper_3cm with sensor noise, the detection observing only: the block tips the robot over.
+  app::WalkSummary walk;
+  const std::string log_path =
+      record("fall_3cm", "paper_3cm.yaml", {"sim.sensor_noise=true", "seed=101", "duration_s=8"}, false, &walk);
+  ASSERT_TRUE(walk.fell);
+  ASSERT_GE(walk.first_large_tilt.t_s, 0.0);
+  const TuningLog log = read_tuning_log(log_path);
+  // /truth holds each tick's state before its step: the fall tick itself is not logged, the log
+  // ends one tick before it; the tilt's start is the same sample.
+  EXPECT_NEAR(log.fall_s, walk.fall_time_s, 0.0051);
+  EXPECT_NEAR(log.first_large_tilt_s, walk.first_large_tilt.t_s, 0.0051);
+  EXPECT_NEAR(log.fall_start_s, walk.fall.start.t_s, 0.0051);
+  EXPECT_DOUBLE_EQ(log.cut_s, log.first_large_tilt_s);
+  ASSERT_FALSE(log.swings.empty());
+  for (const Swing& sw : log.swings) {
+    EXPECT_LT(sw.ticks[static_cast<std::size_t>(std::max(sw.first_airborne, 0))].time_s, log.cut_s) << sw.number;
+    if (sw.cut_index >= 0) {
+      EXPECT_GE(sw.ticks[static_cast<std::size_t>(sw.cut_index)].time_s, log.cut_s - 1e-9);
+      EXPECT_LT(sw.ticks[static_cast<std::size_t>(sw.cut_index - 1)].time_s, log.cut_s);
+    }
+  }
+  // The walk without the fall (a shorter one of the same seed) keeps every swing.
+  const TuningLog short_walk = read_tuning_log(
+      record("fall_3cm_short", "paper_3cm.yaml", {"sim.sensor_noise=true", "seed=101", "duration_s=3"}));
+  EXPECT_LT(short_walk.fall_s, 0.0);
+  EXPECT_EQ(short_walk.swings_cut, 0u);
 }
 
 TEST(ThresholdTuningLogs, BadInputNamesTheFileAndWhatIsMissing) {
