@@ -1,5 +1,6 @@
 // bench_tune: wall time of `biped tune thresholds` work (calib::tune_thresholds: replaying every
 // log for the detector's inputs, labels, fits, choice, curves and re-detection) over probe logs.
+// Prints a RESULT line for bench/run_all.sh.
 // Records 10 probe logs with app::run_walk (paper_2cm / paper_3cm with sensor noise, seeds
 // 101-105, the detection observing only, /truth every tick) into a temporary folder unless --logs
 // gives them, then times the tuning (best of N). Target: under 60 s for 10 logs.
@@ -81,6 +82,7 @@ int main(int argc, char** argv) {
     }
     std::printf("bench_tune: %.2f s wall (best), %.2f s CPU for %zu logs; target < 60 s for 10: %s\n", best, best_cpu,
                 logs.size(), best < 60.0 ? "met" : "NOT met");
+    std::printf("RESULT tune logs=%zu swings=%zu wall_s=%.2f cpu_s=%.2f\n", logs.size(), t.labels.swings, best, best_cpu);
     if (temporary) fs::remove_all(dir);
     return 0;
   } catch (const InputError& e) {

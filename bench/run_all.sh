@@ -12,7 +12,7 @@ quick=0
 [[ "${1:-}" == "--quick" ]] && quick=1
 
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build_dir" -j2 --target biped bench_sim bench_controller bench_replay bench_memory bench_sweep bench_log_size
+cmake --build "$build_dir" -j2 --target biped bench_sim bench_controller bench_replay bench_memory bench_sweep bench_log_size bench_tune
 
 out="$build_dir/bench-results.txt"
 : >"$out"
@@ -32,6 +32,7 @@ run bench_replay --repeats 3
 "$build_dir/app/biped" walk --scenario data/scenarios/flat.yaml --out "$build_dir/bench-flat" --no-plots >/dev/null
 run bench_log_size "$build_dir/bench-flat/walk.mcap" --levels 1,3,19 --repeats 3
 run bench_sweep --suite data/suites/smoke.yaml --jobs 2
+run bench_tune --repeats 3
 ((quick)) || run bench_memory
 
 echo
@@ -47,6 +48,7 @@ awk -F'\t' 'BEGIN {
   title["memory"] = "recording a 10-min walk"
   title["sweep_throughput"] = "sweep throughput, --jobs N against --jobs 1"
   title["log_options"] = "flat walk log written again (kB per simulated s, writer CPU ms per simulated s)"
+  title["tune"] = "biped tune thresholds over probe logs (paper_2cm / paper_3cm, noise seeds 101-105), best wall s"
 }
 {
   cmd = substr($1, 5); n = split($2, w, " "); fig = w[1]; tags = ""; vals = ""
