@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <ceres/ceres.h>
@@ -104,9 +105,11 @@ bool gev_log_t(const T& z, const T& xi, T* log_t) {
   return true;
 }
 
-// Negative log-likelihood of GEV(mu, exp(log_sigma), gev_shape(u)) over standardised maxima.
+// Negative log-likelihood of GEV(mu, exp(log_sigma), gev_shape(u)) over standardised maxima
+// above a censoring level, with `censored` more known only to lie at or below it.
 struct GevNegLogLikelihood {
-  explicit GevNegLogLikelihood(const std::vector<double>* x) : x_(x) {}
+  GevNegLogLikelihood(const std::vector<double>* x, double level, double censored)
+      : x_(x), level_(level), censored_(censored) {}
   template <class T>
   bool operator()(const T* p, T* cost) const {
     using std::exp;
@@ -120,10 +123,16 @@ struct GevNegLogLikelihood {
       // -log f = log sigma - (xi + 1) log t + t
       sum += log_sigma - (xi + T(1.0)) * log_t + exp(log_t);
     }
+    if (censored_ > 0.0) {  // -log F(level) = t(level) each
+      T log_t;
+      if (!gev_log_t((T(level_) - mu) / sigma, xi, &log_t)) return false;
+      sum += T(censored_) * exp(log_t);
+    }
     cost[0] = sum;
     return true;
   }
   const std::vector<double>* x_;
+  double level_, censored_;
 };
 
 double safe_scale(double s, double fallback) { return std::isfinite(s) && s > 0.0 ? s : fallback; }
@@ -739,6 +748,7 @@ double free_swing_maximum(const Swing& swing, Signal signal, int detect_ticks) {
 
 void FitOptions::validate() const {
   range("cauchy_scale", cauchy_scale, 0.0, 100.0, true);
+  range("censor_quantile", censor_quantile, 0.0, 0.9);
   range("min_swings", static_cast<double>(min_swings), 4.0, 1e9);
   range("max_iterations", max_iterations, 1.0, 10000.0);
 }
@@ -795,7 +805,21 @@ TailFit fit_tail(const std::vector<double>& maxima, std::size_t unwatched, const
   // location moved down until every maximum is inside the support.
   const double sigma0 = std::sqrt(6.0) * sd / M_PI;
   double p[3] = {mean - 0.5772 * sigma0, std::log(sigma0), std::atanh((0.1 - 0.25) / 0.75)};
-  const GevNegLogLikelihood nll(&x);
+  // The tail only: the maxima at or below the censor_quantile level enter by their number (a
+  // mixture below it, e.g. walks with and without sensor noise, does not bend the tail's fit).
+  std::vector<double> above;
+  double level = -kInf;
+  if (options.censor_quantile > 0.0) {
+    level = (sorted_quantile(sorted, options.censor_quantile) - centre) / spread;
+    for (double v : x) {
+      if (v > level) above.push_back(v);
+    }
+  } else {
+    above = x;
+  }
+  fit.censor_level = options.censor_quantile > 0.0 ? centre + spread * level : -kInf;
+  fit.censored = x.size() - above.size();
+  const GevNegLogLikelihood nll(&above, level, static_cast<double>(fit.censored));
   for (int k = 0; k < 60; ++k) {
     double c = 0.0;
     if (nll(p, &c) && std::isfinite(c)) break;
@@ -808,15 +832,18 @@ TailFit fit_tail(const std::vector<double>& maxima, std::size_t unwatched, const
   so.function_tolerance = 1e-12;
   so.gradient_tolerance = 1e-10;
   so.parameter_tolerance = 1e-12;
-  ceres::GradientProblem problem(new ceres::AutoDiffFirstOrderFunction<GevNegLogLikelihood, 3>(new GevNegLogLikelihood(&x)));
+  ceres::GradientProblem problem(new ceres::AutoDiffFirstOrderFunction<GevNegLogLikelihood, 3>(
+      new GevNegLogLikelihood(&above, level, static_cast<double>(fit.censored))));
   ceres::GradientProblemSolver::Summary summary;
   ceres::Solve(so, problem, p, &summary);
   fit.converged = summary.termination_type == ceres::CONVERGENCE;
   fit.location = centre + spread * p[0];
   fit.scale = spread * std::exp(p[1]);
   fit.shape = gev_shape(p[2]);
-  // Per swing and in the data's units (the standardisation adds log(spread) to each term).
-  fit.neg_log_likelihood = summary.final_cost / static_cast<double>(x.size()) + std::log(spread);
+  // Per swing and in the data's units (the standardisation adds log(spread) to each density term;
+  // the censored terms are probabilities).
+  fit.neg_log_likelihood =
+      (summary.final_cost + static_cast<double>(above.size()) * std::log(spread)) / static_cast<double>(x.size());
   return fit;
 }
 
@@ -1002,6 +1029,27 @@ SignalModel build_model(Signal signal, const std::vector<const Swing*>& swings, 
   return m;
 }
 
+// FNV-1a of what the scoring reads of a swing: two probe walks of one noise seed are the same
+// walk up to where their scenarios differ (a phase-map cell's block comes at one swing), and
+// their swings before it are the same swing twice.
+std::uint64_t swing_hash(const Swing& sw) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto add = [&h](const void* p, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  };
+  add(&sw.foot, sizeof sw.foot);
+  add(&sw.cut_index, sizeof sw.cut_index);
+  for (const SwingTick& t : sw.ticks) {
+    add(&t.tick, sizeof t.tick);
+    const double v[4] = {t.horizontal_m.x(), t.horizontal_m.y(), t.vertical_n, t.contact_fz_n};
+    add(v, sizeof v);
+    const int f[5] = {t.airborne, t.descending, t.extension, t.clear_of_ground, t.truth};
+    add(f, sizeof f);
+  }
+  return h;
+}
+
 // x rounded up to a multiple of 1 / per_unit, as the decimal the snippet prints parses back.
 double ceil_to(double x, double per_unit) { return std::ceil(x * per_unit - 1e-9) / per_unit; }
 
@@ -1024,6 +1072,7 @@ ThresholdTuning tune_thresholds(const std::vector<TuningLog>& logs, const Tuning
   t.robot = first.robot;
   t.current = first.current;
   std::vector<const Swing*> swings;
+  std::set<std::uint64_t> seen;
   for (const TuningLog& log : logs) {
     t.logs.push_back(log.path);
     if (log.robot != first.robot) {
@@ -1067,6 +1116,10 @@ ThresholdTuning tune_thresholds(const std::vector<TuningLog>& logs, const Tuning
     t.truth_period_s = std::max(t.truth_period_s, log.truth_period_s);
     for (const std::string& w : log.warnings) t.warnings.push_back(w);
     for (const Swing& sw : log.swings) {
+      if (!seen.insert(swing_hash(sw)).second) {
+        ++t.labels.duplicates;
+        continue;
+      }
       swings.push_back(&sw);
       ++t.labels.swings;
       if (sw.lift_off_contact) ++t.labels.lift_off_contact;
@@ -1145,7 +1198,8 @@ ThresholdTuning tune_thresholds(const std::vector<TuningLog>& logs, const Tuning
     const double lo = std::max(co.search_min, std::min({0.5 * st.current_detect, 0.5 * st.choice.detect, st.model.tail.quantile(0.5)}));
     const double hi = 2.0 * std::max(st.current_detect, st.choice.detect);
     for (int k = 0; k < options.curve_points; ++k) {
-      const double th = lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(options.curve_points - 1);
+      // Spaced geometrically: as many points where the swing maxima lie as over the delays' range.
+      const double th = lo * std::pow(hi / lo, static_cast<double>(k) / static_cast<double>(options.curve_points - 1));
       ContactDetectorParams p = t.current;
       if (h) {
         p.horizontal_detect_m = th;
@@ -1164,7 +1218,8 @@ ThresholdTuning tune_thresholds(const std::vector<TuningLog>& logs, const Tuning
       const double count = static_cast<double>(cp.measured.false_detections);
       const double sd = std::sqrt(n * q * (1.0 - q));
       cp.false_z = sd > 0.0 ? (count - n * q) / sd : (count == n * q ? 0.0 : kInf);
-      st.max_abs_false_z = std::max(st.max_abs_false_z, std::fabs(cp.false_z));
+      // Below the censoring level the model holds the number of maxima there, not their law.
+      if (th >= st.model.tail.censor_level) st.max_abs_false_z = std::max(st.max_abs_false_z, std::fabs(cp.false_z));
       st.curve.push_back(cp);
     }
   }
@@ -1205,7 +1260,8 @@ std::string format_tuning(const ThresholdTuning& t) {
   o << "tune thresholds: " << t.logs.size() << " logs, robot " << t.robot << "; " << t.labels.swings << " swings: "
     << t.labels.collision << " collisions, " << t.labels.early << " early, " << t.labels.on_time << " on-time, "
     << t.labels.late << " late landings, " << t.labels.none << " without contact, " << t.labels.never_free
-    << " never free; " << t.labels.lift_off_contact << " with a contact at lift-off (not scored)\n";
+    << " never free; " << t.labels.lift_off_contact << " with a contact at lift-off (not scored); " << t.labels.duplicates
+    << " more the same as one of these (same noise seed, same walk so far) left out\n";
   o << "  " << t.labels.logs_tilted << " logs tilted past " << fmt("%.0f", app::kLargeTilt_deg) << " deg (" << t.labels.logs_fell
     << " of them fell): " << t.labels.cut << " swings from the first large tilt on left out, " << t.labels.truncated
     << " in progress there cut\n";
@@ -1269,15 +1325,18 @@ std::string tuning_report_markdown(const ThresholdTuning& t, const std::vector<s
     << " predicted false detections per 1000 swings.\n\n";
   o << "## Swings and their true first contact\n\n";
   o << "| swings | collision | early landing | on-time landing | late landing | no contact | never free | contact at "
-       "lift-off | logs tilted (fell) | swings left out (large tilt) | swings cut there |\n";
-  o << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+       "lift-off | logs tilted (fell) | swings left out (large tilt) | swings cut there | duplicates left out |\n";
+  o << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   o << "| " << t.labels.swings << " | " << t.labels.collision << " | " << t.labels.early << " | " << t.labels.on_time << " | "
     << t.labels.late << " | " << t.labels.none << " | " << t.labels.never_free << " | " << t.labels.lift_off_contact << " | "
-    << t.labels.logs_tilted << " (" << t.labels.logs_fell << ") | " << t.labels.cut << " | " << t.labels.truncated << " |\n\n";
+    << t.labels.logs_tilted << " (" << t.labels.logs_fell << ") | " << t.labels.cut << " | " << t.labels.truncated << " | "
+    << t.labels.duplicates << " |\n\n";
   o << "Each log is cut at its first large tilt (from /truth: the first tick the waist tilts past "
     << fmt("%.0f", app::kLargeTilt_deg) << " deg, beyond what a walk reaches; else at its fall): a swing lifting off after it "
        "is left out, one in progress keeps its ticks before it as free ticks and its first contact if that came "
-       "before it (the contact that tipped the robot, typically). "
+       "before it (the contact that tipped the robot, typically). A swing whose detector inputs and truth are the "
+       "same, tick for tick, as an earlier log's (walks of one noise seed are one walk until their scenarios differ) "
+       "is counted once. "
        "An observe-only probe does not react to what it hits, so what follows is a near-fall or a fall an acting "
        "controller would not have had, and the swing foot's signals there carry the body's tipping. A swing "
        "with a contact at lift-off (the truth shows the foot touching on a watched tick before it is free) is scored "
@@ -1298,6 +1357,12 @@ std::string tuning_report_markdown(const ThresholdTuning& t, const std::vector<s
                    s.current_score, s.current_predicted_false_per_1000, s.current_predicted_mean_delay_ms);
     o << score_row((name + ", tuned").c_str(), value_text(s, s.choice.detect), value_text(s, s.choice.release), s.tuned_score,
                    s.choice.predicted_false_per_1000, 1e3 * s.choice.predicted_mean_delay_s);
+  }
+  {
+    const std::size_t n = t.signals[0].current_score.swings;
+    o << "\nWith " << n << " scored swings, re-detection resolves false rates down to about "
+      << fmt("%.0f", n > 0 ? 3000.0 / static_cast<double>(n) : 0.0)
+      << " per 1000 (none in n swings puts the rate below 3 / n at 95 %): below that, only the tail model speaks.\n";
   }
   o << "\nFirst crossings not scored (current / tuned): ";
   for (const SignalTuning& s : t.signals) {
@@ -1320,18 +1385,24 @@ std::string tuning_report_markdown(const ThresholdTuning& t, const std::vector<s
   }
   o << "\n## Fitted models\n\n";
   o << "Free swing: the largest value M of each scored swing (|x_c| on either axis; F_z while descending) follows a "
-       "generalised extreme-value law P(M <= m) = exp(-(1 + xi (m - mu) / sigma)^(-1/xi)), fitted by maximum likelihood; "
+       "generalised extreme-value law P(M <= m) = exp(-(1 + xi (m - mu) / sigma)^(-1/xi)), fitted by maximum likelihood "
+       "to the maxima above the censoring level (those at or below it by their number only); "
        "a scored swing detects falsely at theta with probability (watched fraction) P(M >= theta). z: re-detected "
        "minus predicted false detections over the binomial standard deviation, the largest |z| over the curve's "
-       "thresholds. Rise after a true contact (running maximum above the level before it): min(jump + rate tau, plateau).\n\n";
-  o << "| signal | swing maxima | unwatched | mu | sigma | xi | NLL per swing | converged | largest abs z |\n";
-  o << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+       "thresholds above the censoring level. Rise after a true contact (running maximum above the level before it): min(jump + rate tau, plateau).\n\n";
+  o << "| signal | swing maxima | unwatched | censored at | largest | mu | sigma | xi | upper end (xi < 0) | NLL per swing | "
+       "converged | largest abs z |\n";
+  o << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const SignalTuning& s : t.signals) {
     const TailFit& f = s.model.tail;
     const bool h = s.signal == Signal::kHorizontal;
     const double k = h ? 1e3 : 1.0;
+    const double largest = s.tail_quantiles.empty() ? kNaN : s.tail_quantiles.back()[1];
     o << "| " << (h ? "abs x_c (mm)" : "F_z (N)") << " | " << f.swings << " | " << f.unwatched << " | "
-      << fmt("%.4g", k * f.location) << " | " << fmt("%.4g", k * f.scale) << " | " << fmt("%.3f", f.shape) << " | "
+      << (f.censored > 0 ? fmt("%.4g", k * f.censor_level) + " (" + std::to_string(f.censored) + ")" : std::string("-")) << " | "
+      << fmt("%.4g", k * largest) << " | " << fmt("%.4g", k * f.location) << " | " << fmt("%.4g", k * f.scale) << " | "
+      << fmt("%.3f", f.shape) << " | " << (f.shape < 0.0 ? fmt("%.4g", k * (f.location - f.scale / f.shape)) : std::string("-"))
+      << " | "
       << fmt("%.4g", f.neg_log_likelihood) << " | " << (f.converged ? "yes" : "no") << " | " << fmt("%.2f", s.max_abs_false_z)
       << " |\n";
   }

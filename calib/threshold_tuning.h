@@ -250,6 +250,10 @@ struct FitOptions {
   /// Cauchy loss scale of the rise fit, in robust spreads of the rises, (0, 100]
   double cauchy_scale = 3.0;
   std::size_t min_swings = 8;  ///< fewer swing maxima is an InputError, [4, 1e9]
+  /// The tail fit uses the swing maxima above this quantile of them by value and those at or
+  /// below it by number only (censored), [0, 0.9]: the false rates that matter are in the tail,
+  /// and below it the maxima may be a mixture (walks with and without sensor noise).
+  double censor_quantile = 0.5;
   int max_iterations = 200;    ///< Ceres iterations, [1, 10000]
   void validate() const;
 };
@@ -267,6 +271,8 @@ struct TailFit {
   double watched_fraction = 1.0;  ///< of the scored swings, those with a watched free tick
   std::size_t swings = 0;         ///< maxima fitted
   std::size_t unwatched = 0;      ///< scored swings without a watched free tick
+  double censor_level = 0.0;      ///< maxima at or below it entered censored (-inf: none), signal unit
+  std::size_t censored = 0;       ///< their number
   double neg_log_likelihood = 0.0;  ///< at the fit, per swing, in the data's units
   bool converged = false;
   /// P(M <= m).
@@ -277,8 +283,9 @@ struct TailFit {
   double false_probability(double theta) const;
 };
 
-/// Fits TailFit by maximum likelihood (Ceres' gradient solver, L-BFGS, the data standardised by
-/// its median and spread first, the shape bounded through a tanh). `unwatched` scored swings have
+/// Fits TailFit by maximum likelihood, censored below FitOptions::censor_quantile (Ceres' gradient
+/// solver, L-BFGS, the data standardised by its median and spread first, the shape bounded
+/// through a tanh). `unwatched` scored swings have
 /// no watched free tick. Deterministic. Throws biped::InputError for fewer than min_swings maxima
 /// or one that is not finite; `what` names the signal.
 TailFit fit_tail(const std::vector<double>& maxima, std::size_t unwatched, const std::string& what,
@@ -378,7 +385,7 @@ struct TuningOptions {
   FitOptions fit;
   double max_false_per_1000 = 1.0;  ///< see ChoiceOptions, [0, 1000]
   double rise_window_s = 0.05;      ///< ticks after a true contact that the rise fit uses, s, (0, 1]
-  int curve_points = 41;            ///< thresholds on each curve, [3, 1000]
+  int curve_points = 41;            ///< thresholds on each curve (spaced geometrically), [3, 1000]
   void validate() const;
 };
 
@@ -420,8 +427,8 @@ struct SignalTuning {
   std::vector<FalseCrossing> current_false, tuned_false;  ///< the false detections counted there
   double current_predicted_false_per_1000 = 0.0, current_predicted_mean_delay_ms = 0.0;
   std::vector<CurvePoint> curve;
-  /// The largest |false_z| over the curve's thresholds (how far the tail model is from what
-  /// re-detection measures, in binomial standard deviations).
+  /// The largest |false_z| over the curve's thresholds at or above the tail fit's censoring level
+  /// (how far the tail model is from what re-detection measures, in binomial standard deviations).
   double max_abs_false_z = 0.0;
   /// Fit residuals for the figures: the sorted swing maxima against the model's quantile at their
   /// plotting positions (i - 0.5) / n, and the rise residuals against the time after contact.
@@ -437,6 +444,9 @@ struct LabelCounts {
   std::size_t truncated = 0;    ///< of `swings`, those in progress at the cut (Swing::cut_index)
   std::size_t logs_tilted = 0;  ///< logs with a large tilt (TuningLog::first_large_tilt_s)
   std::size_t logs_fell = 0;    ///< logs that fell
+  /// Swings left out as the same, tick for tick (the detector's inputs, the truth), as one
+  /// already counted: walks of one noise seed are one walk until their scenarios differ.
+  std::size_t duplicates = 0;
 };
 
 /// What tune_thresholds found.

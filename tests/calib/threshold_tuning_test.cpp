@@ -63,14 +63,15 @@ std::string record(const std::string& name, const std::string& scenario, std::ve
   return o.log_path;
 }
 
-// paper_2cm for a few swings past the block (the right foot's second swing hits it), paper_3cm up to
-// just past it.
+// paper_2cm for a few swings past the block (the right foot's second swing hits it), paper_3cm
+// with sensor noise up to just past it (the noise makes every one of its swings its own).
 const std::string& probe_2cm() {
   static const std::string log = record("probe_2cm", "paper_2cm.yaml", {"duration_s=9"});
   return log;
 }
 const std::string& probe_3cm() {
-  static const std::string log = record("probe_3cm", "paper_3cm.yaml", {"duration_s=5"});
+  static const std::string log =
+      record("probe_3cm", "paper_3cm.yaml", {"duration_s=5", "sim.sensor_noise=true", "seed=103"});
   return log;
 }
 
@@ -166,6 +167,35 @@ TEST(ThresholdTuningFits, TailFitPredictsTheExceedancesOfHeavyTailedNoise) {
     EXPECT_LE(std::fabs(measured - predicted), 3.0 * std::sqrt(predicted * (1.0 - predicted) / n)) << theta;
     // Against fresh swings (the truth): within 30 %.
     EXPECT_NEAR(predicted, p_true, 0.3 * p_true) << theta;
+  }
+}
+
+TEST(ThresholdTuningFits, TheCensoredTailFitIsNotBentByAMixtureBelowIt) {
+  // 30 % of the swings from walks without sensor noise (maxima about 0.45 N), 70 % from noisy ones
+  // (GEV(5 N, 1 N, 0.2)): the probe suite's F_z. The tail above the median is the noisy walks'.
+  const double mu = 5.0, sigma = 1.0, xi = 0.2;
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u01(1e-12, 1.0);
+  std::vector<double> maxima;
+  for (int i = 0; i < 3000; ++i) maxima.push_back(u01(rng) < 0.3 ? 0.45 + 0.02 * u01(rng) : gev_draw(mu, sigma, xi, u01(rng)));
+  TailFit truth;
+  truth.location = mu;
+  truth.scale = sigma;
+  truth.shape = xi;
+  truth.watched_fraction = 0.7;
+  const TailFit censored = fit_tail(maxima, 0, "mixture");
+  FitOptions all;
+  all.censor_quantile = 0.0;
+  const TailFit uncensored = fit_tail(maxima, 0, "mixture", all);
+  EXPECT_EQ(censored.censored, 1500u);
+  EXPECT_EQ(uncensored.censored, 0u);
+  EXPECT_NEAR(censored.shape, xi, 0.08);
+  for (const double theta : {8.0, 12.0, 20.0}) {  // true exceedances 6.4 %, 0.87 %, 0.068 %
+    SCOPED_TRACE(theta);
+    const double p_true = truth.false_probability(theta);
+    EXPECT_NEAR(censored.false_probability(theta), p_true, 0.3 * p_true);
+    // Fitted to all the maxima, the law is bent by the clean walks: far off in the tail.
+    EXPECT_GT(std::fabs(uncensored.false_probability(theta) - p_true), 0.5 * p_true);
   }
 }
 
@@ -483,12 +513,31 @@ TEST(ThresholdTuningLogs, TuningIsDeterministicAndWithinItsBound) {
     }
     // Not vacuous: the curve starts where swings do cross (x_c; these noise-free walks' F_z stays
     // below the 1 N the search starts at).
-    if (s.signal == Signal::kHorizontal) EXPECT_GT(s.curve.front().measured.false_detections, 0u);
+    if (s.signal == Signal::kHorizontal) {
+      EXPECT_GT(s.curve.front().measured.false_detections, 0u);
+    }
   }
   for (const RedetectionCheck& c : a.checks) EXPECT_EQ(c.mismatched_ticks + c.mismatched_events, 0u) << c.first_mismatch;
   EXPECT_EQ(a.current.vertical_detect_n, 60.0);
   EXPECT_EQ(a.signals[0].current_detect, 0.012);
   EXPECT_NE(tuned_yaml(a).find("controller:\n  reactive:\n    horizontal_detect_m: "), std::string::npos);
+}
+
+TEST(ThresholdTuningLogs, TheSameSwingInTwoLogsCountsOnce) {
+  // paper_2cm and paper_3cm without noise are one walk until the block: their first swings are
+  // the same swing, and a log given twice adds nothing (the noisy 3 cm walk for enough swings).
+  const TuningLog a = read_tuning_log(probe_2cm()), b = read_tuning_log(record("clean_3cm", "paper_3cm.yaml", {"duration_s=5"}));
+  const TuningLog noisy = read_tuning_log(probe_3cm());
+  const ThresholdTuning both = tune_thresholds(std::vector<TuningLog>{a, b, noisy});
+  EXPECT_GT(both.labels.duplicates, 0u);
+  EXPECT_LT(both.labels.duplicates, b.swings.size());  // the block's swing differs
+  EXPECT_EQ(both.labels.swings + both.labels.duplicates, a.swings.size() + b.swings.size() + noisy.swings.size());
+  const ThresholdTuning twice = tune_thresholds(std::vector<TuningLog>{a, b, noisy, b});
+  EXPECT_EQ(twice.labels.swings, both.labels.swings);
+  EXPECT_EQ(twice.labels.duplicates, both.labels.duplicates + b.swings.size());
+  EXPECT_EQ(twice.tuned.horizontal_detect_m, both.tuned.horizontal_detect_m);
+  EXPECT_EQ(twice.tuned.vertical_detect_n, both.tuned.vertical_detect_n);
+  EXPECT_EQ(twice.signals[0].tuned_score.swings, both.signals[0].tuned_score.swings);
 }
 
 TEST(ThresholdTuningLogs, AFallIsFoundWhereTheWalkFoundItAndTheSwingsAfterItsTiltLeftOut) {
