@@ -5,12 +5,14 @@
 // and /truth (every tick in these logs) says when and where each foot really touched something.
 // `biped tune thresholds LOGS...` tunes the detection thresholds of eqs. (22)-(23) from such logs
 // (calib/threshold_tuning.h) and writes the report, its figures (plot/tuning_figures.h: OpenCV
-// stays in plot/) and the YAML snippet.
+// stays in plot/) and the YAML snippet. `biped tune validate TUNED SUITE` walks a suite with the
+// tuned values and with the current ones, same cases, and reports them paired.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -19,9 +21,11 @@
 
 #include "app/config.h"
 #include "base/input_error.h"
+#include "base/input_file.h"
 #include "calib/threshold_tuning.h"
 #include "cli/commands.h"
 #include "plot/tuning_figures.h"
+#include "sweep/report.h"
 #include "sweep/runner.h"
 #include "sweep/suite.h"
 
@@ -55,6 +59,22 @@ void write_text(const std::string& path, const std::string& text) {
   f << text;
   f.close();
   if (!f) throw InputError(path + ": cannot write");
+}
+
+// The tuned parameters of a YAML file (as `tune thresholds --out` writes it), as `--set`s whose
+// source names the file: a bad key or value is reported with it when the suite's cases are
+// checked.
+std::vector<SetArg> tuned_sets(const std::string& path) {
+  require_regular_input_file(path, "tuned parameter file");
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in) throw InputError(path + ": cannot read the tuned parameter file");
+  const ParamSet tuned = parse_param_text(text.str(), path);
+  if (tuned.size() == 0) throw InputError(path + ": no parameters (expected e.g. controller: reactive: {horizontal_detect_m: ...})");
+  std::vector<SetArg> sets;
+  for (const ParamEntry& e : tuned.entries()) sets.push_back({e.key, e.value_text, e.source + " (tuned)"});
+  return sets;
 }
 
 plot::ThresholdCurve curve_of(const calib::SignalTuning& s, double bound) {
@@ -121,6 +141,52 @@ std::vector<std::string> write_figures(const calib::ThresholdTuning& t, const st
   return names;
 }
 
+void add_tune_validate(CLI::App& tune, int& rc) {
+  static std::string tuned_path, suite_path, out;
+  static std::vector<std::string> sets;
+  static int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  static bool resume = false;
+  auto* cmd = tune.add_subcommand(
+      "validate",
+      "Walk a suite with the tuned values and with the current ones (the suite's first variant, every case both ways) and "
+      "compare them paired: rates with Wilson intervals, exact McNemar; give it a suite of fresh seeds");
+  cmd->add_option("TUNED", tuned_path, "tuned parameters (YAML, as `biped tune thresholds --out` writes them)")->required();
+  cmd->add_option("SUITE", suite_path, "suite YAML whose cases nobody tuned on (fresh seeds)")->required();
+  cmd->add_option("--out", out, "results folder: results.jsonl, report.md, rates.png")->required();
+  cmd->add_option("--jobs", jobs, "cases at once (default: all cores)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--set", sets, "override key=value for every case, both ways (repeatable)");
+  cmd->add_flag("--resume", resume, "keep the folder's walks and walk only the cases without one");
+  cmd->callback([&rc] {
+    const std::vector<SetArg> tuned = tuned_sets(tuned_path);
+    std::vector<SetArg> overrides;
+    for (const std::string& s : sets) overrides.push_back(parse_set_argument(s));
+    std::string base_name;
+    const sweep::Suite s = sweep::load_suite(suite_path, overrides, [&](const std::vector<sweep::Variant>& vs) {
+      base_name = vs.front().name;
+      sweep::Variant current{"current", vs.front().sets};
+      sweep::Variant with{"tuned", vs.front().sets};
+      with.sets.insert(with.sets.end(), tuned.begin(), tuned.end());
+      return std::vector<sweep::Variant>{current, with};
+    });
+    sweep::SweepOptions o;
+    o.jobs = jobs;
+    o.out_dir = out;
+    o.resume = resume;
+    std::printf("tune validate %s on %s (variant %s): %zu walks, current and tuned, %d at once -> %s\n",
+                tuned_path.c_str(), s.name.c_str(), base_name.c_str(), s.cases.size(), jobs, out.c_str());
+    for (const SetArg& t : tuned) std::printf("  tuned: %s = %s\n", t.key.c_str(), t.value_text.c_str());
+    std::fflush(stdout);
+    const sweep::SweepRun r = sweep::run_sweep(s, o);
+    const sweep::ReportInput in = sweep::read_report_input(out);
+    const std::vector<std::string> figures = sweep::write_report_figures(in, out);
+    const std::string md = sweep::report_markdown(in, nullptr, figures);
+    write_text(out + "/report.md", md);
+    std::fputs(md.c_str(), stdout);
+    std::printf("wrote %s/report.md\n", out.c_str());
+    rc = r.error > 0 ? 1 : 0;
+  });
+}
+
 }  // namespace
 
 void add_tune_command(CLI::App& cli, int& rc) {
@@ -129,8 +195,9 @@ void add_tune_command(CLI::App& cli, int& rc) {
   static int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   static bool resume = false;
   auto* cmd = cli.add_subcommand("tune",
-                                 "Tune detection thresholds and gains from recorded walks (subcommands: record, thresholds)");
+                                 "Tune detection thresholds and gains from recorded walks (subcommands: record, thresholds, validate)");
   cmd->require_subcommand(1);
+  add_tune_validate(*cmd, rc);
   auto* record = cmd->add_subcommand(
       "record", "Walk a suite with every case's log kept (DIR/logs) and the detection observing only, not acting");
   record->add_option("SUITE", suite_path, "suite YAML (data/suites/*.yaml)")->required();

@@ -286,7 +286,7 @@ class Expander {
     root_ = app::detail::parse_yaml(text, path);
   }
 
-  Suite run(const std::vector<app::SetArg>& sets) {
+  Suite run(const std::vector<app::SetArg>& sets, const VariantChoice& choose) {
     Suite suite;
     if (!root_.IsMap()) throw InputError(r_.file + ": a suite is a mapping with name, seeds, variants and cases");
     r_.check_map(root_, "", kTopKeys);
@@ -300,6 +300,7 @@ class Expander {
       }
     }
     read_variants(suite);
+    if (choose) suite.variants = choose(suite.variants);
     const YAML::Node cases = root_["cases"];
     if (!cases || !cases.IsSequence() || cases.size() == 0) {
       if (!cases) throw InputError(r_.file + ": cases: missing; a suite needs a list of case generators");
@@ -680,6 +681,10 @@ class Expander {
 }  // namespace
 
 Suite load_suite(const std::string& path, const std::vector<app::SetArg>& sets) {
+  return load_suite(path, sets, VariantChoice{});
+}
+
+Suite load_suite(const std::string& path, const std::vector<app::SetArg>& sets, const VariantChoice& choose) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
     throw InputError(path + ": " + (fs::exists(path, ec) ? "not a regular file" : "no such suite file"));
@@ -690,7 +695,7 @@ Suite load_suite(const std::string& path, const std::vector<app::SetArg>& sets) 
   if (!in) throw InputError(path + ": cannot read the suite file");
   const std::string abs = fs::absolute(path).lexically_normal().string();
   Expander x(path, ss.str());
-  Suite s = x.run(sets);
+  Suite s = x.run(sets, choose);
   s.path = abs;
   s.text = ss.str();
   return s;

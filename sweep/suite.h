@@ -50,6 +50,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -115,6 +116,14 @@ struct Suite {
 /// variant's own. Every case is checked as a walk would check it (scenario, parameter keys, types
 /// and ranges). Throws InputError for bad input.
 Suite load_suite(const std::string& path, const std::vector<app::SetArg>& sets = {});
+
+/// Which variants to walk, from the suite's own (for a command that walks a suite its own way,
+/// e.g. `biped tune validate`: the first variant with and without tuned values).
+using VariantChoice = std::function<std::vector<Variant>(const std::vector<Variant>& suite_variants)>;
+
+/// load_suite() walking the variants `choose` makes of the suite's (every one checked as the
+/// suite's are: a bad key or value throws InputError naming it).
+Suite load_suite(const std::string& path, const std::vector<app::SetArg>& sets, const VariantChoice& choose);
 
 /// The case with this id; throws InputError naming the suite and the closest id.
 const Case& find_case(const Suite& suite, const std::string& id);

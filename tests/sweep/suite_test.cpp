@@ -92,6 +92,30 @@ TEST(Suite, ACaseIsACompleteScenarioWithEveryOverride) {
   EXPECT_EQ(v.cases[0].id, "scenarios/paper_2cm/short");
 }
 
+// A command that walks a suite its own way chooses the variants from the suite's: every case is
+// walked with each chosen variant, whose keys are checked as the suite's own are.
+TEST(Suite, AVariantChoiceReplacesTheVariantsAndIsChecked) {
+  const std::string file = write_suite("c", "cases:\n  - generator: scenarios\n    files: [" + kScenario +
+                                                "]\nvariants:\n  - name: short\n    set: {walk.steps: 3}\n  - name: other\n");
+  const Suite s = load_suite(file, {}, [](const std::vector<Variant>& vs) {
+    EXPECT_EQ(vs.size(), 2u);
+    Variant tuned{"tuned", vs.front().sets};
+    tuned.sets.push_back(app::parse_set_argument("duration_s=5"));
+    return std::vector<Variant>{vs.front(), tuned};
+  });
+  ASSERT_EQ(s.cases.size(), 2u);
+  EXPECT_EQ(s.cases[0].id, "scenarios/paper_2cm/short");
+  EXPECT_EQ(s.cases[1].id, "scenarios/paper_2cm/tuned");
+  const app::Scenario tuned = app::scenario_from_text(s.cases[1].scenario_yaml, "case");
+  EXPECT_EQ(tuned.walk->steps, 3);
+  EXPECT_EQ(tuned.duration_s, 5.0);
+  EXPECT_THROW(load_suite(file, {},
+                          [](const std::vector<Variant>&) {
+                            return std::vector<Variant>{{"bad", {app::parse_set_argument("controller.no_such_key=1")}}};
+                          }),
+               InputError);
+}
+
 TEST(Suite, PhaseMapBlocksMoveForwardWithThePhaseAndCoverOnlyTheSwingFootsLane) {
   const Suite s = load_suite(write_suite("p", "cases:\n  - generator: phase_map\n    foot: both\n    heights_m: [0.02]\n"
                                              "    phases: [0.1, 0.3, 0.5, 0.7, 0.9]\n"));
