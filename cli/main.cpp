@@ -123,6 +123,10 @@ int run_walk_command(const std::string& scenario_path, const std::string& out_di
               s.sim_time_s, s.steps_completed, s.steps_planned, s.distance_m, s.planned_distance_m, s.max_tilt_deg);
   std::printf("  %.1fx real time (%.2f s wall); summary %s/summary.json%s\n", s.realtime_factor, s.wall_time_s,
               out_dir.c_str(), no_record ? "" : (", log " + out_dir + "/walk.mcap").c_str());
+  if (s.solver_messages > 0) {
+    std::printf("  warning: the physics engine printed %llu solver messages (above): those steps' contact forces are not "
+                "a solution\n", static_cast<unsigned long long>(s.solver_messages));
+  }
   if (!no_record && !no_plots) plot_after_walk(out_dir + "/walk.mcap", out_dir);
   if (s.fell) return 3;
   return s.walk_completed ? 0 : 1;
