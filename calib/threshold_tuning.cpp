@@ -230,11 +230,34 @@ std::pair<int, int> free_range(const Swing& sw) {
   return {sw.free_from, last};
 }
 
-// Scored for false detections: a free part, and no contact at lift-off (whose after-effect on the
-// admittance the free part would carry).
-bool scored(const Swing& sw) {
-  const auto [first, last] = free_range(sw);
-  return first <= last && !sw.lift_off_contact;
+// The ticks on which a crossing of `signal` is a false detection. Horizontal: from the first tick
+// the detector watches the airborne foot to the last one the truth shows it free of what it then
+// touches. The ground the sole still touches at lift-off is not an obstacle: a crossing there is
+// a collision the controller would react to, false as any other (so a swing with a contact at
+// lift-off is scored too). Vertical (watched only while the foot comes down): the free part of a
+// swing without a contact at lift-off, whose after-effect on the contact estimate the free part
+// would carry.
+bool is_collision_target(const Swing& sw);
+
+std::pair<int, int> scored_range(const Swing& sw, Signal signal) {
+  auto [first, last] = free_range(sw);
+  if (signal == Signal::kHorizontal && sw.first_airborne >= 0 && sw.contact.kind != ContactKind::kNeverFree &&
+      first <= last) {
+    first = std::min(first, sw.first_airborne);
+    // A landing's first contact tick: the closed loop detects the landing on it (median delay 0)
+    // and a horizontal crossing of the impact on that tick is a collision it reacts to.
+    if (!is_collision_target(sw) && sw.contact.tick_index > last) {
+      last = sw.contact.tick_index;
+      if (sw.cut_index >= 0) last = std::min(last, sw.cut_index - 1);
+    }
+  }
+  return {first, last};
+}
+
+// Scored for false detections of `signal` (scored_range).
+bool scored(const Swing& sw, Signal signal) {
+  const auto [first, last] = scored_range(sw, signal);
+  return first <= last && (signal == Signal::kHorizontal || !sw.lift_off_contact);
 }
 
 double horizontal_signal(const SwingTick& t) { return std::max(std::fabs(t.horizontal_m.x()), std::fabs(t.horizontal_m.y())); }
@@ -646,15 +669,23 @@ RedetectionCheck check_redetection(const TuningLog& log) {
 
 SwingScore score(const Swing& swing, const Redetection& r, Signal signal) {
   SwingScore s;
-  s.has_free = scored(swing);
+  s.has_free = scored(swing, signal);
   if (swing.contact.kind == ContactKind::kNeverFree) return s;
   const int d = signal == Signal::kHorizontal ? r.horizontal_index : r.vertical_index;
   // A crossing at or before the last tick the truth shows free came before any true contact.
   const int last_free = swing.contact.tick_index >= 0 ? swing.contact.last_free_index : static_cast<int>(swing.ticks.size()) - 1;
   s.target = signal == Signal::kHorizontal ? is_collision_target(swing) : is_landing_target(swing);
   if (d < 0) return s;
+  if (signal == Signal::kHorizontal && s.has_free && !s.target && d > last_free &&
+      d <= scored_range(swing, signal).second && !swing.ticks[static_cast<std::size_t>(d)].extension) {
+    s.false_detection = true;  // on the landing's impact: the closed loop reacts to it as a collision
+    return s;
+  }
   if (d <= last_free) {
-    if (swing.free_from < 0 || d < swing.free_from) {
+    if (signal == Signal::kHorizontal && s.has_free && swing.free_from >= 0 && d < swing.free_from &&
+        !swing.ticks[static_cast<std::size_t>(d)].extension && (swing.cut_index < 0 || d < swing.cut_index)) {
+      s.false_detection = true;  // against the ground the sole leaves: not an obstacle
+    } else if (swing.free_from < 0 || d < swing.free_from) {
       s.crossing_in_contact = true;
     } else if (swing.cut_index >= 0 && d >= swing.cut_index) {
       s.crossing_after_cut = true;
@@ -721,8 +752,8 @@ std::vector<FalseCrossing> false_crossings(const std::vector<const Swing*>& swin
 
 double free_swing_maximum(const Swing& swing, Signal signal, int detect_ticks) {
   assert(detect_ticks >= 1);
-  if (!scored(swing)) return kNaN;
-  const auto [first, last] = free_range(swing);
+  if (!scored(swing, signal)) return kNaN;
+  const auto [first, last] = scored_range(swing, signal);
   const int axes = signal == Signal::kHorizontal ? 2 : 1;
   double best = -kInf;
   for (int j = 0; j < axes; ++j) {

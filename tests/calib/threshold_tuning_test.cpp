@@ -310,7 +310,11 @@ TEST(ThresholdTuningScoring, TheSwingMaximumIsWhatReDetectionCountsAsFalse) {
   }
 }
 
-TEST(ThresholdTuningScoring, CrossingsWhileTouchingOnTheExtensionOrAfterTheCutAreNotFalse) {
+// The ground the sole still touches at lift-off is not an obstacle: a horizontal crossing there
+// is a collision the controller would react to (measured in closed loop: thresholds that cross
+// there stop every flat walk's swings), so it is false and the swing is scored, its maximum
+// including it. On the probe's extension or after the log's cut a crossing is not scored.
+TEST(ThresholdTuningScoring, AHorizontalCrossingAtLiftOffIsFalseOnTheExtensionOrAfterTheCutNot) {
   std::vector<double> x(40, 0.0), fz(40, 0.0);
   x[3] = 0.02;  // a contact at lift-off: the truth shows the foot touching until tick 6
   Swing sw = hand_made_swing(6, x, fz);
@@ -319,10 +323,11 @@ TEST(ThresholdTuningScoring, CrossingsWhileTouchingOnTheExtensionOrAfterTheCutAr
   const Redetection r = redetect(sw, p);
   ASSERT_EQ(r.horizontal_index, 3);
   SwingScore s = score(sw, r, Signal::kHorizontal);
-  EXPECT_TRUE(s.crossing_in_contact);
-  EXPECT_FALSE(s.false_detection);
-  EXPECT_FALSE(s.has_free);  // nor is the swing scored
-  EXPECT_TRUE(std::isnan(free_swing_maximum(sw, Signal::kHorizontal, 1)));
+  EXPECT_FALSE(s.crossing_in_contact);
+  EXPECT_TRUE(s.false_detection);
+  EXPECT_TRUE(s.has_free);
+  EXPECT_EQ(free_swing_maximum(sw, Signal::kHorizontal, 1), 0.02);
+  EXPECT_FALSE(score(sw, r, Signal::kVertical).has_free);  // the vertical test is not scored there
 
   // A crossing on a free tick after the log's cut: not scored; before it: false.
   x[3] = 0.0;
