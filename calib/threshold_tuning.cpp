@@ -1086,6 +1086,33 @@ double ceil_to(double x, double per_unit) { return std::ceil(x * per_unit - 1e-9
 
 }  // namespace
 
+// ---- choosing from the re-detected curve ------------------------------------------------------
+
+// The smallest such threshold: the fastest detection, the fewest contacts missed.
+void choose_from_curve(SignalTuning& st, double step, const controller::ContactDetectorParams& current) {
+  int from = -1;
+  for (int k = static_cast<int>(st.curve.size()) - 1; k >= 0; --k) {
+    const ScoreSummary& m = st.curve[static_cast<std::size_t>(k)].measured;
+    if (m.false_detections != 0) break;
+    from = k;
+  }
+  if (from < 0) return;
+  const bool h = st.signal == Signal::kHorizontal;
+  const double ratio = h ? current.horizontal_release_m / current.horizontal_detect_m
+                         : current.vertical_release_n / current.vertical_detect_n;
+  ThresholdChoice& c = st.choice;
+  c.detect = ceil_to(st.curve[static_cast<std::size_t>(from)].threshold, step);
+  c.release = std::min(c.detect, ceil_to(ratio * c.detect, step));
+  c.predicted_false_per_1000 = predicted_false_per_1000(st.model, c.detect);
+  c.predicted_mean_delay_s = predicted_mean_delay_s(st.model, c.detect);
+  c.feasible = true;
+  c.from_curve = true;
+  const int n = st.curve[static_cast<std::size_t>(from)].measured.swings;
+  c.false_bound_95_per_1000 = n > 0 ? 3000.0 / static_cast<double>(n) : kInf;
+}
+
+
+
 ThresholdTuning tune_thresholds(const std::vector<std::string>& paths, const TuningOptions& options) {
   options.validate();
   if (paths.empty()) throw InputError("tune thresholds: no logs given (expected one or more probe logs of `biped tune record`)");
@@ -1253,6 +1280,14 @@ ThresholdTuning tune_thresholds(const std::vector<TuningLog>& logs, const Tuning
       if (th >= st.model.tail.censor_level) st.max_abs_false_z = std::max(st.max_abs_false_z, std::fabs(cp.false_z));
       st.curve.push_back(cp);
     }
+    if (st.max_abs_false_z > kTailMisfitZ) choose_from_curve(st, step, t.current);
+    if (h) {
+      t.tuned.horizontal_detect_m = st.choice.detect;
+      t.tuned.horizontal_release_m = st.choice.release;
+    } else {
+      t.tuned.vertical_detect_n = st.choice.detect;
+      t.tuned.vertical_release_n = st.choice.release;
+    }
   }
   t.tuned.validate();
   for (int si = 0; si < 2; ++si) {
@@ -1311,6 +1346,12 @@ std::string format_tuning(const ThresholdTuning& t) {
     o << "  " << s.key_detect << ": current " << value_text(s, s.current_detect) << " -> tuned "
       << value_text(s, s.choice.detect) << (s.choice.feasible ? "" : " (the bound is not reached in the search range)")
       << "; release " << value_text(s, s.current_release) << " -> " << value_text(s, s.choice.release) << "\n";
+    if (s.choice.from_curve) {
+      o << "    chosen from the re-detected curve (the tail model is " << fmt("%.1f", s.max_abs_false_z)
+        << " standard deviations from re-detection): the smallest threshold from which on no swing is re-detected "
+           "falsely; these swings exclude at most "
+        << fmt("%.0f", s.choice.false_bound_95_per_1000) << " false detections per 1000 swings (95 %), not the bound\n";
+    }
     for (int k = 0; k < 2; ++k) {
       const ScoreSummary& sc = k == 0 ? s.current_score : s.tuned_score;
       o << "    " << (k == 0 ? "current" : "tuned  ") << ": delay median " << ms(sc.delay_median_ms) << " ms, p90 "
@@ -1394,6 +1435,14 @@ std::string tuning_report_markdown(const ThresholdTuning& t, const std::vector<s
     o << "\nWith " << n << " scored swings, re-detection resolves false rates down to about "
       << fmt("%.0f", n > 0 ? 3000.0 / static_cast<double>(n) : 0.0)
       << " per 1000 (none in n swings puts the rate below 3 / n at 95 %): below that, only the tail model speaks.\n";
+  }
+  for (const SignalTuning& s : t.signals) {
+    if (!s.choice.from_curve) continue;
+    o << "\n" << s.key_detect << " is chosen from the re-detected curve, not from the tail model (" << fmt("%.1f", s.max_abs_false_z)
+      << " standard deviations from re-detection, above " << fmt("%g", kTailMisfitZ)
+      << "): the smallest curve threshold from which on no swing is re-detected falsely, its "
+         "release at the logs' ratio; the swings exclude at most "
+      << fmt("%.0f", s.choice.false_bound_95_per_1000) << " false detections per 1000 (95 %), not the bound.\n";
   }
   o << "\nFirst crossings not scored (current / tuned): ";
   for (const SignalTuning& s : t.signals) {

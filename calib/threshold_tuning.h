@@ -369,7 +369,18 @@ struct ThresholdChoice {
   double predicted_false_per_1000 = 0.0;
   double predicted_mean_delay_s = 0.0;
   bool feasible = true;  ///< false: even search_max exceeds the bound (detect = search_max)
+  /// True when the tail model was too far from re-detection (SignalTuning::max_abs_false_z above
+  /// kTailMisfitZ) and the threshold was chosen from the re-detected curve instead: the smallest
+  /// curve threshold from which on no swing is re-detected falsely.
+  bool from_curve = false;
+  /// With from_curve: the false detections per 1000 swings that the swings can exclude at 95 %
+  /// (none seen in n swings: 3000 / n, the rule of three).
+  double false_bound_95_per_1000 = 0.0;
 };
+
+/// Binomial standard deviations between the tail model's and the re-detected false detections
+/// beyond which the model is not used to choose (SignalTuning::max_abs_false_z).
+inline constexpr double kTailMisfitZ = 3.0;
 
 /// The smallest threshold in [search_min, search_max] with predicted_false_per_1000 <= the bound
 /// (bisection: the prediction falls with the threshold), and its release: the release_quantile
@@ -435,6 +446,12 @@ struct SignalTuning {
   std::vector<std::array<double, 2>> tail_quantiles;  ///< (model quantile, observed maximum), signal unit
   std::vector<std::array<double, 2>> rise_residuals;  ///< (tau ms, residual)
 };
+
+/// The choice from the re-detected curve (ThresholdChoice::from_curve): the smallest threshold of
+/// st.curve from which on (every larger one too) no swing is re-detected falsely, rounded up to
+/// 1 / step_per_unit, its release at `current`'s ratio of release to threshold. Leaves st.choice
+/// as it is when even the curve's largest threshold has a false detection.
+void choose_from_curve(SignalTuning& st, double step_per_unit, const controller::ContactDetectorParams& current);
 
 /// Labels of the swings by kind, over all logs.
 struct LabelCounts {

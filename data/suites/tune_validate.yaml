@@ -7,8 +7,10 @@
 #   biped tune validate runs/tuned.yaml data/suites/tune_validate.yaml --out runs/tune_validate
 name: tune_validate
 seeds:
-  fresh: [7001, 7100]       # first reported at the commit that added this suite: a tuning range after it
-  noise: [7001, 7040]
+  # 7001-7100 and noise 7001-7040 were reported at the commit that added this suite (the first
+  # tuning, 1.1 mm): looked at since; these are the next fresh ranges.
+  fresh: [7101, 7200]
+  noise: [7041, 7080]
 variants:
   - name: method
 cases:

@@ -417,6 +417,38 @@ TEST(ThresholdTuningChoice, MatchesABruteForceSearchOnTheSameModel) {
   }
 }
 
+// When the tail model misfits, the threshold comes from the re-detected curve: the smallest one
+// from which on no swing is re-detected falsely (a false detection at a larger threshold rules
+// out everything below it), rounded up, its release at the logs' ratio, the 95 % bound 3000 / n.
+TEST(ThresholdTuningChoice, FromTheReDetectedCurveTheSmallestThresholdAboveEveryFalseDetection) {
+  SignalTuning st;
+  st.signal = Signal::kHorizontal;
+  const std::vector<std::pair<double, int>> curve = {{0.001, 30}, {0.002, 0}, {0.004, 3}, {0.00612, 0}, {0.01, 0}, {0.02, 0}};
+  for (const auto& [th, false_count] : curve) {
+    CurvePoint p;
+    p.threshold = th;
+    p.measured.false_detections = false_count;
+    p.measured.swings = 150;
+    st.curve.push_back(p);
+  }
+  st.choice.detect = 0.04;
+  controller::ContactDetectorParams current;
+  current.horizontal_detect_m = 0.012;
+  current.horizontal_release_m = 0.006;
+  choose_from_curve(st, 1e4, current);  // rounded up to 0.1 mm
+  EXPECT_TRUE(st.choice.from_curve);
+  EXPECT_NEAR(st.choice.detect, 0.0062, 1e-12);
+  EXPECT_NEAR(st.choice.release, 0.0031, 1e-12);
+  EXPECT_NEAR(st.choice.false_bound_95_per_1000, 20.0, 1e-12);
+  // A false detection at the largest threshold: nothing to choose, the choice is left.
+  st.curve.back().measured.false_detections = 1;
+  st.choice = ThresholdChoice{};
+  st.choice.detect = 0.04;
+  choose_from_curve(st, 1e4, current);
+  EXPECT_FALSE(st.choice.from_curve);
+  EXPECT_EQ(st.choice.detect, 0.04);
+}
+
 TEST(ThresholdTuningChoice, PredictionsAreMonotoneInTheThreshold) {
   const SignalModel m = synthetic_model(Signal::kVertical);
   double last_false = 1e300, last_delay = -1.0;
