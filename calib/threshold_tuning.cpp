@@ -1242,13 +1242,6 @@ ThresholdTuning tune_thresholds(const std::vector<TuningLog>& logs, const Tuning
     st.choice.predicted_mean_delay_s = predicted_mean_delay_s(st.model, st.choice.detect);
     st.current_predicted_false_per_1000 = predicted_false_per_1000(st.model, st.current_detect);
     st.current_predicted_mean_delay_ms = 1e3 * predicted_mean_delay_s(st.model, st.current_detect);
-    if (h) {
-      t.tuned.horizontal_detect_m = st.choice.detect;
-      t.tuned.horizontal_release_m = st.choice.release;
-    } else {
-      t.tuned.vertical_detect_n = st.choice.detect;
-      t.tuned.vertical_release_n = st.choice.release;
-    }
     // The curve: one threshold changed at a time, the log's release kept (the release moves the
     // start of the vertical watch, not the first crossing).
     // From where half the swings cross (the tail model checked against re-detection where it
