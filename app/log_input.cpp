@@ -55,6 +55,15 @@ int param_schema_version(const std::vector<recorder::MetadataRecord>& metadata, 
   return v;
 }
 
+const std::string& log_scenario_yaml(const std::vector<recorder::MetadataRecord>& metadata, const std::string& path) {
+  const recorder::MetadataRecord* md = find_metadata(metadata, MetadataNames::kScenario);
+  if (md == nullptr || md->values.count("effective_yaml") == 0) {
+    throw InputError(path + ": no '" + std::string(MetadataNames::kScenario) +
+                     "' metadata record with 'effective_yaml': the walk plan cannot be rebuilt from this log");
+  }
+  return md->values.at("effective_yaml");
+}
+
 LogParams read_log_params(const std::vector<recorder::MetadataRecord>& metadata, const std::string& path) {
   const recorder::MetadataRecord* md = find_metadata(metadata, MetadataNames::kParams);
   if (md == nullptr || md->values.empty()) {

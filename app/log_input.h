@@ -72,6 +72,10 @@ struct LogParams {
 /// the record is missing or empty, or as param_schema_version() does.
 LogParams read_log_params(const std::vector<recorder::MetadataRecord>& metadata, const std::string& path);
 
+/// The scenario a log's walk ran (metadata "scenario", "effective_yaml": every override applied),
+/// the text the walk plan is rebuilt from. Throws InputError naming the path when it is missing.
+const std::string& log_scenario_yaml(const std::vector<recorder::MetadataRecord>& metadata, const std::string& path);
+
 /// The robot model from the log's URDF attachment. Throws InputError naming the path when the
 /// attachment is missing or does not parse.
 RobotModel robot_model_from_log(recorder::McapReader& reader, const std::string& path);

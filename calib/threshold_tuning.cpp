@@ -312,21 +312,11 @@ TuningLog read_tuning_log(const std::string& path, const LabelOptions& options) 
   reader.open(path);  // InputError naming the path: missing file, not MCAP
 
   const std::vector<recorder::MetadataRecord> metadata = reader.metadata();
-  const recorder::MetadataRecord* md_params = app::find_metadata(metadata, app::MetadataNames::kParams);
-  if (md_params == nullptr || md_params->values.empty()) {
-    throw InputError(path + ": no '" + std::string(app::MetadataNames::kParams) +
-                     "' metadata record: not a biped walk log (the controller cannot be rebuilt from it)");
-  }
-  const recorder::MetadataRecord* md_scenario = app::find_metadata(metadata, app::MetadataNames::kScenario);
-  if (md_scenario == nullptr || md_scenario->values.count("effective_yaml") == 0) {
-    throw InputError(path + ": no '" + std::string(app::MetadataNames::kScenario) +
-                     "' metadata record with 'effective_yaml': the walk plan cannot be rebuilt from this log");
-  }
+  app::LogParams lp = app::read_log_params(metadata, path);  // InputError naming the path: no parameters
+  const std::string& scenario_yaml = app::log_scenario_yaml(metadata, path);
   const RobotModel model = app::robot_model_from_log(reader, path);
   out.robot = robot_identity(model);
-  const app::Scenario scenario = app::scenario_from_text(md_scenario->values.at("effective_yaml"),
-                                                         path + " (scenario metadata)", {});
-  app::LogParams lp = app::read_log_params(metadata, path);
+  const app::Scenario scenario = app::scenario_from_text(scenario_yaml, path + " (scenario metadata)", {});
   out.warnings = lp.notes;
   const controller::ControllerParams cp = app::bind_controller_params(lp.params);
   const controller::WalkPlanParams plan = app::walk_plan(scenario);

@@ -245,11 +245,7 @@ ReplayResult replay_log(const ReplayOptions& options) {
     throw InputError(path + ": no '" + std::string(app::MetadataNames::kParams) +
                      "' metadata record (every parameter after overrides): the controller cannot be rebuilt from this log");
   }
-  const recorder::MetadataRecord* md_scenario = find_metadata(metadata, app::MetadataNames::kScenario);
-  if (md_scenario == nullptr || md_scenario->values.count("effective_yaml") == 0) {
-    throw InputError(path + ": no '" + std::string(app::MetadataNames::kScenario) +
-                     "' metadata record with 'effective_yaml': the walk plan cannot be rebuilt from this log");
-  }
+  const std::string& scenario_yaml = app::log_scenario_yaml(metadata, path);
   if (const recorder::MetadataRecord* rec = find_metadata(metadata, "recover")) {
     const std::string v = value_or(rec->values, "metadata_verified", "");
     if (v.rfind("no", 0) == 0) {
@@ -284,7 +280,7 @@ ReplayResult replay_log(const ReplayOptions& options) {
   }
   const std::string scenario_source = path + " (scenario metadata)";
   const app::Scenario scenario =
-      app::scenario_from_text(md_scenario->values.at("effective_yaml"), scenario_source, scenario_sets);
+      app::scenario_from_text(scenario_yaml, scenario_source, scenario_sets);
   app::LogParams log_params = app::read_log_params(metadata, path);
   app::ParamSet& params = log_params.params;
   res.param_schema_version = log_params.schema_version;
