@@ -81,7 +81,8 @@ constexpr std::uint64_t kTransitionTicks = 10;
 
 struct PendingZmp {
   std::uint64_t tick = 0;
-  Eigen::Vector2d zmp = Eigen::Vector2d::Zero();
+  Eigen::Vector2d zmp = Eigen::Vector2d::Zero();       // from the ankle sensors
+  Eigen::Vector2d true_zmp = Eigen::Vector2d::Zero();  // from the simulator's contact forces (NaN: none)
   std::array<Eigen::Vector2d, controller::kTelemetryPolygonVertices> poly;
   int count = 0;
 };
@@ -298,7 +299,8 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
       if (tm.measured_zmp_valid && k >= last_change + kTransitionTicks && tm.support_vertex_count >= 3) {
         std::array<Eigen::Vector2d, controller::kTelemetryPolygonVertices> poly;
         for (int i = 0; i < tm.support_vertex_count; ++i) poly[static_cast<std::size_t>(i)] = {tm.support_polygon_m[2 * i], tm.support_polygon_m[2 * i + 1]};
-        pending_zmp.push_back({k, Eigen::Vector2d(tm.measured_zmp_m[0], tm.measured_zmp_m[1]), poly, tm.support_vertex_count});
+        pending_zmp.push_back({k, Eigen::Vector2d(tm.measured_zmp_m[0], tm.measured_zmp_m[1]), sim.truth().zmp_m, poly,
+                               tm.support_vertex_count});
       }
       // A sample counts once the next kTransitionTicks are known to hold no phase change either.
       while (!pending_zmp.empty() && pending_zmp.front().tick + kTransitionTicks <= k) {
@@ -308,6 +310,10 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
             // The logged polygon is the soles shrunk by the support margin: measure against the soles.
             s.max_zmp_outside_m = std::max(s.max_zmp_outside_m,
                                            std::max(0.0, polygon_outside(z.poly, z.count, z.zmp) - ctrl_params.support_margin_m));
+            if (z.true_zmp.allFinite()) {
+              s.max_true_zmp_outside_m = std::max(
+                  s.max_true_zmp_outside_m, std::max(0.0, polygon_outside(z.poly, z.count, z.true_zmp) - ctrl_params.support_margin_m));
+            }
           }
         }
         pending_zmp.pop_front();
@@ -477,6 +483,7 @@ std::string summary_json(const WalkSummary& s) {
   j["swing_horizontal_impulse_ns"] = s.swing_horizontal_impulse_ns;
   j["min_waist_height_m"] = s.min_waist_height_m;
   j["max_zmp_outside_support_m"] = s.max_zmp_outside_m;
+  j["max_true_zmp_outside_support_m"] = s.max_true_zmp_outside_m;
   j["ik_failures"] = s.ik_failures;
   j["solver_messages"] = s.solver_messages;
   nlohmann::ordered_json ev = nlohmann::ordered_json::array();

@@ -103,7 +103,7 @@ struct SimParams {
   int quick_step_iterations = 50;
   double gravity_m_s2 = 9.81;
   double spawn_clearance_m = 0.0;
-  bool sensor_noise = false;
+  bool sensor_noise = true;
   ContactParams contact;
   ServoParams servo;
   NoiseParams noise;
@@ -125,7 +125,7 @@ struct SimParams {
     v("quick_step_iterations", p.quick_step_iterations, {1, 1000}, "iterations when the stepper is quick_step");
     v("gravity_m_s2", p.gravity_m_s2, {0.0, 100.0}, "magnitude of gravity, pointing -z");
     v("spawn_clearance_m", p.spawn_clearance_m, {0.0, 0.1}, "gap between the lowest sole and the terrain at spawn");
-    v("sensor_noise", p.sensor_noise, "Gaussian noise on every sensor (seeded by the scenario seed)");
+    v("sensor_noise", p.sensor_noise, "Gaussian noise on every sensor, seeded by the scenario seed (false: noise-free sensors, for tests)");
     v.group("contact", p.contact, "ground contact");
     v.group("servo", p.servo, "joint position servos");
     v.group("noise", p.noise, "sensor noise, standard deviations when sensor_noise is true");

@@ -193,7 +193,7 @@ struct BaseCase {
   PhaseMapInfo phase_map;
 };
 
-app::SetArg noise_set(const std::string& where) { return {"sim.sensor_noise", "true", where}; }
+app::SetArg noise_set(bool on, const std::string& where) { return {"sim.sensor_noise", on ? "true" : "false", where}; }
 app::SetArg seed_set(std::uint64_t seed, const std::string& where) { return {"seed", std::to_string(seed), where}; }
 
 // The planned swing of `foot`'s n-th swing on flat ground with the default parameters: the toe's x
@@ -400,7 +400,7 @@ class Expander {
         n.group = entry + "/" + stem + "/noise" + std::to_string(s);
         n.seed_set = noise->name;
         n.seed = static_cast<std::int64_t>(s);
-        n.sets = {noise_set(r_.file + " (" + where + ".noise_seeds)"), seed_set(s, r_.file + " (" + where + ".noise_seeds)")};
+        n.sets = {noise_set(true, r_.file + " (" + where + ".noise_seeds)"), seed_set(s, r_.file + " (" + where + ".noise_seeds)")};
         bases.push_back(n);
       }
     }
@@ -428,7 +428,8 @@ class Expander {
     if (const YAML::Node n = g["tile_size_m"]) p.tile_size_m = r_.number(n, where + ".tile_size_m", 0.05, 2.0, "a side length in [0.05, 2] m");
     int steps = 12;
     if (const YAML::Node n = g["steps"]) steps = static_cast<int>(r_.integer(n, where + ".steps", 1, 200));
-    const bool noise = g["sensor_noise"] ? r_.boolean(g["sensor_noise"], where + ".sensor_noise") : false;
+    std::optional<bool> noise;  // absent: the parameters' default (noise on)
+    if (g["sensor_noise"]) noise = r_.boolean(g["sensor_noise"], where + ".sensor_noise");
     double last_x = 0.0;
     for (int i = 0; i < steps; ++i) last_x += kStepLengths_m[std::min<std::size_t>(static_cast<std::size_t>(i), kStepLengths_m.size() - 1)];
     p.rows = rows_to_cover(p.first_row_x_m, p.tile_size_m, last_x);
@@ -442,7 +443,7 @@ class Expander {
       b.source_name = r_.file;
       b.yaml = "name: " + b.group + "\nduration_s: " + num(walk_duration_s(steps)) + "\nseed: " + std::to_string(s) +
                "\n" + tiles_yaml(random_field(p, s)) + walk_yaml(steps);
-      if (noise) b.sets = {noise_set(r_.file + " (" + where + ".sensor_noise)")};
+      if (noise) b.sets = {noise_set(*noise, r_.file + " (" + where + ".sensor_noise)")};
       bases.push_back(b);
     }
   }
@@ -592,6 +593,7 @@ class Expander {
           if (clean) {
             b.group = base + "/clean";
             b.yaml = text(1);
+            b.sets = {noise_set(false, r_.file + " (" + where + ".noise_free)")};
             bases.push_back(b);
           }
           if (noise) {
@@ -602,7 +604,7 @@ class Expander {
               n.seed = static_cast<std::int64_t>(s);
               n.phase_map.noise = true;
               n.yaml = text(s);
-              n.sets = {noise_set(r_.file + " (" + where + ".noise_seeds)")};
+              n.sets = {noise_set(true, r_.file + " (" + where + ".noise_seeds)")};
               bases.push_back(n);
             }
           }

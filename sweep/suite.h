@@ -14,14 +14,16 @@
 //     - generator: scenarios       # scenario files as written
 //       name: paper                # optional: the entry's name in case ids (default: the generator)
 //       files: [../scenarios/paper_2cm.yaml]  # relative to the suite's folder, the current folder or data/
-//       noise_seeds: fresh         # optional: each file over these seeds with sensor noise
+//       noise_seeds: fresh         # optional: each file over these seeds with sensor noise (absent: the
+//                                  # file's own seed and parameters)
 //     - generator: random_tiles    # seeded random tile fields along a straight walk
 //       seeds: fresh               # a named range or [first, last]
 //       layout: independent        # independent | height_map | flat_steps (default independent)
 //       height_range_m: [0.0, 0.03]
 //       tile_size_m: 0.3
 //       steps: 12
-//       sensor_noise: false        # true: noise seeded by the field's seed
+//       sensor_noise: false        # optional: false walks noise-free sensors (default: the parameters', noise
+//                                  # on, seeded by the field's seed)
 //     - generator: phase_map       # one block on one foot's path, met at given phases
 //       foot: right                # right | left | both
 //       swing: 2                   # that foot's n-th swing meets the block (default 2)
@@ -29,7 +31,7 @@
 //       phases: [0.1, 0.5, 0.9]    # fractions of single support, in (0, 1)
 //       block_size_m: 0.25
 //       steps: 6
-//       noise_free: true           # one case without sensor noise per (foot, height, phase)
+//       noise_free: true           # one case with noise-free sensors per (foot, height, phase)
 //       noise_seeds: [1, 4]        # optional: one case with noise per seed
 //     - generator: tile            # one tile of a given shape at given places, the floor flat elsewhere
 //       shapes: [rising_forward, valley]   # rising_forward | falling_forward | rising_left | rising_right | valley | ridge

@@ -15,8 +15,8 @@ sim:
   gravity_m_s2: 9.81
   # gap between the lowest sole and the terrain at spawn  (m, [0, 0.1])
   spawn_clearance_m: 0.0
-  # Gaussian noise on every sensor (seeded by the scenario seed)
-  sensor_noise: false
+  # Gaussian noise on every sensor, seeded by the scenario seed (false: noise-free sensors, for tests)
+  sensor_noise: true
   contact:  # ground contact
     # Coulomb friction (pyramid approximation, dContactApprox1)  ([0, 10])
     friction_mu: 1.0

@@ -1,7 +1,7 @@
 # Issue 29, item 1 (sensors only): the controller reads only its sensors (the waist attitude from
-# its own filter on the gyro and accelerometer); what sensor noise on top costs, paired on the
-# same tuning cases (random tile fields of the tuning range, the paper cases over tuning noise
-# seeds, whose scenarios have noise in both variants).
+# its own filter on the gyro and accelerometer); what the sensor noise (on by default) costs
+# against noise-free sensors, paired on the same tuning cases (random tile fields of the tuning
+# range, the paper cases over tuning noise seeds, whose cases have noise in both variants).
 #   biped sweep data/suites/sensors_only.yaml --out runs/sweep/sensors_only && biped sweep report runs/sweep/sensors_only
 name: sensors_only
 seeds:
@@ -9,8 +9,8 @@ seeds:
   noise: [21, 40]
 variants:
   - name: method
-  - name: noise
-    set: {sim.sensor_noise: true}
+  - name: noise_free
+    set: {sim.sensor_noise: false}
 cases:
   - generator: random_tiles
     name: fields

@@ -83,16 +83,24 @@ void expect_every_step(const WalkSummary& s) {
   EXPECT_EQ(s.steps_completed, s.steps_planned);
 }
 
-void expect_walked(const WalkSummary& s, double planned_m) {
+// The sensors a walk had: the measured ZMP carries the ankle sensors' noise (0.2 N m on ~300 N is
+// about 0.7 mm), so only a noise-free walk holds it to the polygon exactly; the true ZMP (the
+// simulator's contact forces) is held to it in every walk.
+enum class Sensors { kNoisy, kNoiseFree };
+
+void expect_walked(const WalkSummary& s, double planned_m, Sensors sensors = Sensors::kNoisy) {
   expect_every_step(s);
   // The plan starts from the initial stance the controller measures and is replanned from each
   // measured landing (the encoders see the foot a fraction of a millimetre off its target), so
   // the planned distance equals the scenario's to 5 mm.
   EXPECT_NEAR(s.planned_distance_m, planned_m, 0.005);
   EXPECT_NEAR(s.distance_m, s.planned_distance_m, 0.1);
-  // The measured ZMP (ankle sensors) stays inside the controller's support polygon outside phase
-  // transitions (50 ms on either side of a change).
-  EXPECT_LE(s.max_zmp_outside_m, 0.0) << "measured ZMP left the support polygon by " << s.max_zmp_outside_m << " m";
+  // The ZMP stays inside the controller's support polygon outside phase transitions (50 ms on
+  // either side of a change).
+  EXPECT_LE(s.max_true_zmp_outside_m, 0.0) << "true ZMP left the support polygon by " << s.max_true_zmp_outside_m << " m";
+  if (sensors == Sensors::kNoiseFree) {
+    EXPECT_LE(s.max_zmp_outside_m, 0.0) << "measured ZMP left the support polygon by " << s.max_zmp_outside_m << " m";
+  }
   EXPECT_EQ(s.ik_failures, 0u);
   EXPECT_LT(s.max_tilt_deg, 5.0);
 }
@@ -109,8 +117,11 @@ TEST(ClosedLoop, FlatWalkAllThirtyJoints) {
 }
 
 TEST(ClosedLoop, WalkInPlace) {
-  const WalkRun r = walk("data/scenarios/flat.yaml", {"walk.step_lengths_m=[0.0]"});
-  expect_walked(r.summary, 0.0);
+  for (const Sensors sensors : {Sensors::kNoisy, Sensors::kNoiseFree}) {
+    const WalkRun r = walk("data/scenarios/flat.yaml",
+                           {"walk.step_lengths_m=[0.0]", sensors == Sensors::kNoisy ? "sim.sensor_noise=true" : "sim.sensor_noise=false"});
+    expect_walked(r.summary, 0.0, sensors);
+  }
 }
 
 TEST(ClosedLoop, TwelveStepsOfFifteenCentimetres) {
@@ -125,7 +136,7 @@ TEST(ClosedLoop, TwelveStepsOfFifteenCentimetres) {
 TEST(ClosedLoop, FlatWalkOnTheAttitudeFilter) {
   for (const char* noise : {"sim.sensor_noise=false", "sim.sensor_noise=true"}) {
     const WalkRun r = walk("data/scenarios/flat.yaml", {noise});
-    expect_walked(r.summary, 2.9);
+    expect_walked(r.summary, 2.9, std::string(noise) == "sim.sensor_noise=false" ? Sensors::kNoiseFree : Sensors::kNoisy);
     EXPECT_LT(r.summary.max_attitude_error_deg, 0.2) << noise;
     EXPECT_GT(r.summary.max_attitude_error_deg, 1e-6) << noise << ": the filter is not what the controller used";
   }
@@ -293,6 +304,8 @@ void expect_walked_onto_a_slope(const WalkSummary& s, double max_tilt_deg, doubl
 // some walks miss: 2 of 40 noise seeds (5007, 5037) and the noise-free walk are held to the
 // deadline and retreat instead (data/suites/paper_results.yaml, docs/experiments.md).
 const std::vector<std::string> kPaper2cmNoise = {"sim.sensor_noise=true", "seed=5001"};
+// Noise-free sensors (sensor noise is on by default), for the walks the tests pin without noise.
+const std::vector<std::string> kNoiseFree = {"sim.sensor_noise=false"};
 
 std::vector<std::string> with_paper_2cm_noise(std::vector<std::string> sets) {
   sets.insert(sets.begin(), kPaper2cmNoise.begin(), kPaper2cmNoise.end());
@@ -657,8 +670,10 @@ TEST(Reactive, RoughFieldIsWalked) {
 // once (key component 2); the foot is not released, lands near where it was stopped, well short
 // of its plan, and the following steps are replanned from there. The foot remembers what
 // stopped it: its next swing rises over the block before moving forward, and the walk goes on.
+// Noise-free sensors (kNoiseFree); with noise the block is released in some seeds (how often:
+// data/suites/paper_results.yaml).
 TEST(Reactive, PaperThreeCentimetresIsNotReleasedAndTheFootLandsWhereItStopped) {
-  const WalkRun r = walk("data/scenarios/paper_3cm.yaml", {});
+  const WalkRun r = walk("data/scenarios/paper_3cm.yaml", kNoiseFree);
   EXPECT_FALSE(r.summary.fell) << "fell at " << r.summary.fall_time_s << " s";
   EXPECT_EQ(r.summary.steps_completed, r.summary.steps_planned);
   const auto hits = events_of(r.summary, kRight, EventKind::kHorizontalContact);
@@ -730,10 +745,11 @@ TEST(Reactive, AHeldFootRetreatsAtTheReleaseDeadlineAndLandsInFrontOfTheBlock) {
 // 1.3; with sensor noise the foot is not released, the COG runs past the foot that lands short
 // and the robot falls 18 times in 20 (seeds 21-40) against once for the method, measured at the
 // time (data/suites/paper_noise.yaml measures it now).
+// Noise-free sensors (kNoiseFree), as the paper's walk.
 TEST(Reactive, AblationsOnPaperThreeCentimetres) {
-  const WalkRun method = walk("data/scenarios/paper_3cm.yaml", {});
+  const WalkRun method = walk("data/scenarios/paper_3cm.yaml", kNoiseFree);
   EXPECT_FALSE(method.summary.fell);
-  const WalkRun late_replan = walk("data/scenarios/paper_3cm.yaml", {"controller.reactive.replan_on_contact=false"});
+  const WalkRun late_replan = walk("data/scenarios/paper_3cm.yaml", {"sim.sensor_noise=false", "controller.reactive.replan_on_contact=false"});
   EXPECT_TRUE(late_replan.summary.fell || late_replan.summary.max_tilt_deg > 2.0 * method.summary.max_tilt_deg)
       << "no replan at detection: tilt " << late_replan.summary.max_tilt_deg << " deg, method " << method.summary.max_tilt_deg;
   // (With sensor noise the method and this ablation: data/suites/paper_noise.yaml.)
@@ -744,7 +760,7 @@ TEST(Reactive, AblationsOnPaperThreeCentimetres) {
   for (const Ablation& a : {Ablation{"controller.reactive.swing_replan=false", true},
                             Ablation{"controller.reactive.phase_gains=false", true},
                             Ablation{"controller.clearance.obstacle_clearance_m=0", false}}) {
-    const WalkRun r = walk("data/scenarios/paper_3cm.yaml", {a.set});
+    const WalkRun r = walk("data/scenarios/paper_3cm.yaml", {"sim.sensor_noise=false", a.set});
     EXPECT_TRUE(r.summary.fell) << a.set;
     if (a.keeps_pushing) {
       EXPECT_GT(r.summary.swing_horizontal_impulse_ns, 2.0 * method.summary.swing_horizontal_impulse_ns) << a.set;

@@ -37,8 +37,10 @@ WalkPlanParams flat_walk(int steps) {
   return w;
 }
 
+// Noise-free sensors: the plans below start from the measured stance and are compared exactly.
 sim::SimSetup setup() {
   sim::SimSetup s;
+  s.params.sensor_noise = false;
   s.initial_q_rad = half_sitting_posture();
   return s;
 }

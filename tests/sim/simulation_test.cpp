@@ -22,8 +22,10 @@ const RobotModel& model() {
   return m;
 }
 
+// Noise-free sensors: these tests compare readings with the physics (the noise has its own tests).
 SimSetup standing_setup(UpperBody mode) {
   SimSetup s;
+  s.params.sensor_noise = false;
   s.upper_body = mode;
   s.initial_q_rad = half_sitting_posture();
   return s;
