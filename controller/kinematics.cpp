@@ -1,6 +1,7 @@
 #include "controller/kinematics.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <sstream>
 
@@ -181,7 +182,84 @@ Kinematics::Kinematics(const RobotModel& model) {
         std::find(leg.chain.begin(), leg.chain.begin() + n, leg.ankle_link) - leg.chain.begin())];
     const Eigen::Isometry3d X_BS = X_BL[static_cast<std::size_t>(n - 1)] * frames_[static_cast<std::size_t>(leg.sole_frame)].X_LF;
     leg.X_AS = X_BA.inverse() * X_BS;
+    derive_analytic_leg(leg);
   }
+
+  // The legs' mass lumped onto their chain links; the links outside the legs are the upper body.
+  std::vector<int> leg_of_link(links_.size(), -1);
+  std::vector<int> chain_index(links_.size(), -1);
+  for (int foot = 0; foot < 2; ++foot) {
+    const LegData& leg = legs_[static_cast<std::size_t>(foot)];
+    leg_of_link[static_cast<std::size_t>(leg.chain[0])] = foot;
+    for (int k = 0; k < leg.chain_length; ++k) chain_index[static_cast<std::size_t>(leg.chain[static_cast<std::size_t>(k)])] = k;
+  }
+  for (std::size_t i = 1; i < links_.size(); ++i) {
+    if (leg_of_link[i] < 0) leg_of_link[i] = leg_of_link[static_cast<std::size_t>(links_[i].parent)];
+    if (leg_of_link[i] < 0) {
+      upper_links_.push_back(static_cast<int>(i));
+      continue;
+    }
+    LegData& leg = legs_[static_cast<std::size_t>(leg_of_link[i])];
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();  // link i in the chain link it hangs from
+    int l = static_cast<int>(i);
+    // A link behind a joint off the chain is lumped at that joint's zero angle: then only the
+    // waist step's Jacobian uses the lumped masses, and the COM comes from forward().
+    while (chain_index[static_cast<std::size_t>(l)] < 0) {
+      if (links_[static_cast<std::size_t>(l)].actuated >= 0) legs_lumped_ = false;
+      X = joint_transform(l, 0.0) * X;
+      l = links_[static_cast<std::size_t>(l)].parent;
+    }
+    const std::size_t k = static_cast<std::size_t>(chain_index[static_cast<std::size_t>(l)]);
+    leg.chain_mass_kg[k] += links_[i].mass_kg;
+    leg.chain_moment[k] += links_[i].mass_kg * (X * links_[i].com_m);
+  }
+}
+
+void Kinematics::derive_analytic_leg(LegData& leg) const {
+  // Tolerances of the structure test: unit axes and points (m) at the zero pose.
+  constexpr double kAxisTol = 1e-12;
+  constexpr double kPointTol = 1e-12;
+  LegData::Analytic g;
+  std::array<Eigen::Isometry3d, kMaxLegChain> X_BL;
+  leg_chain(leg, LegAngles{}, X_BL.data());
+  std::array<Eigen::Vector3d, 6> axis;
+  std::array<Eigen::Vector3d, 6> point;
+  for (int k = 0; k < leg.chain_length; ++k) {
+    const int s = leg.leg_slot[static_cast<std::size_t>(k)];
+    if (s < 0) continue;
+    const Eigen::Isometry3d& X = X_BL[static_cast<std::size_t>(k)];
+    axis[static_cast<std::size_t>(s)] = X.linear() * links_[static_cast<std::size_t>(leg.chain[static_cast<std::size_t>(k)])].axis;
+    point[static_cast<std::size_t>(s)] = X.translation();
+  }
+  // Waist axis of each joint: hip yaw z, hip roll x, hip pitch y, knee y, ankle pitch y, ankle roll x.
+  constexpr int kWaistAxis[6] = {2, 0, 1, 1, 1, 0};
+  for (std::size_t i = 0; i < 6; ++i) {
+    const Eigen::Vector3d e = Eigen::Vector3d::Unit(kWaistAxis[i]);
+    const double d = axis[i].dot(e);
+    if ((axis[i] - (d > 0 ? 1.0 : -1.0) * e).norm() > kAxisTol) return;
+    g.sign[i] = d > 0 ? 1.0 : -1.0;
+  }
+  // Roll (an x line) and pitch (a y line) axes meet when their points share z.
+  if (std::abs(point[1].z() - point[2].z()) > kPointTol || std::abs(point[4].z() - point[5].z()) > kPointTol) return;
+  g.hip = Eigen::Vector3d(point[2].x(), point[1].y(), point[1].z());
+  const Eigen::Vector3d ankle(point[4].x(), point[5].y(), point[5].z());
+  // Hip, knee axis and ankle in one x-z plane, the knee on the segment from the hip down to the ankle.
+  if (std::abs(ankle.y() - g.hip.y()) > kPointTol) return;
+  const Eigen::Vector2d hip_xz(g.hip.x(), g.hip.z());
+  const Eigen::Vector2d u = Eigen::Vector2d(point[3].x(), point[3].z()) - hip_xz;
+  const Eigen::Vector2d w = Eigen::Vector2d(ankle.x(), ankle.z()) - Eigen::Vector2d(point[3].x(), point[3].z());
+  g.thigh_m = u.norm();
+  g.shank_m = w.norm();
+  if (g.thigh_m < 1e-6 || g.shank_m < 1e-6) return;
+  if (std::abs(u.x() * w.y() - u.y() * w.x()) > kPointTol * (g.thigh_m + g.shank_m) || u.dot(w) <= 0.0) return;
+  g.down = (u + w).normalized();
+  if (g.down.y() >= 0.0) return;  // the ankle below the hip
+  g.yaw_point = point[0];
+  const Eigen::Isometry3d X_BS0 = X_BL[static_cast<std::size_t>(leg.chain_length - 1)] * frames_[static_cast<std::size_t>(leg.sole_frame)].X_LF;
+  g.R_BS0 = X_BS0.linear();
+  g.ankle_in_sole = X_BS0.inverse() * ankle;
+  g.valid = true;
+  leg.analytic = g;
 }
 
 KinematicsState Kinematics::make_state() const {
@@ -273,6 +351,12 @@ LegJacobian Kinematics::leg_jacobian_in_waist(int foot, const LegAngles& q_leg, 
   leg_chain(leg, q_leg, X_BL.data());
   const Eigen::Isometry3d X_BS =
       X_BL[static_cast<std::size_t>(leg.chain_length - 1)] * frames_[static_cast<std::size_t>(leg.sole_frame)].X_LF;
+  if (X_BS_out != nullptr) *X_BS_out = X_BS;
+  return leg_jacobian_of_chain(leg, X_BL.data(), X_BS);
+}
+
+LegJacobian Kinematics::leg_jacobian_of_chain(const LegData& leg, const Eigen::Isometry3d* X_BL,
+                                              const Eigen::Isometry3d& X_BS) const {
   LegJacobian J = LegJacobian::Zero();
   for (int k = 0; k < leg.chain_length; ++k) {
     const int s = leg.leg_slot[static_cast<std::size_t>(k)];
@@ -283,7 +367,6 @@ LegJacobian Kinematics::leg_jacobian_in_waist(int foot, const LegAngles& q_leg, 
     J.block<3, 1>(0, s) = w.cross(X_BS.translation() - X.translation());
     J.block<3, 1>(3, s) = w;
   }
-  if (X_BS_out != nullptr) *X_BS_out = X_BS;
   return J;
 }
 
@@ -301,22 +384,132 @@ double Kinematics::leg_extension(int foot, const Eigen::Isometry3d& X_WB, const 
   return (p_B_ankle - leg.p_B_hip).norm() / leg.reach_m;
 }
 
+double Kinematics::analytic_leg_pass(const LegData::Analytic& g, double t0, const Eigen::Matrix3d& R_des,
+                                     const Eigen::Vector3d& p_ankle, double knee_branch, std::array<double, 6>& t,
+                                     bool& in_reach) const {
+  // The hip point for the guessed yaw, seen from the ankle in the target's frame: r.
+  const double c0 = std::cos(t0);
+  const double s0 = std::sin(t0);
+  const Eigen::Vector3d hy = g.hip - g.yaw_point;
+  const Eigen::Vector3d p_hip = g.yaw_point + Eigen::Vector3d(c0 * hy.x() - s0 * hy.y(), s0 * hy.x() + c0 * hy.y(), hy.z());
+  const Eigen::Vector3d r = R_des.transpose() * (p_hip - p_ankle);
+  // Ankle roll brings r into the pitch plane: Rx(t5) r = (r_x, 0, rho), the branch |t5| <= pi/2
+  // (rho < 0 when the hip is below the ankle in the sole's frame).
+  const double side = r.z() >= 0.0 ? 1.0 : -1.0;
+  const double rho_abs = std::sqrt(r.y() * r.y() + r.z() * r.z());
+  const double rho = side * rho_abs;
+  t[5] = std::atan2(side * r.y(), side * r.z());
+  const double c5 = rho_abs > 0.0 ? side * r.z() / rho_abs : 1.0;
+  const double s5 = rho_abs > 0.0 ? side * r.y() / rho_abs : 0.0;
+  // Knee from the hip-ankle distance (law of cosines); a target out of reach straightens (folds) it.
+  const double a = g.thigh_m;
+  const double b = g.shank_m;
+  const double ck_raw = (r.squaredNorm() - a * a - b * b) / (2.0 * a * b);
+  in_reach = std::abs(ck_raw) <= 1.0;
+  const double ck = std::clamp(ck_raw, -1.0, 1.0);
+  const double sk = knee_branch * std::sqrt(1.0 - ck * ck);
+  t[3] = knee_branch * std::acos(ck);
+  // Ankle pitch: t3 + t4 = beta turns the bent leg's hip-to-ankle direction onto -(r_x, rho) in
+  // the x-z plane (angles there measured as atan2(x, z), the sense Ry adds to). beta is the angle
+  // from -(r_x, rho) to the straight leg's direction plus the knee's bend of that direction,
+  // composed as unit complex numbers (cos + i sin).
+  const double dx = g.down.x();
+  const double dz = g.down.y();
+  const double cross = -dx * rho + dz * r.x();
+  const double dot = -r.x() * dx - rho * dz;
+  const double bend_c = a + b * ck;
+  const double bend_s = b * sk;
+  const double n = std::sqrt((cross * cross + dot * dot) * (bend_c * bend_c + bend_s * bend_s));
+  const double cb = n > 0.0 ? (dot * bend_c - cross * bend_s) / n : 1.0;
+  const double sb = n > 0.0 ? (dot * bend_s + cross * bend_c) / n : 0.0;
+  t[4] = std::atan2(sb, cb) - t[3];
+  // Hip: Rz(t0) Rx(t1) Ry(t2) = M = R_des Rx(-t5) Ry(-beta), the branch cos t1 >= 0.
+  Eigen::Matrix3d R_ankle;
+  R_ankle << cb, 0.0, -sb,       //
+      s5 * sb, c5, s5 * cb,      //
+      c5 * sb, -s5, c5 * cb;
+  const Eigen::Matrix3d M = R_des * R_ankle;
+  t[0] = std::atan2(-M(0, 1), M(1, 1));
+  t[1] = std::atan2(M(2, 1), std::sqrt(M(0, 1) * M(0, 1) + M(1, 1) * M(1, 1)));
+  t[2] = std::atan2(-M(2, 0), M(2, 2));
+  return t[0];
+}
+
+LegAngles Kinematics::analytic_leg_ik(int foot, const Eigen::Isometry3d& X_BS_target, const LegAngles& q_init,
+                                      bool* in_reach) const {
+  const LegData& leg = legs_[static_cast<std::size_t>(foot)];
+  const LegData::Analytic& g = leg.analytic;
+  assert(g.valid);
+  const Eigen::Matrix3d R_des = X_BS_target.linear() * g.R_BS0.transpose();
+  const Eigen::Vector3d p_ankle = X_BS_target * g.ankle_in_sole;
+  // The knee's branch: the sign its limits allow, else the sign of the initial guess.
+  const std::size_t knee = static_cast<std::size_t>(leg.first_joint + 3);
+  const double t_lo = g.sign[3] > 0 ? lower_rad_[knee] : -upper_rad_[knee];
+  const double t_hi = g.sign[3] > 0 ? upper_rad_[knee] : -lower_rad_[knee];
+  const double branch = t_lo >= 0.0 ? 1.0 : (t_hi <= 0.0 ? -1.0 : (g.sign[3] * q_init[3] >= 0.0 ? 1.0 : -1.0));
+  // The hip yaw moves the hip point (the yaw axis may be offset from it), so the closed form is a
+  // function t0 -> F(t0) whose fixed point is the solution: secant iterations on F(t0) - t0, each
+  // contracting by about the offset over the leg's length.
+  constexpr double kYawTolerance = 1e-14;
+  constexpr int kMaxYawPasses = 12;
+  std::array<double, 6> t{};
+  bool reach = true;
+  double y0 = g.sign[0] * q_init[0];
+  if (!std::isfinite(y0)) y0 = 0.0;
+  double f0 = analytic_leg_pass(g, y0, R_des, p_ankle, branch, t, reach) - y0;
+  double y1 = y0 + f0;
+  for (int pass = 1; pass < kMaxYawPasses && std::abs(f0) > kYawTolerance; ++pass) {
+    const double f1 = analytic_leg_pass(g, y1, R_des, p_ankle, branch, t, reach) - y1;
+    if (!(std::abs(f1) > kYawTolerance)) break;
+    const double df = f1 - f0;
+    const double y2 = std::abs(df) > 1e-300 ? y1 - f1 * (y1 - y0) / df : y1 + f1;
+    y0 = y1;
+    f0 = f1;
+    y1 = y2;
+  }
+  LegAngles q{};
+  for (std::size_t i = 0; i < 6; ++i) q[i] = g.sign[i] * t[i];
+  if (in_reach != nullptr) *in_reach = reach;
+  return q;
+}
+
 LegIkStatus Kinematics::solve_leg_ik(int foot, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_WS_target,
                                      const LegAngles& q_init, LegAngles& q_out, const LegIkOptions& options) const {
+  std::array<Eigen::Isometry3d, kMaxLegChain> X_BL;
+  return solve_leg_in_waist(foot, X_WB.inverse() * X_WS_target, q_init, q_out, options, X_BL.data());
+}
+
+LegIkStatus Kinematics::solve_leg_in_waist(int foot, const Eigen::Isometry3d& X_BT, const LegAngles& q_init,
+                                           LegAngles& q_out, const LegIkOptions& options, Eigen::Isometry3d* X_BL) const {
   const LegData& leg = legs_[static_cast<std::size_t>(foot)];
   LegIkStatus st;
-  const Eigen::Isometry3d X_BT = X_WB.inverse() * X_WS_target;
   const Eigen::Vector3d p_B_ankle = (X_BT * leg.X_AS.inverse()).translation();
   st.unreachable = (p_B_ankle - leg.p_B_hip).norm() > leg.reach_m * (1.0 + 1e-9);
 
   Eigen::Matrix<double, 6, 1> q;
   for (int i = 0; i < 6; ++i) q(i) = q_init[static_cast<std::size_t>(i)];
+  std::uint8_t held = 0;  // clamp_to_limits: joints the last step (or the start) pushed beyond a limit
+  if (options.analytic_start && leg.analytic.valid) {
+    bool in_reach = false;
+    const LegAngles q0 = analytic_leg_ik(foot, X_BT, q_init, &in_reach);
+    if (in_reach && std::all_of(q0.begin(), q0.end(), [](double v) { return std::isfinite(v); })) {
+      for (int i = 0; i < 6; ++i) q(i) = q0[static_cast<std::size_t>(i)];
+      if (options.clamp_to_limits) {
+        for (int i = 0; i < 6; ++i) {
+          const std::size_t a = static_cast<std::size_t>(leg.first_joint + i);
+          const double c = std::clamp(q(i), lower_rad_[a], upper_rad_[a]);
+          if (c != q(i)) held = static_cast<std::uint8_t>(held | (1u << i));
+          q(i) = c;
+        }
+      }
+    }
+  }
   LegAngles qa{};
-  std::uint8_t held = 0;  // clamp_to_limits: joints the last step pushed beyond a limit
   for (int it = 0;; ++it) {
     for (int i = 0; i < 6; ++i) qa[static_cast<std::size_t>(i)] = q(i);
-    Eigen::Isometry3d X_BS;
-    const LegJacobian J = leg_jacobian_in_waist(foot, qa, &X_BS);
+    leg_chain(leg, qa, X_BL);
+    const Eigen::Isometry3d X_BS =
+        X_BL[static_cast<std::size_t>(leg.chain_length - 1)] * frames_[static_cast<std::size_t>(leg.sole_frame)].X_LF;
     Eigen::Matrix<double, 6, 1> e;
     e.head<3>() = X_BT.translation() - X_BS.translation();
     e.tail<3>() = rotation_log(X_BT.linear() * X_BS.linear().transpose());
@@ -328,6 +521,7 @@ LegIkStatus Kinematics::solve_leg_ik(int foot, const Eigen::Isometry3d& X_WB, co
       break;
     }
     if (it >= options.max_iterations) break;
+    const LegJacobian J = leg_jacobian_of_chain(leg, X_BL, X_BS);
     // Levenberg-Marquardt step dq = J^T (J J^T + lambda^2 I)^-1 e.
     const double lambda2 = options.damping * e.squaredNorm() + kMinDampingSquared;
     const LegJacobian A = J * J.transpose() + lambda2 * LegJacobian::Identity();
@@ -368,6 +562,64 @@ LegIkStatus Kinematics::solve_leg_ik(int foot, const Eigen::Isometry3d& X_WB, co
   return st;
 }
 
+Eigen::Vector3d Kinematics::leg_moment(const LegData& leg, const Eigen::Isometry3d* X_BL) const {
+  Eigen::Vector3d m = Eigen::Vector3d::Zero();
+  for (int k = 0; k < leg.chain_length; ++k) {
+    const std::size_t kk = static_cast<std::size_t>(k);
+    m += leg.chain_mass_kg[kk] * X_BL[k].translation() + X_BL[k].linear() * leg.chain_moment[kk];
+  }
+  return m;
+}
+
+Eigen::Matrix3d Kinematics::leg_moment_jacobian(const LegData& leg, const Eigen::Isometry3d* X_BL) const {
+  // d(moment)/dq: joint j turns the links from its own on, so its column is
+  // axis_j x (moment of those links - their mass * origin_j) (suffix sums down the chain).
+  Eigen::Matrix<double, 3, 6> J_mq = Eigen::Matrix<double, 3, 6>::Zero();
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  double mass = 0.0;
+  for (int k = leg.chain_length - 1; k >= 0; --k) {
+    const std::size_t kk = static_cast<std::size_t>(k);
+    moment += leg.chain_mass_kg[kk] * X_BL[k].translation() + X_BL[k].linear() * leg.chain_moment[kk];
+    mass += leg.chain_mass_kg[kk];
+    const int s = leg.leg_slot[kk];
+    if (s < 0) continue;
+    const Eigen::Vector3d w = X_BL[k].linear() * links_[static_cast<std::size_t>(leg.chain[kk])].axis;
+    J_mq.col(s) = w.cross(moment - mass * X_BL[k].translation());
+  }
+  // Moving the waist by dp (waist axes) with the sole held moves the sole by -dp in the waist
+  // frame: dq = J_leg^-1 [-dp; 0].
+  const Eigen::Isometry3d X_BS =
+      X_BL[leg.chain_length - 1] * frames_[static_cast<std::size_t>(leg.sole_frame)].X_LF;
+  const LegJacobian J_leg = leg_jacobian_of_chain(leg, X_BL, X_BS);
+  Eigen::Matrix<double, 6, 3> rhs = Eigen::Matrix<double, 6, 3>::Zero();
+  rhs.topRows<3>() = -Eigen::Matrix3d::Identity();
+  const Eigen::Matrix<double, 6, 3> dq_dp = J_leg.partialPivLu().solve(rhs);
+  return J_mq * dq_dp;
+}
+
+const Eigen::Vector3d& Kinematics::upper_moment(const JointAngles& q, KinematicsState& state) const {
+  bool same = state.upper_valid;
+  for (int a = 0; a < kNumJoints && same; ++a) {
+    const bool leg = (a >= JointIndex::kRightLeg && a < JointIndex::kRightLeg + JointIndex::kLegJoints) ||
+                     (a >= JointIndex::kLeftLeg && a < JointIndex::kLeftLeg + JointIndex::kLegJoints);
+    same = leg || q[static_cast<std::size_t>(a)] == state.upper_q[static_cast<std::size_t>(a)];
+  }
+  if (same) return state.upper_moment_B;
+  state.X_WL[0] = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d m = links_[0].mass_kg * links_[0].com_m;
+  for (const int i : upper_links_) {
+    const LinkData& d = links_[static_cast<std::size_t>(i)];
+    const double qi = d.actuated >= 0 ? q[static_cast<std::size_t>(d.actuated)] : 0.0;
+    const Eigen::Isometry3d& X = state.X_WL[static_cast<std::size_t>(i)] =
+        state.X_WL[static_cast<std::size_t>(d.parent)] * joint_transform(i, qi);
+    m += d.mass_kg * (X * d.com_m);
+  }
+  state.upper_valid = true;
+  state.upper_q = q;
+  state.upper_moment_B = m;
+  return state.upper_moment_B;
+}
+
 WaistForComResult Kinematics::solve_waist_for_com(const Eigen::Vector3d& com_des_W, const Eigen::Matrix3d& R_WB,
                                                   const Eigen::Isometry3d& X_WS_right, const Eigen::Isometry3d& X_WS_left,
                                                   const Eigen::Vector3d& waist_position_guess_W, JointAngles& q,
@@ -376,21 +628,52 @@ WaistForComResult Kinematics::solve_waist_for_com(const Eigen::Vector3d& com_des
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   X_WB.linear() = R_WB;
   X_WB.translation() = waist_position_guess_W;
+  const Eigen::Vector3d upper = legs_lumped_ ? upper_moment(q, state) : Eigen::Vector3d::Zero();
+  std::array<std::array<Eigen::Isometry3d, kMaxLegChain>, 2> X_BL;
+  Eigen::Matrix3d step = Eigen::Matrix3d::Identity();  // J^-1
+  bool have_step = !options.com_jacobian;
+  const std::array<const Eigen::Isometry3d*, 2> X_WS = {&X_WS_right, &X_WS_left};
   for (;;) {
-    r.leg[kRight] = solve_leg_ik(kRight, X_WB, X_WS_right, q, options.leg_ik);
-    r.leg[kLeft] = solve_leg_ik(kLeft, X_WB, X_WS_left, q, options.leg_ik);
-    forward(X_WB, q, state);
-    const Eigen::Vector3d err = com_des_W - state.com_W;
+    const Eigen::Isometry3d X_BW = X_WB.inverse();
+    for (int foot = 0; foot < 2; ++foot) {
+      const std::size_t f = static_cast<std::size_t>(foot);
+      LegAngles q_leg = leg_of(foot, q);
+      r.leg[f] = solve_leg_in_waist(foot, X_BW * *X_WS[f], q_leg, q_leg, options.leg_ik, X_BL[f].data());
+      set_leg(foot, q_leg, q);
+    }
+    if (legs_lumped_) {
+      r.com_W = X_WB.translation() +
+                R_WB * ((upper + leg_moment(legs_[kRight], X_BL[kRight].data()) + leg_moment(legs_[kLeft], X_BL[kLeft].data())) /
+                        total_mass_kg_);
+    } else {
+      forward(X_WB, q, state);
+      r.com_W = state.com_W;
+    }
+    const Eigen::Vector3d err = com_des_W - r.com_W;
     r.com_residual_m = err.norm();
     if (r.com_residual_m < options.com_tolerance_m || r.iterations >= options.max_iterations ||
         !std::isfinite(r.com_residual_m)) {
       break;
     }
-    X_WB.translation() += options.gain * err;
+    if (!have_step) {
+      // The COM's Jacobian with respect to the waist position (world), the soles held.
+      have_step = true;
+      const Eigen::Matrix3d dL = leg_moment_jacobian(legs_[kRight], X_BL[kRight].data()) +
+                                 leg_moment_jacobian(legs_[kLeft], X_BL[kLeft].data());
+      const Eigen::Matrix3d J = Eigen::Matrix3d::Identity() + R_WB * dL * R_WB.transpose() / total_mass_kg_;
+      const Eigen::Matrix3d J_inv = J.inverse();
+      // A leg at its singularity gives no usable Jacobian: plain fixed-point steps then.
+      if (J_inv.allFinite() && (J_inv - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 10.0) step = J_inv;
+    }
+    X_WB.translation() += options.gain * (step * err);
     ++r.iterations;
   }
+  if (options.forward_state && legs_lumped_) {
+    forward(X_WB, q, state);
+    r.com_W = state.com_W;
+    r.com_residual_m = (com_des_W - r.com_W).norm();
+  }
   r.waist_position_W = X_WB.translation();
-  r.com_W = state.com_W;
   r.converged = r.com_residual_m < options.com_tolerance_m && r.leg[kRight].converged && r.leg[kLeft].converged;
   return r;
 }

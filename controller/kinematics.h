@@ -46,6 +46,12 @@ struct LegIkOptions {
   /// backwards (which position servos cannot follow and turn into a jerk of the foot).
   /// limit_hit / limit_mask / limit_joint then name the joints held at a limit by the last step.
   bool clamp_to_limits = false;
+  /// Start the Newton iterations from the closed-form solution when the leg has the structure it
+  /// needs (Kinematics::has_analytic_leg_ik) and the target is within the leg's reach; q_init then
+  /// only seeds the hip-yaw iteration and picks the knee's branch, and Newton usually finds itself
+  /// converged at iteration 0. Off, on a leg of another structure or for a target out of reach,
+  /// Newton starts from q_init.
+  bool analytic_start = true;
   /// Throws InputError naming the field, the value and the allowed range.
   void validate() const;
 };
@@ -70,8 +76,15 @@ struct LegIkStatus {
 struct WaistForComOptions {
   int max_iterations = 30;        ///< fixed-point iterations at most, [1, 1000]
   double com_tolerance_m = 1e-9;  ///< converged when |com_des - com| is below, (0, 1e-2]
-  /// Each iteration moves the waist by gain * (com_des - com), (0, 2].
+  /// Each iteration moves the waist by gain * J^-1 (com_des - com), (0, 2]. J is the Jacobian of
+  /// the COM with respect to the waist position with the soles held (com_jacobian), computed at
+  /// the first iterate; the identity when com_jacobian is off or it cannot be computed (a leg at
+  /// its singularity).
   double gain = 1.0;
+  bool com_jacobian = true;
+  /// On return `state` holds the forward kinematics of the returned posture. Off, `state` is only
+  /// scratch memory and the result's COM comes from the legs' chains and the cached upper body.
+  bool forward_state = true;
   LegIkOptions leg_ik;  ///< options of the two leg solves done in every iteration
   /// Throws InputError naming the field, the value and the allowed range.
   void validate() const;
@@ -98,6 +111,11 @@ struct KinematicsState {
   std::vector<Eigen::Isometry3d> X_WF;  ///< pose of every named frame in world, RobotModel::frames order
   Eigen::Vector3d com_W = Eigen::Vector3d::Zero();  ///< whole-body centre of mass in world, m
   double mass_kg = 0.0;                             ///< total mass, kg
+  /// Cache of solve_waist_for_com: mass times COM (kg m, waist frame) of the links outside the
+  /// legs, valid for the joint angles upper_q (only the non-leg entries are compared).
+  bool upper_valid = false;
+  JointAngles upper_q{};
+  Eigen::Vector3d upper_moment_B = Eigen::Vector3d::Zero();
 };
 
 /// The kinematic tree, precomputed once from a RobotModel (the "Model"). Immutable; all
@@ -134,6 +152,12 @@ class Kinematics {
   /// model's link offsets, so below 1 in every pose; HRP-2's leg hanging straight down is 0.946,
   /// turned sideways a straight leg reaches further).
   double leg_extension(int foot, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_WS) const;
+  /// Whether a foot's leg admits the closed-form IK (LegIkOptions::analytic_start): at the zero
+  /// pose, in waist axes, the joint axes are z, x, y, y, y, x (each of either sign); the hip roll
+  /// and pitch axes intersect (the hip point), so do the ankle pitch and roll axes (the ankle
+  /// point); the knee axis crosses the straight line from the hip point down to the ankle point,
+  /// between them. The yaw axis may be offset from the hip point.
+  bool has_analytic_leg_ik(int foot) const { return legs_[static_cast<std::size_t>(foot)].analytic.valid; }
   /// Total mass of the model, kg.
   double total_mass_kg() const { return total_mass_kg_; }
   /// Joint limits in kJointNames order, rad.
@@ -168,8 +192,17 @@ class Kinematics {
   /// The same Jacobian expressed in world axes for a waist held at X_WB (rows rotated by R_WB).
   LegJacobian leg_jacobian(int foot, const Eigen::Isometry3d& X_WB, const LegAngles& q_leg) const;
 
+  /// The closed-form leg IK (has_analytic_leg_ik must hold): the 6 angles that put the sole at
+  /// X_BS_target (waist frame), the hip yaw found by a scalar iteration seeded with q_init[0], the
+  /// knee's branch the one within its limits (or the one of q_init's sign). A target out of reach
+  /// (the hip-ankle distance beyond the straight or the folded knee) gives the straight (folded)
+  /// knee pointing at it and sets *in_reach false. Never clamps to the limits. Does not allocate.
+  LegAngles analytic_leg_ik(int foot, const Eigen::Isometry3d& X_BS_target, const LegAngles& q_init,
+                            bool* in_reach = nullptr) const;
+
   /// Leg inverse kinematics: the 6 angles q_out that put the foot's sole frame at X_WS_target
-  /// (world) for a waist at X_WB (world), by damped Newton started from q_init. The result is
+  /// (world) for a waist at X_WB (world), by damped Newton started from q_init (or from the
+  /// closed-form solution, LegIkOptions::analytic_start). The result is
   /// never clipped to the joint limits: the status reports violations (use clamp_leg). q_out may
   /// alias q_init. Does not allocate, never throws.
   LegIkStatus solve_leg_ik(int foot, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_WS_target,
@@ -180,11 +213,12 @@ class Kinematics {
                            JointAngles& q, const LegIkOptions& options = {}) const;
 
   /// Finds the waist position (world) that puts the whole-body COM at com_des_W, for the waist
-  /// orientation R_WB and both sole poses X_WS_right / X_WS_left given in world: fixed-point
-  /// iterations waist += gain * (com_des - com), re-solving both legs' IK each time, with the
-  /// chest, head and arms held at the angles in q. On entry q holds those angles and the legs'
-  /// warm start; on return the solved angles. `state` holds the forward kinematics of the
-  /// returned posture. Does not allocate, never throws.
+  /// orientation R_WB and both sole poses X_WS_right / X_WS_left given in world: iterations
+  /// waist += gain * J^-1 (com_des - com) (WaistForComOptions), re-solving both legs' IK each
+  /// time, with the chest, head and arms held at the angles in q. On entry q holds those angles and
+  /// the legs' warm start; on return the solved angles. `state` holds the forward kinematics of
+  /// the returned posture (WaistForComOptions::forward_state) and caches the upper body's mass
+  /// moment between calls. Does not allocate, never throws.
   WaistForComResult solve_waist_for_com(const Eigen::Vector3d& com_des_W, const Eigen::Matrix3d& R_WB,
                                         const Eigen::Isometry3d& X_WS_right, const Eigen::Isometry3d& X_WS_left,
                                         const Eigen::Vector3d& waist_position_guess_W, JointAngles& q,
@@ -233,16 +267,60 @@ class Kinematics {
     Eigen::Isometry3d X_AS = Eigen::Isometry3d::Identity();  ///< sole in the ankle link (last revolute's child)
     Eigen::Vector3d p_B_hip = Eigen::Vector3d::Zero();  ///< hip yaw joint origin in the waist, m
     double reach_m = 0.0;  ///< upper bound on |ankle origin - hip origin|, m
+    /// Mass (kg) and mass times COM (kg m, in the link's frame) of each chain link, with the links
+    /// fixed to it that are not on the chain.
+    std::array<double, kMaxLegChain> chain_mass_kg{};
+    std::array<Eigen::Vector3d, kMaxLegChain> chain_moment{};
+    /// Geometry of the closed-form IK, all at the zero pose in the waist frame (see
+    /// has_analytic_leg_ik). With signed angles t_i = sign[i] * q_i the sole's rotation is
+    /// Rz(t0) Rx(t1) Ry(t2 + t3 + t4) Rx(t5) R_BS0.
+    struct Analytic {
+      bool valid = false;
+      std::array<double, 6> sign{};  ///< +1 or -1: joint i's axis is sign[i] times its waist axis
+      Eigen::Vector3d yaw_point = Eigen::Vector3d::Zero();  ///< a point of the hip yaw axis, m
+      Eigen::Vector3d hip = Eigen::Vector3d::Zero();        ///< hip roll/pitch intersection, m
+      Eigen::Matrix3d R_BS0 = Eigen::Matrix3d::Identity();  ///< sole rotation
+      Eigen::Vector3d ankle_in_sole = Eigen::Vector3d::Zero();  ///< ankle point in the sole frame, m
+      double thigh_m = 0.0;  ///< hip point to knee axis, m
+      double shank_m = 0.0;  ///< knee axis to ankle point, m
+      Eigen::Vector2d down = Eigen::Vector2d::Zero();  ///< unit (x, z) direction from hip to ankle
+    } analytic;
   };
 
   /// X_PL of link `link` for joint angle q (rad; ignored for fixed joints).
   Eigen::Isometry3d joint_transform(int link, double q) const;
   /// Pose of a leg's chain links in the waist for q_leg; fills X_BL[0..chain_length).
   void leg_chain(const LegData& leg, const LegAngles& q_leg, Eigen::Isometry3d* X_BL) const;
+  /// The leg Jacobian (as leg_jacobian_in_waist) from the chain poses leg_chain gave and X_BS.
+  LegJacobian leg_jacobian_of_chain(const LegData& leg, const Eigen::Isometry3d* X_BL, const Eigen::Isometry3d& X_BS) const;
+  /// solve_leg_ik for a target X_BT in the waist frame; X_BL (kMaxLegChain entries) receives the
+  /// chain's poses at the returned angles.
+  LegIkStatus solve_leg_in_waist(int foot, const Eigen::Isometry3d& X_BT, const LegAngles& q_init, LegAngles& q_out,
+                                 const LegIkOptions& options, Eigen::Isometry3d* X_BL) const;
+  /// Mass times COM (kg m, waist frame) of a leg's links from its chain poses.
+  Eigen::Vector3d leg_moment(const LegData& leg, const Eigen::Isometry3d* X_BL) const;
+  /// d(leg_moment)/d(waist position), both in waist axes, with the sole held (3x3, kg).
+  Eigen::Matrix3d leg_moment_jacobian(const LegData& leg, const Eigen::Isometry3d* X_BL) const;
+  /// Mass times COM (kg m, waist frame) of the links outside the legs for the angles q, cached
+  /// in state (whose X_WL it uses as scratch).
+  const Eigen::Vector3d& upper_moment(const JointAngles& q, KinematicsState& state) const;
+  /// Fills leg.analytic when the leg has the structure of has_analytic_leg_ik.
+  void derive_analytic_leg(LegData& leg) const;
+  /// The hip yaw the closed form gives for a guessed hip yaw t0 (signed, see LegData::Analytic),
+  /// with the other 5 signed angles in t; R_des and p_ankle are the target's rotation (times
+  /// R_BS0^T) and ankle point in the waist frame.
+  double analytic_leg_pass(const LegData::Analytic& g, double t0, const Eigen::Matrix3d& R_des,
+                           const Eigen::Vector3d& p_ankle, double knee_branch, std::array<double, 6>& t,
+                           bool& in_reach) const;
 
   std::vector<LinkData> links_;
   std::vector<FrameData> frames_;
   std::array<LegData, 2> legs_;
+  /// Links outside the legs' subtrees, parents first (the waist, 0, not included).
+  std::vector<int> upper_links_;
+  /// Every link of a leg's subtree is on the chain or fixed to a chain link, so the legs' mass
+  /// follows from the chains alone (else solve_waist_for_com runs forward() in every iteration).
+  bool legs_lumped_ = true;
   int imu_frame_ = -1;
   double total_mass_kg_ = 0.0;
   JointAngles lower_rad_{};

@@ -50,6 +50,7 @@ WaistForComOptions waist_options(const ControllerParams& p) {
   o.leg_ik.rotation_tolerance_rad = 1e-10;
   o.leg_ik.max_iterations = 20;
   o.leg_ik.clamp_to_limits = p.ik_clamp_to_limits;
+  o.forward_state = false;  // the controller reads only the angles and the COM
   return o;
 }
 
@@ -123,6 +124,7 @@ void WalkingController::initialise(const SensorFrame& s) {
   const InitialPose pose = estimator_.initialise(s);
   planned_soles_m_ = pose.soles_m;
   waist_position_m_ = pose.waist_m;
+  ik_com_m_ = pose.com_m;
   initial_com_z_m_ = pose.com_m.z();
   q_command_.q_des_rad = s.q_rad;
   pattern_.start(pose.com_m.head<2>());
@@ -244,9 +246,11 @@ WaistForComResult WalkingController::solve_whole_body(double t_s, const PatternG
   com_command_m_ = Eigen::Vector3d(pg.ref_cog_m.x(), pg.ref_cog_m.y(), com_z);
   const RollPitch& posture = stabilizer_.posture_rad();
   const Eigen::Matrix3d R_WB = roll_pitch(posture[0], posture[1]);
-  const WaistForComResult ik = kin_.solve_waist_for_com(com_command_m_, R_WB, X_WS[kRight], X_WS[kLeft], waist_position_m_,
+  const Eigen::Vector3d waist_guess = waist_position_m_ + (com_command_m_ - ik_com_m_);
+  const WaistForComResult ik = kin_.solve_waist_for_com(com_command_m_, R_WB, X_WS[kRight], X_WS[kLeft], waist_guess,
                                                         q_command_.q_des_rad, kin_state_, waist_options_);
   waist_position_m_ = ik.waist_position_W;
+  ik_com_m_ = ik.com_W;
   if (!ik.converged) ++ik_failures_;
   return ik;
 }

@@ -113,6 +113,9 @@ class WalkingController {
   double ground_z_m_ = 0.0;  ///< smoothed height of the stance soles (COG height reference)
   Eigen::Vector3d waist_position_m_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d com_command_m_ = Eigen::Vector3d::Zero();
+  /// The COM the last whole-body IK reached (world, m): the waist guess of the next one moves by
+  /// the COM's change from it.
+  Eigen::Vector3d ik_com_m_ = Eigen::Vector3d::Zero();
   JointCommand q_command_;
   std::uint32_t ik_failures_ = 0;
   ConvexPolygon support_;

@@ -14,9 +14,11 @@
 #include <cstdio>
 #include <memory>
 #include <cstdlib>
+#include <fstream>
 #include <map>
 #include <new>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "base/input_error.h"
@@ -381,6 +383,179 @@ TEST(KinematicsHrp2, LegIkClampedToLimitsGivesTheStraightLegForAnOutOfReachTarge
   }
 }
 
+/// The outcome of a leg solve reduced to what callers act on.
+void expect_same_flags(const LegIkStatus& a, const LegIkStatus& b, const std::string& what) {
+  EXPECT_EQ(a.converged, b.converged) << what;
+  EXPECT_EQ(a.unreachable, b.unreachable) << what;
+  EXPECT_EQ(a.limit_hit, b.limit_hit) << what;
+  EXPECT_EQ(a.limit_mask, b.limit_mask) << what;
+  EXPECT_EQ(a.limit_joint, b.limit_joint) << what;
+}
+
+// The closed-form leg IK against forward kinematics and against the Newton solver started from a
+// posture away from the solution, on random reachable targets of both legs with the hip yaw
+// turned both ways (the yaw axis is offset from the hip point, so the yaw iteration is exercised).
+TEST(KinematicsHrp2, AnalyticLegIkMatchesForwardKinematicsAndNewton) {
+  const RobotModel model = load_urdf_file(kHrp2);
+  const Kinematics kin(model);
+  ASSERT_TRUE(kin.has_analytic_leg_ik(kRight));
+  ASSERT_TRUE(kin.has_analytic_leg_ik(kLeft));
+  KinematicsState st = kin.make_state();
+  LegIkOptions newton;
+  newton.analytic_start = false;
+  std::mt19937 rng(31);
+  double worst_pose = 0.0, worst_angle = 0.0;
+  int nonzero_yaw = 0, newton_steps = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int foot = trial % 2;
+    const LegAngles q_goal = random_leg(kin, foot, rng);
+    nonzero_yaw += std::abs(q_goal[0]) > 0.05 ? 1 : 0;
+    const Eigen::Isometry3d X_BS = kin.sole_in_waist(foot, q_goal);
+    // Seeded with the half-sitting leg (yaw 0) and with the goal's yaw off by 0.3 rad.
+    LegAngles seed = Kinematics::leg_of(foot, half_sitting_posture());
+    if (trial % 4 >= 2) seed[0] = q_goal[0] + 0.3;
+    const LegAngles q = kin.analytic_leg_ik(foot, X_BS, seed);
+    const Eigen::Isometry3d X = kin.sole_in_waist(foot, q);
+    worst_pose = std::max(worst_pose, pose_error(X, X_BS));
+    for (int i = 0; i < 6; ++i) worst_angle = std::max(worst_angle, std::abs(q[static_cast<std::size_t>(i)] - q_goal[static_cast<std::size_t>(i)]));
+    // The same target through the whole-body forward kinematics and a moved waist.
+    const Eigen::Isometry3d X_WB = random_pose(rng, 1.0, 1.0);
+    JointAngles q_all = half_sitting_posture();
+    Kinematics::set_leg(foot, q_goal, q_all);
+    kin.forward(X_WB, q_all, st);
+    const Eigen::Isometry3d X_WS = kin.frame_pose(st, kin.sole_frame(foot));
+    LegAngles a{}, b{};
+    const LegIkStatus sa = kin.solve_leg_ik(foot, X_WB, X_WS, Kinematics::leg_of(foot, half_sitting_posture()), a);
+    const LegIkStatus sb = kin.solve_leg_ik(foot, X_WB, X_WS, Kinematics::leg_of(foot, half_sitting_posture()), b, newton);
+    ASSERT_TRUE(sa.converged) << "trial " << trial;
+    ASSERT_TRUE(sb.converged) << "trial " << trial;
+    newton_steps += sa.iterations;
+    expect_same_flags(sa, sb, "trial " + std::to_string(trial));
+    for (int i = 0; i < 6; ++i) EXPECT_NEAR(a[static_cast<std::size_t>(i)], b[static_cast<std::size_t>(i)], 1e-9) << "trial " << trial;
+  }
+  EXPECT_LT(worst_pose, 1e-12);
+  EXPECT_LT(worst_angle, 1e-9);
+  EXPECT_GT(nonzero_yaw, 200);
+  // Started from the closed form, Newton finds itself converged at once.
+  EXPECT_EQ(newton_steps, 0);
+}
+
+// Unreachable targets, targets beyond the joint limits and targets the clamped solver holds at a
+// limit give the same status flags whether Newton starts from the closed form or from q_init
+// (targets out of the leg's reach take the same path; clamped, the closed form may lead to a
+// closer local optimum).
+TEST(KinematicsHrp2, AnalyticStartKeepsTheStatusFlags) {
+  const RobotModel model = load_urdf_file(kHrp2);
+  const Kinematics kin(model);
+  KinematicsState st = kin.make_state();
+  LegIkOptions clamped;
+  clamped.clamp_to_limits = true;
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int flagged = 0, clamped_better = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int foot = trial % 2;
+    const int first = foot == kRight ? JointIndex::kRightLeg : JointIndex::kLeftLeg;
+    JointAngles q_goal = half_sitting_posture();
+    LegAngles leg = random_leg(kin, foot, rng);
+    const int kind = (trial / 2) % 4;
+    if (kind == 1) {  // one joint beyond its limit by up to 0.2 rad (the knee not: that is a branch)
+      const int j = std::array<int, 5>{0, 1, 2, 4, 5}[static_cast<std::size_t>(trial / 8 % 5)];
+      const std::size_t a = static_cast<std::size_t>(first + j);
+      leg[static_cast<std::size_t>(j)] = (u(rng) > 0 ? kin.upper_limits_rad()[a] + 0.02 + 0.18 * std::abs(u(rng))
+                                                     : kin.lower_limits_rad()[a] - 0.02 - 0.18 * std::abs(u(rng)));
+    }
+    Kinematics::set_leg(foot, leg, q_goal);
+    kin.forward(Eigen::Isometry3d::Identity(), q_goal, st);
+    Eigen::Isometry3d target = kin.frame_pose(st, kin.sole_frame(foot));
+    if (kind == 2) {  // straight leg pushed out of reach by 1 to 50 mm
+      JointAngles q_straight = half_sitting_posture();
+      for (int i = 0; i < 6; ++i) q_straight[static_cast<std::size_t>(first + i)] = i == 0 ? 0.2 * u(rng) : 0.0;
+      kin.forward(Eigen::Isometry3d::Identity(), q_straight, st);
+      target = kin.frame_pose(st, kin.sole_frame(foot));
+      target.translation().z() -= 0.001 + 0.049 * std::abs(u(rng));
+    } else if (kind == 3) {  // far out of reach
+      target.translation() += Eigen::Vector3d(0.0, 0.0, -1.0 - std::abs(u(rng)));
+    }
+    const LegAngles q_init = Kinematics::leg_of(foot, half_sitting_posture());
+    for (const bool clamp : {false, true}) {
+      LegIkOptions with = clamp ? clamped : LegIkOptions{};
+      LegIkOptions without = with;
+      without.analytic_start = false;
+      LegAngles a{}, b{};
+      const LegIkStatus sa = kin.solve_leg_ik(foot, Eigen::Isometry3d::Identity(), target, q_init, a, with);
+      const LegIkStatus sb = kin.solve_leg_ik(foot, Eigen::Isometry3d::Identity(), target, q_init, b, without);
+      const std::string what = "trial " + std::to_string(trial) + " kind " + std::to_string(kind) + (clamp ? " clamped" : "");
+      flagged += (sa.limit_hit || sa.unreachable || !sa.converged) ? 1 : 0;
+      // Held at the limits, the clamped solver stops at a local optimum that depends on where it
+      // starts: from the closed form it may end closer to the target, with fewer joints held.
+      const bool better = clamp && !sa.converged && sa.position_residual_m < sb.position_residual_m - 1e-6 &&
+                          (sa.limit_mask & ~sb.limit_mask) == 0;
+      if (better) {
+        ++clamped_better;
+        continue;
+      }
+      expect_same_flags(sa, sb, what);
+      if (sa.converged && sb.converged) {
+        for (int i = 0; i < 6; ++i) EXPECT_NEAR(a[static_cast<std::size_t>(i)], b[static_cast<std::size_t>(i)], 1e-9) << what;
+      } else {
+        EXPECT_NEAR(sa.position_residual_m, sb.position_residual_m, 1e-6) << what;
+      }
+    }
+  }
+  EXPECT_GT(flagged, 150);
+  EXPECT_LE(clamped_better, 4);
+  RecordProperty("clamped_closer_from_the_closed_form", clamped_better);
+}
+
+// A leg whose knee axis is off the hip-ankle line (the right knee moved 2 cm forward) has no
+// closed form: that leg falls back to Newton from q_init (bit-identical results with and without
+// analytic_start), the other leg keeps it. The test biped's legs (tilted yaw axis, offset knee)
+// fall back too.
+TEST(KinematicsModel, LegOfAnotherStructureFallsBackToNewton) {
+  std::ifstream in(kHrp2);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  const std::size_t knee = xml.find("<joint name=\"R_KNEE\"");
+  ASSERT_NE(knee, std::string::npos);
+  const std::string origin = "<origin xyz=\"0 0 -0.3\"";
+  const std::size_t at = xml.find(origin, knee);
+  ASSERT_NE(at, std::string::npos);
+  xml.replace(at, origin.size(), "<origin xyz=\"0.02 0 -0.3\"");
+  const std::string path = ::testing::TempDir() + "/hrp2_offset_knee.urdf";
+  std::ofstream(path) << xml;
+  const RobotModel model = load_urdf_file(path);
+  const Kinematics kin(model);
+  EXPECT_FALSE(kin.has_analytic_leg_ik(kRight));
+  EXPECT_TRUE(kin.has_analytic_leg_ik(kLeft));
+  const Kinematics test_biped(load_urdf_file(kTestBiped));
+  EXPECT_FALSE(test_biped.has_analytic_leg_ik(kRight));
+  EXPECT_FALSE(test_biped.has_analytic_leg_ik(kLeft));
+
+  LegIkOptions newton;
+  newton.analytic_start = false;
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int foot = trial % 2;
+    const LegAngles q_goal = random_leg(kin, foot, rng);
+    const Eigen::Isometry3d X_BS = kin.sole_in_waist(foot, q_goal);
+    const LegAngles q_init = Kinematics::leg_of(foot, half_sitting_posture());
+    LegAngles a{}, b{};
+    const LegIkStatus sa = kin.solve_leg_ik(foot, Eigen::Isometry3d::Identity(), X_BS, q_init, a);
+    const LegIkStatus sb = kin.solve_leg_ik(foot, Eigen::Isometry3d::Identity(), X_BS, q_init, b, newton);
+    EXPECT_TRUE(sa.converged) << "trial " << trial;
+    EXPECT_LT(pose_error(kin.sole_in_waist(foot, a), X_BS), 1e-9) << "trial " << trial;
+    if (foot == kRight) {
+      EXPECT_EQ(a, b) << "trial " << trial;
+      EXPECT_EQ(sa.iterations, sb.iterations) << "trial " << trial;
+      EXPECT_GT(sa.iterations, 0) << "trial " << trial;
+    } else {
+      EXPECT_EQ(sa.iterations, 0) << "trial " << trial;
+    }
+  }
+}
+
 // leg_extension is the hip-to-ankle distance over a fixed reach: the ratio between two poses is
 // the ratio of the distances forward kinematics gives, and the straight leg is just below 1.
 TEST_P(KinematicsTest, LegExtensionIsTheHipToAnkleDistanceOverTheReach) {
@@ -452,6 +627,54 @@ TEST_P(KinematicsTest, WaistForComPutsComOnTarget) {
     EXPECT_LT((r.com_W - check.com_W).norm(), 1e-12);
   }
   RecordProperty("worst_waist_iterations", worst_iterations);
+}
+
+// The waist step through the COM Jacobian reaches the posture the plain fixed-point iterations
+// reach (to the COM tolerance), in fewer iterations; without forward_state the same angles and
+// waist come out, and the COM from the legs' chains and the cached upper body is the one forward
+// kinematics gives.
+TEST_P(KinematicsTest, WaistForComJacobianStepAgreesWithFixedPoint) {
+  const Kinematics& kin = *kin_;
+  KinematicsState st = kin.make_state();
+  const JointAngles q_half = half_sitting_posture();
+  kin.forward(Eigen::Isometry3d::Identity(), q_half, st);
+  const Eigen::Isometry3d X_WS_r = kin.frame_pose(st, kin.sole_frame(kRight));
+  const Eigen::Isometry3d X_WS_l = kin.frame_pose(st, kin.sole_frame(kLeft));
+  const Eigen::Vector3d com0 = st.com_W;
+  WaistForComOptions fixed_point;
+  fixed_point.com_jacobian = false;
+  fixed_point.max_iterations = 200;
+  WaistForComOptions no_state;
+  no_state.forward_state = false;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int iterations_jacobian = 0, iterations_fixed = 0;
+  KinematicsState scratch = kin.make_state();
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::Vector3d com_des = com0 + Eigen::Vector3d(0.04 * u(rng), 0.05 * u(rng), -0.03 + 0.02 * u(rng));
+    const Eigen::Matrix3d R_WB = Eigen::AngleAxisd(0.05 * u(rng), Eigen::Vector3d::UnitX()).toRotationMatrix() *
+                                 Eigen::AngleAxisd(0.05 * u(rng), Eigen::Vector3d::UnitY()).toRotationMatrix();
+    JointAngles q = q_half;
+    q[JointIndex::kRightArm] += 0.3 * u(rng);
+    JointAngles q_fp = q, q_ns = q;
+    const WaistForComResult a = kin.solve_waist_for_com(com_des, R_WB, X_WS_r, X_WS_l, Eigen::Vector3d::Zero(), q, st);
+    const WaistForComResult b =
+        kin.solve_waist_for_com(com_des, R_WB, X_WS_r, X_WS_l, Eigen::Vector3d::Zero(), q_fp, st, fixed_point);
+    const WaistForComResult c =
+        kin.solve_waist_for_com(com_des, R_WB, X_WS_r, X_WS_l, Eigen::Vector3d::Zero(), q_ns, scratch, no_state);
+    ASSERT_TRUE(a.converged) << "trial " << trial;
+    ASSERT_TRUE(b.converged) << "trial " << trial;
+    ASSERT_TRUE(c.converged) << "trial " << trial;
+    iterations_jacobian += a.iterations;
+    iterations_fixed += b.iterations;
+    EXPECT_LT((a.waist_position_W - b.waist_position_W).norm(), 1e-6) << "trial " << trial;
+    EXPECT_EQ(a.waist_position_W, c.waist_position_W) << "trial " << trial;
+    EXPECT_EQ(q, q_ns) << "trial " << trial;
+    EXPECT_LT((a.com_W - c.com_W).norm(), 1e-12) << "trial " << trial;
+  }
+  EXPECT_LT(iterations_jacobian, iterations_fixed);
+  RecordProperty("waist_iterations_jacobian", iterations_jacobian);
+  RecordProperty("waist_iterations_fixed_point", iterations_fixed);
 }
 
 TEST_P(KinematicsTest, NoHeapAllocationPerTick) {
