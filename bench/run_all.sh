@@ -36,8 +36,8 @@ run bench_tune --repeats 3
 ((quick)) || run bench_memory
 
 echo
-echo "| figure | value | command |"
-echo "| --- | --- | --- |"
+echo "| figure | value | target | command |"
+echo "| --- | --- | --- | --- |"
 # Lines: CMD=<command>\t<figure> key=value key=value ...
 awk -F'\t' 'BEGIN {
   title["sim_rtf"] = "simulation speed standing, sim s per wall s"
@@ -49,6 +49,14 @@ awk -F'\t' 'BEGIN {
   title["sweep_throughput"] = "sweep throughput, --jobs N against --jobs 1"
   title["log_options"] = "flat walk log written again (kB per simulated s, writer CPU ms per simulated s)"
   title["tune"] = "biped tune thresholds over probe logs (paper_2cm / paper_3cm, noise seeds 101-105), best wall s"
+  # Targets of issue 32 (and of the issues before it for the recorder and memory).
+  target["sim_rtf"] = ">= 25 locked standing"
+  target["tick_us"] = "median <= 10, p99 <= 25 (locked)"
+  target["walk_rtf"] = ">= 0.9 of bare stepping"
+  target["recorder"] = "<= 250 kB per s (locked), overhead < 5 %"
+  target["replay"] = ">= 400 on the flat walk"
+  target["memory"] = "< 100 MB"
+  target["sweep_throughput"] = "wall within 1.1x of walk CPU time / cores"
 }
 {
   cmd = substr($1, 5); n = split($2, w, " "); fig = w[1]; tags = ""; vals = ""
@@ -58,5 +66,5 @@ awk -F'\t' 'BEGIN {
     else vals = vals (vals ? ", " : "") kv[1] " " kv[2]
   }
   label = ((fig in title) ? title[fig] : fig) (tags ? " (" tags ")" : "")
-  printf "| %s | %s | `%s` |\n", label, vals, cmd
+  printf "| %s | %s | %s | `%s` |\n", label, vals, ((fig in target) ? target[fig] : ""), cmd
 }' "$out"
