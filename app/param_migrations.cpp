@@ -98,6 +98,18 @@ const std::vector<ParamMigration>& param_migrations() {
             "the controller runs its attitude filter on the logged gyro and accelerometer (the log's sensor "
             "frames carry the simulator's attitude, which this build does not read)"},
        }},
+      {3,
+       "two additions beyond the paper that changed no walk in the paired sweeps were removed (issue 29, item 4: "
+       "docs/experiments.md): the rise-wait limit and the clamped leg IK",
+       {},
+       {},
+       {},
+       {
+           {"controller.clearance.rise_wait_max_extension", "1",
+            "a lower foot waits to rise to the stance height however stretched its leg"},
+           {"controller.ik_clamp_to_limits", "false",
+            "the leg IK is not clamped to the joint limits"},
+       }},
   };
   return steps;
 }
@@ -111,6 +123,17 @@ std::string current_name(std::string key) {
     }
   }
   return key;
+}
+
+// The value this build behaves as for a key (named as now) a version removed; "" for a key no
+// version removed.
+std::string removed_as(const std::string& key) {
+  for (const ParamMigration& step : param_migrations()) {
+    for (const KeyRemoved& r : step.removed) {
+      if (r.key == key) return r.same_as;
+    }
+  }
+  return "";
 }
 }  // namespace
 
@@ -146,6 +169,8 @@ std::vector<std::string> migrate_params(ParamSet& params, int version, const std
       if (params.has(a.key)) continue;
       params.add(a.key, a.value,
                  "the value before " + a.key + " existed (parameter schema version " + to + "), " + from_log);
+      // A key a later version removed, with the value this build behaves as: nothing to note.
+      if (removed_as(current_name(a.key)) == a.value) continue;
       std::string now = "?";
       for (const params::Description& d : declared_params()) {
         if (d.key == current_name(a.key)) now = d.value_text;

@@ -96,8 +96,6 @@ class ReactiveSwing {
   const Eigen::Vector3d& command_m() const { return command_m_; }
   /// No landing at the planned end: the swing descends one more tick (eq. (15)).
   void extend_one_tick() { swing_.extend_one_tick(); }
-  /// A foot rising out of a hole stops waiting to move forward (its leg is out of reach).
-  void end_horizontal_wait() { swing_.end_horizontal_wait(); }
   const Eigen::Vector3d& admittance_m(int foot) const { return feet_[static_cast<std::size_t>(foot)].x_c; }
   const ContactDetector& detector(int foot) const { return feet_[static_cast<std::size_t>(foot)].detector; }
   /// What `foot`'s detector was given on the last react().

@@ -228,12 +228,6 @@ class SwingFootGenerator {
   /// are tracking follow it from their current state.
   void set_target(const Eigen::Vector3d& target_m);
 
-  /// True while the horizontal axes wait for the foot to rise to the step's
-  /// horizontal_start_height_m (they have not moved yet).
-  bool waiting_to_rise() const { return holds_for_rise(state_.velocity_m_s.x()) && holds_for_rise(state_.velocity_m_s.y()); }
-  /// Ends that wait: the horizontal axes track the landing target from the next advance on.
-  void end_horizontal_wait() { step_.horizontal_start_height_m = -std::numeric_limits<double>::infinity(); }
-
   /// Current desired sole state.
   const SoleState& state() const { return state_; }
   /// Time of the current desired state (s).

@@ -42,14 +42,13 @@ PatternPlannerParams planner_params(const ControllerParams& p, const FootGeometr
   return pp;
 }
 
-WaistForComOptions waist_options(const ControllerParams& p) {
+WaistForComOptions waist_options() {
   WaistForComOptions o;
   o.com_tolerance_m = 1e-7;
   o.max_iterations = 20;
   o.leg_ik.position_tolerance_m = 1e-10;
   o.leg_ik.rotation_tolerance_rad = 1e-10;
   o.leg_ik.max_iterations = 20;
-  o.leg_ik.clamp_to_limits = p.ik_clamp_to_limits;
   o.forward_state = false;  // the controller reads only the angles and the COM
   return o;
 }
@@ -64,7 +63,7 @@ WalkingController::WalkingController(const RobotModel& model, const ControllerPa
       kin_(model),
       kin_state_(kin_.make_state()),
       geometry_(FootGeometry::of(model)),
-      waist_options_(waist_options(params_)),
+      waist_options_(waist_options()),
       estimator_(estimator_params(params_), kin_, geometry_),
       pattern_(planner_params(params_, geometry_)),
       reactive_(params_.reactive, params_.release, params_.clearance, params_.swing, geometry_, params_.pattern.gravity_m_s2,
@@ -203,21 +202,10 @@ ConvexPolygon WalkingController::support_polygon() const {
 
 std::array<Eigen::Isometry3d, 2> WalkingController::sole_targets(double t_s) {
   std::array<Eigen::Isometry3d, 2> X_WS;
-  const RollPitch& posture = stabilizer_.posture_rad();
   for (int f = 0; f < 2; ++f) {
     const std::size_t fi = static_cast<std::size_t>(f);
     Eigen::Vector3d p = planned_soles_m_[fi];
     if (schedule_.swing_foot() == f && reactive_.swing_mode() != FootMode::kTouchdown) {
-      const double max_extension = params_.clearance.rise_wait_max_extension;
-      if (params_.clearance.enabled && reactive_.swing().waiting_to_rise() && max_extension < 1.0) {
-        // A foot rising out of a hole waits to move forward only while its leg can still reach.
-        Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-        X_WB.linear() = roll_pitch(posture[0], posture[1]);
-        X_WB.translation() = waist_position_m_;
-        Eigen::Isometry3d X_S = Eigen::Isometry3d::Identity();
-        X_S.translation() = reactive_.swing().state().position_m;
-        if (kin_.leg_extension(f, X_WB, X_S) > max_extension) reactive_.end_horizontal_wait();
-      }
       p = reactive_.advance(f, t_s);
     }
     p.z() += (f == kRight ? 0.5 : -0.5) * stabilizer_.force_difference_m();

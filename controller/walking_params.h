@@ -208,14 +208,13 @@ struct ReleaseParams {
 
 /// Addition beyond the paper: the swing clears what the feet stand on. A swing comes down to
 /// where the feet found the ground, its apex clears the stance foot and a lower foot rises to
-/// that height before it moves forward (while its leg can reach), and a foot that landed in front
+/// that height before it moves forward, and a foot that landed in front
 /// of an obstacle clears it on its next swing.
 struct ClearanceParams {
   bool enabled = true;
   bool landing_height_from_feet = true;
   bool rise_to_stance_height = true;
   double rise_to_stance_margin_m = 0.003;
-  double rise_wait_max_extension = 0.95;
   double obstacle_clearance_m = 0.02;
 
   template <class V>
@@ -231,9 +230,6 @@ struct ClearanceParams {
     v("rise_to_stance_height", p.rise_to_stance_height,
       "the apex clears the stance foot too, and a lower foot rises to it before moving forward; false: forward at once");
     v("rise_to_stance_margin_m", p.rise_to_stance_margin_m, {0.0, 0.1}, "that rise only for a foot more than this below the stance foot");
-    v("rise_wait_max_extension", p.rise_wait_max_extension, {0.5, 1.0},
-      "that rise waits only while the swing leg's extension (hip-ankle distance / reach) is below this; 1: no limit",
-      Unit{"fraction of reach"});
     v("obstacle_clearance_m", p.obstacle_clearance_m, {0.0, 0.2},
       "after landing in front of an obstacle, the next swing rises to where it let go and its apex is this much higher "
       "(with swing_replan)");
@@ -370,7 +366,6 @@ struct ControllerParams {
   double zmp_forward_offset_m = 0.01;
   double zmp_inward_offset_m = 0.005;
   double support_margin_m = 0.01;
-  bool ik_clamp_to_limits = true;
   /// pattern.com_height_m is com_height_m (set where the parameters are bound).
   PatternGeneratorParams pattern;
   SwingParams swing;
@@ -416,8 +411,6 @@ struct ControllerParams {
     v("zmp_forward_offset_m", p.zmp_forward_offset_m, {-0.1, 0.1}, "planned ZMP this far ahead of the ankle, in the sole frame");
     v("zmp_inward_offset_m", p.zmp_inward_offset_m, {-0.05, 0.05}, "... and this far from it toward the other foot");
     v("support_margin_m", p.support_margin_m, {0.0, 0.05}, "support polygon shrunk by this from the sole edges");
-    v("ik_clamp_to_limits", p.ik_clamp_to_limits,
-      "the leg IK keeps every joint within its limits (out of reach: knee straight); false: unclamped");
     v.group("pattern", p.pattern, "pattern generator (controller/pattern_generator.h)");
     v.group("swing", p.swing, "swing-foot trajectory (controller/swing_trajectory.h)");
     v.group("rolling", p.rolling, "foot rolling, eqs. (6)-(7); both 0: flat feet");

@@ -31,8 +31,6 @@ controller:
   zmp_inward_offset_m: 0.005
   # support polygon shrunk by this from the sole edges  (m, [0, 0.05])
   support_margin_m: 0.01
-  # the leg IK keeps every joint within its limits (out of reach: knee straight); false: unclamped
-  ik_clamp_to_limits: true
   pattern:  # pattern generator (controller/pattern_generator.h)
     # magnitude of the fast pole of the ZMP feedback: poles {-w, -w, -this}  (1/s, [0.1, 1000])
     feedback_fast_pole_per_s: 50.0
@@ -171,8 +169,6 @@ controller:
     rise_to_stance_height: true
     # that rise only for a foot more than this below the stance foot  (m, [0, 0.1])
     rise_to_stance_margin_m: 0.003
-    # that rise waits only while the swing leg's extension (hip-ankle distance / reach) is below this; 1: no limit  (fraction of reach, [0.5, 1])
-    rise_wait_max_extension: 0.95
     # after landing in front of an obstacle, the next swing rises to where it let go and its apex is this much higher (with swing_replan)  (m, [0, 0.2])
     obstacle_clearance_m: 0.02
   landing:  # addition: the landing phase after an off-plan landing, reaching down

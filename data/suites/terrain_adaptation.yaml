@@ -1,5 +1,5 @@
-# The additions beyond the paper that adapt the controller to unseen terrain, each switched off
-# alone at today's defaults, paired with the method on the same cases: the terrain scenarios they
+# The additions beyond the paper that adapt the controller to unseen terrain (two that changed no
+# walk were removed: docs/experiments.md), each switched off alone at today's defaults, paired with the method on the same cases: the terrain scenarios they
 # were found on, with sensor noise, and tuning fields. (The closed-loop tests once pinned such
 # contrasts to single seeds and to the settings of the time they were found; they are measured
 # here instead.)
@@ -24,10 +24,6 @@ variants:
     set: {controller.off_plan.damping_nms_rad: inherit, controller.off_plan.tilt_rad: 0}
   - name: centre_pivot                    # a landing sole turned about its centre, not where it rests
     set: {controller.landing.edge_pivot: false}
-  - name: no_rise_wait_limit
-    set: {controller.clearance.rise_wait_max_extension: 1}
-  - name: no_ik_clamp
-    set: {controller.ik_clamp_to_limits: false}
 cases:
   - generator: scenarios
     name: terrain

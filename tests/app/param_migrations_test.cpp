@@ -29,6 +29,17 @@ std::string current_name(std::string key) {
   return key;
 }
 
+// The value this build behaves as for a key (named as now) a later version removed; "" for one no
+// version removed.
+std::string removed_as(const std::string& key) {
+  for (const ParamMigration& step : param_migrations()) {
+    for (const KeyRemoved& r : step.removed) {
+      if (r.key == key) return r.same_as;
+    }
+  }
+  return "";
+}
+
 // The name a key of now had in parameter schema version 0 and 1 (before the renames of step 1).
 std::string version_0_name(const std::string& key) {
   for (const KeyRenamed& r : param_migrations()[1].renamed) {
@@ -65,6 +76,16 @@ TEST(ParamMigrations, AreConsecutiveStepsUpToThisBuildsVersionOnDeclaredKeys) {
     EXPECT_EQ(steps[i].from, static_cast<int>(i));
     EXPECT_FALSE(steps[i].summary.empty());
     for (const KeyAdded& a : steps[i].added) {
+      if (!removed_as(current_name(a.key)).empty()) {
+        // Added, then removed by a later version with the value it was added with: a log lacking
+        // it is read without it and without a note.
+        EXPECT_FALSE(is_declared(current_name(a.key))) << a.key;
+        EXPECT_EQ(removed_as(current_name(a.key)), a.value) << a.key;
+        ParamSet old_log = without({});
+        EXPECT_TRUE(migrate_params(old_log, steps[i].from, "old.mcap").empty()) << a.key;
+        EXPECT_FALSE(old_log.has(current_name(a.key))) << a.key;
+        continue;
+      }
       EXPECT_TRUE(is_declared(current_name(a.key))) << a.key;
       // The value it gives binds: an older log lacking only this key is read without error.
       ParamSet old_log = without({a.key});
@@ -72,9 +93,11 @@ TEST(ParamMigrations, AreConsecutiveStepsUpToThisBuildsVersionOnDeclaredKeys) {
       EXPECT_EQ(old_log.value_text(current_name(a.key)), a.value);
       EXPECT_NO_THROW(bind_controller_params(old_log)) << a.key;
     }
-    for (const ValueRewritten& r : steps[i].rewritten) EXPECT_TRUE(is_declared(current_name(r.key))) << r.key;
+    for (const ValueRewritten& r : steps[i].rewritten) {
+      EXPECT_TRUE(is_declared(current_name(r.key)) || !removed_as(current_name(r.key)).empty()) << r.key;
+    }
     for (const KeyRenamed& r : steps[i].renamed) {
-      EXPECT_TRUE(is_declared(r.to)) << r.to;
+      EXPECT_TRUE(is_declared(r.to) || !removed_as(r.to).empty()) << r.to;
       EXPECT_FALSE(is_declared(r.from)) << r.from;
     }
     for (const KeyRemoved& r : steps[i].removed) EXPECT_FALSE(is_declared(r.key)) << r.key;
@@ -197,30 +220,6 @@ TEST(MigrateParams, ALogFromBeforeTheOffPlanDampingGetsTheStanceValue) {
   EXPECT_GT(*c.now.off_plan.damping_nms_rad, 0.0);
 }
 
-// A log from before the softer force difference control off the plan replays with the
-// stabilizer's value in every double support.
-TEST(MigrateParams, ALogFromBeforeTheOffPlanForceDifferenceDampingGetsTheStabilizersValue) {
-  const ThenAndNow c = replayed_without({"controller.off_plan.force_difference_damping_ns_m"});
-  EXPECT_FALSE(c.then.off_plan.force_difference_damping_ns_m.has_value());
-  EXPECT_GT(*c.now.off_plan.force_difference_damping_ns_m, 0.0);
-}
-
-// A log from before the wider ground following off the plan replays with the stabilizer's
-// fraction for every foot.
-TEST(MigrateParams, ALogFromBeforeTheOffPlanGroundFollowingFractionGetsTheStabilizersFraction) {
-  const ThenAndNow c = replayed_without({"controller.off_plan.ground_follow_cop_fraction"});
-  EXPECT_FALSE(c.then.off_plan.ground_follow_cop_fraction.has_value());
-  EXPECT_GT(*c.now.off_plan.ground_follow_cop_fraction, 0.0);
-}
-
-// A log from before the lead at the rim off the plan replays with the lead only where the ground
-// following engages.
-TEST(MigrateParams, ALogFromBeforeTheLeadAtTheRimLeadsOnlyWhereTheGroundFollowingEngages) {
-  const ThenAndNow c = replayed_without({"controller.off_plan.lead_at_rim"});
-  EXPECT_FALSE(c.then.off_plan.lead_at_rim);
-  EXPECT_TRUE(c.now.off_plan.lead_at_rim);
-}
-
 // A log from before the retreat at the release deadline replays with the held foot waiting.
 TEST(MigrateParams, ALogFromBeforeTheRetreatAtTheReleaseDeadlineWaits) {
   const ThenAndNow c = replayed_without({"controller.release.retreat_at_deadline"});
@@ -249,15 +248,53 @@ TEST(MigrateParams, ALogFromBeforeTheRiseToTheStanceHeightMovesForwardAtOnce) {
   EXPECT_TRUE(c.now.clearance.rise_to_stance_height);
 }
 
-// A log from before the leg-stretch limit on that rise and the clamped inverse kinematics
-// replays with neither.
-TEST(MigrateParams, ALogFromBeforeTheStretchLimitAndTheClampedIkGetsNeither) {
-  const ThenAndNow c =
-      replayed_without({"controller.clearance.rise_wait_max_extension", "controller.ik_clamp_to_limits"});
-  EXPECT_EQ(c.then.clearance.rise_wait_max_extension, 1.0);
-  EXPECT_FALSE(c.then.ik_clamp_to_limits);
-  EXPECT_LT(c.now.clearance.rise_wait_max_extension, 1.0);
-  EXPECT_TRUE(c.now.ik_clamp_to_limits);
+// A log from before the softer force difference control off the plan replays with the
+// stabilizer's value in every double support.
+TEST(MigrateParams, ALogFromBeforeTheOffPlanForceDifferenceDampingGetsTheStabilizersValue) {
+  const ThenAndNow c = replayed_without({"controller.off_plan.force_difference_damping_ns_m"});
+  EXPECT_FALSE(c.then.off_plan.force_difference_damping_ns_m.has_value());
+  EXPECT_GT(*c.now.off_plan.force_difference_damping_ns_m, 0.0);
+}
+
+// A log from before the wider ground following off the plan replays with the stabilizer's
+// fraction for every foot.
+TEST(MigrateParams, ALogFromBeforeTheOffPlanGroundFollowingFractionGetsTheStabilizersFraction) {
+  const ThenAndNow c = replayed_without({"controller.off_plan.ground_follow_cop_fraction"});
+  EXPECT_FALSE(c.then.off_plan.ground_follow_cop_fraction.has_value());
+  EXPECT_GT(*c.now.off_plan.ground_follow_cop_fraction, 0.0);
+}
+
+// A log from before the lead at the rim off the plan replays with the lead only where the ground
+// following engages.
+TEST(MigrateParams, ALogFromBeforeTheLeadAtTheRimLeadsOnlyWhereTheGroundFollowingEngages) {
+  const ThenAndNow c = replayed_without({"controller.off_plan.lead_at_rim"});
+  EXPECT_FALSE(c.then.off_plan.lead_at_rim);
+  EXPECT_TRUE(c.now.off_plan.lead_at_rim);
+}
+
+// A log of schema version 3 has the two additions that version 4 removed: dropped, with a note
+// for each that was on (it walked with it; this build cannot) and none for each that was off.
+TEST(MigrateParams, AVersion3LogsRemovedAdditionsAreDroppedWithANoteWhenTheyWereOn) {
+  const std::vector<std::pair<std::string, std::string>> on = {
+      {"controller.clearance.rise_wait_max_extension", "0.95"},
+      {"controller.ik_clamp_to_limits", "true"}};
+  ParamSet log = current();
+  for (const auto& [k, v] : on) log.add(k, v, "v3.mcap (params metadata)");
+  const std::vector<std::string> notes = migrate_params(log, 3, "v3.mcap");
+  ASSERT_EQ(notes.size(), on.size());
+  for (std::size_t i = 0; i < on.size(); ++i) {
+    EXPECT_FALSE(log.has(on[i].first)) << on[i].first;
+    EXPECT_EQ(notes[i].rfind("v3.mcap: parameter " + on[i].first + " = " + on[i].second +
+                                 " was removed in parameter schema version 4: ", 0),
+              0u)
+        << notes[i];
+  }
+  EXPECT_EQ(log.size(), current().size());
+  EXPECT_NO_THROW(bind_controller_params(log));
+  ParamSet off = current();
+  for (const auto& [k, v] : on) off.add(k, removed_as(k), "v3.mcap (params metadata)");
+  EXPECT_TRUE(migrate_params(off, 3, "v3.mcap").empty());
+  EXPECT_EQ(off, current());
 }
 
 // The replan at detection was added off and turned on later: a log from before it replays off.

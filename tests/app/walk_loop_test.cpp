@@ -446,11 +446,8 @@ TEST(Reactive, LateContactExtendsTheSingleSupportAndTheWalkGoesOn) {
 
 // Out of the hole with sensor noise (seeds 25 and 29): the right foot's next swing starts 2.5 cm
 // below the stance foot and first rises to its height (rise_to_stance_height) while the body walks
-// on; the wait ends when the leg is stretched (rise_wait_max_extension) and solves that fail hold
-// the knee straight (ik_clamp_to_limits). Every step is taken, without a failed leg solve.
-TEST(Reactive, AFootLeavingAHoleDoesNotWaitUntilItsLegIsOutOfReach) {
-  // (The contrasts with the settings of then, either change alone, are measured by
-  // data/suites/terrain_adaptation.yaml, variants no_rise_wait_limit and no_ik_clamp.)
+// on. Every step is taken, without a failed leg solve.
+TEST(Reactive, AFootLeavingAHoleRisesToTheStanceHeightAndWalksOn) {
   auto now = [](int seed) {
     return walk("data/scenarios/late_contact.yaml", {"sim.sensor_noise=true", "seed=" + std::to_string(seed)});
   };

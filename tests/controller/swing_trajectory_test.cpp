@@ -640,36 +640,6 @@ TEST(SwingFootGenerator, ClearanceOverAKnownObstacleRisesFirstThenMoves) {
   EXPECT_NE(plain.advance(step.lift_off_s + kDt).position_m.x(), step.start_m.x());
 }
 
-// waiting_to_rise() is true exactly while the horizontal axes hold for the rise;
-// end_horizontal_wait() lets them go at once (the next advance moves forward, low), and the
-// swing still reaches its target.
-TEST(SwingFootGenerator, EndingTheWaitToRiseMovesForwardAtOnce) {
-  const SwingParams params;
-  SwingStep step = make_step();
-  step.horizontal_start_height_m = step.start_m.z() + 0.03;
-  SwingFootGenerator gen(params);
-  gen.start(step);
-  EXPECT_TRUE(gen.waiting_to_rise());
-  for (int k = 1; k <= 3; ++k) {
-    const SoleState& s = gen.advance(step.lift_off_s + k * kDt);
-    EXPECT_EQ(s.position_m.x(), step.start_m.x());
-    EXPECT_LT(s.position_m.z(), step.horizontal_start_height_m);
-    EXPECT_TRUE(gen.waiting_to_rise()) << "tick " << k;
-  }
-  gen.end_horizontal_wait();
-  EXPECT_FALSE(gen.waiting_to_rise());
-  const SoleState& s = gen.advance(step.lift_off_s + 4 * kDt);
-  EXPECT_GT(s.position_m.x(), step.start_m.x());
-  EXPECT_LT(s.position_m.z(), step.horizontal_start_height_m);
-  const int n = static_cast<int>(std::lround((step.landing_s - step.lift_off_s) / kDt));
-  for (int k = 5; k <= n; ++k) gen.advance(step.lift_off_s + k * kDt);
-  EXPECT_NEAR(gen.state().position_m.x(), step.target_m.x(), 1e-9);
-  // Without a height to rise to there is no wait.
-  SwingFootGenerator plain(params);
-  plain.start(make_step());
-  EXPECT_FALSE(plain.waiting_to_rise());
-}
-
 TEST(SwingFootGenerator, InvalidParamsThrowInputError) {
   SwingParams p;
   p.swing_height_m = -0.01;
