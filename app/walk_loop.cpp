@@ -299,8 +299,13 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
       if (tm.measured_zmp_valid && k >= last_change + kTransitionTicks && tm.support_vertex_count >= 3) {
         std::array<Eigen::Vector2d, controller::kTelemetryPolygonVertices> poly;
         for (int i = 0; i < tm.support_vertex_count; ++i) poly[static_cast<std::size_t>(i)] = {tm.support_polygon_m[2 * i], tm.support_polygon_m[2 * i + 1]};
-        pending_zmp.push_back({k, Eigen::Vector2d(tm.measured_zmp_m[0], tm.measured_zmp_m[1]), sim.truth().zmp_m, poly,
-                               tm.support_vertex_count});
+        // The true ZMP only while no foot the controller counts as swinging touches anything (a
+        // swing foot against an obstacle carries load outside the stance polygon).
+        const sim::GroundTruth& truth = sim.truth();
+        const bool swing_free = tm.swing_foot < 0 || truth.contact_count[static_cast<std::size_t>(tm.swing_foot)] == 0;
+        const Eigen::Vector2d nan(std::nan(""), std::nan(""));
+        pending_zmp.push_back({k, Eigen::Vector2d(tm.measured_zmp_m[0], tm.measured_zmp_m[1]), swing_free ? truth.zmp_m : nan,
+                               poly, tm.support_vertex_count});
       }
       // A sample counts once the next kTransitionTicks are known to hold no phase change either.
       while (!pending_zmp.empty() && pending_zmp.front().tick + kTransitionTicks <= k) {

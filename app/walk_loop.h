@@ -54,8 +54,9 @@ struct WalkSummary {
   /// swinging feet pushed against obstacles, N s.
   double swing_horizontal_impulse_ns = 0.0;
   double max_zmp_outside_m = 0.0;   ///< largest distance of the measured ZMP outside the stance soles' hull, 50 ms or more from a phase change
-  /// The same for the true ZMP (the simulator's contact forces, on the z = 0 plane): what the
-  /// measured one shows without the sensor noise, m.
+  /// The same for the true ZMP (the simulator's contact forces, on the z = 0 plane) while no
+  /// foot the controller counts as swinging touches anything: what the measured one shows
+  /// without the sensor noise, m.
   double max_true_zmp_outside_m = 0.0;
   std::uint64_t ticks = 0;
   std::uint64_t ik_failures = 0;
