@@ -442,6 +442,13 @@ SetArg parse_set_argument(const std::string& argument) {
   return {key, value, "--set"};
 }
 
+std::vector<SetArg> parse_set_arguments(const std::vector<std::string>& arguments) {
+  std::vector<SetArg> sets;
+  sets.reserve(arguments.size());
+  for (const std::string& a : arguments) sets.push_back(parse_set_argument(a));
+  return sets;
+}
+
 // ---------------------------------------------------------------------------------------------
 // ParamSet
 

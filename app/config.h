@@ -42,6 +42,8 @@ using SetArg = ParamEntry;
 /// blanks around the key. Throws InputError on a missing '=', an empty key, a key that is not
 /// dotted identifiers ([A-Za-z0-9_] components), or an empty value.
 SetArg parse_set_argument(const std::string& argument);
+/// parse_set_argument of each `--set` argument, in order.
+std::vector<SetArg> parse_set_arguments(const std::vector<std::string>& arguments);
 
 /// The YAML type of a parameter value; an override must keep the type of the default.
 enum class ParamKind { kNumber, kBool, kString, kList };

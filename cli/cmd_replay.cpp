@@ -28,7 +28,7 @@ void add_replay_command(CLI::App& cli, int& rc) {
     replay::ReplayOptions o;
     o.log_path = log;
     o.out_path = out;
-    for (const std::string& s : raw_sets) o.sets.push_back(parse_set_argument(s));
+    o.sets = parse_set_arguments(raw_sets);
     // A plain check stops at the first divergence; with --out every tick must be written.
     o.stop_at_first_divergence = o.sets.empty() && o.out_path.empty();
     const replay::ReplayResult r = replay::replay_log(o);

@@ -25,12 +25,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<SetArg> parse_sets(const std::vector<std::string>& raw) {
-  std::vector<SetArg> sets;
-  for (const std::string& s : raw) sets.push_back(parse_set_argument(s));
-  return sets;
-}
-
 std::pair<int, int> parse_shard(const std::string& text) {
   int i = -1, n = -1;
   char extra = 0;
@@ -75,7 +69,7 @@ void add_sweep_command(CLI::App& cli, int& rc) {
     if (!cmd->get_subcommands().empty()) return;
     if (suite_path.empty()) throw InputError("biped sweep: a SUITE file is needed (see biped sweep --help)");
     const auto [i, n] = parse_shard(shard);
-    const sweep::Suite s = sweep::load_suite(suite_path, parse_sets(sets));
+    const sweep::Suite s = sweep::load_suite(suite_path, parse_set_arguments(sets));
     sweep::SweepOptions o;
     o.jobs = jobs;
     o.out_dir = out.empty() ? default_out(s) : out;
@@ -101,7 +95,7 @@ void add_sweep_command(CLI::App& cli, int& rc) {
   expand->add_option("--out", expand_out, "write the scenario to this file instead of stdout");
   expand->add_option("--set", sets, "override key=value for every case (as biped sweep)");
   expand->callback([&rc] {
-    const sweep::Suite s = sweep::load_suite(suite_path, parse_sets(sets));
+    const sweep::Suite s = sweep::load_suite(suite_path, parse_set_arguments(sets));
     if (case_id.empty()) {
       for (const sweep::Case& c : s.cases) std::printf("%s\n", c.id.c_str());
       rc = 0;
@@ -166,7 +160,7 @@ void add_sweep_command(CLI::App& cli, int& rc) {
   submit->add_flag("--dry-run", dry_run, "print the two batch scripts, submit nothing");
   submit->callback([&rc] {
     if (!slurm) throw InputError("biped sweep submit: --slurm is required (Slurm is the only scheduler supported)");
-    const sweep::Suite s = sweep::load_suite(suite_path, parse_sets(sets));  // checks the suite before anything is submitted
+    const sweep::Suite s = sweep::load_suite(suite_path, parse_set_arguments(sets));  // checks the suite before anything is submitted
     sweep::SubmitOptions o;
     o.biped_path = self_path();
     o.suite_path = s.path;

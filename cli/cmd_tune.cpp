@@ -158,8 +158,7 @@ void add_tune_validate(CLI::App& tune, int& rc) {
   cmd->add_flag("--resume", resume, "keep the folder's walks and walk only the cases without one");
   cmd->callback([&rc] {
     const std::vector<SetArg> tuned = tuned_sets(tuned_path);
-    std::vector<SetArg> overrides;
-    for (const std::string& s : sets) overrides.push_back(parse_set_argument(s));
+    const std::vector<SetArg> overrides = parse_set_arguments(sets);
     std::string base_name;
     const sweep::Suite s = sweep::load_suite(suite_path, overrides, [&](const std::vector<sweep::Variant>& vs) {
       base_name = vs.front().name;
@@ -206,8 +205,7 @@ void add_tune_command(CLI::App& cli, int& rc) {
   record->add_option("--set", sets, "override key=value for every case (repeatable)");
   record->add_flag("--resume", resume, "keep the folder's walks and walk only the cases without one");
   record->callback([&rc] {
-    std::vector<SetArg> overrides;
-    for (const std::string& s : sets) overrides.push_back(parse_set_argument(s));
+    std::vector<SetArg> overrides = parse_set_arguments(sets);
     overrides.push_back(parse_set_argument("controller.reactive.observe_only=true"));
     const sweep::Suite s = sweep::load_suite(suite_path, overrides);
     sweep::SweepOptions o;

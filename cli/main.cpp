@@ -22,12 +22,6 @@
 namespace biped::app {
 namespace {
 
-std::vector<SetArg> parse_sets(const std::vector<std::string>& raw) {
-  std::vector<SetArg> sets;
-  for (const std::string& s : raw) sets.push_back(parse_set_argument(s));
-  return sets;
-}
-
 // The names of `cli`'s subcommands, comma separated.
 std::string subcommand_list(const CLI::App& cli) {
   std::string names;
@@ -56,7 +50,7 @@ double parse_duration_option(const std::string& text) {
 
 // `duration_text` is --duration's text when it was given (checked here), nullptr otherwise.
 int run_sim(const std::string& scenario_path, const std::string* duration_text, const std::vector<std::string>& raw_sets) {
-  std::vector<SetArg> sets = parse_sets(raw_sets);
+  std::vector<SetArg> sets = parse_set_arguments(raw_sets);
   if (duration_text != nullptr) {
     sets.push_back(parse_set_argument("duration_s=" + format_double(parse_duration_option(*duration_text))));
   }
@@ -101,7 +95,7 @@ int run_sim(const std::string& scenario_path, const std::string* duration_text, 
 
 int run_walk_command(const std::string& scenario_path, const std::string& out_dir_arg,
                      const std::vector<std::string>& raw_sets, bool no_record, bool no_plots) {
-  const Scenario sc = load_scenario(scenario_path.empty() ? default_scenario() : scenario_path, parse_sets(raw_sets));
+  const Scenario sc = load_scenario(scenario_path.empty() ? default_scenario() : scenario_path, parse_set_arguments(raw_sets));
   const ParamSet params = load_params_for(sc);
   const RobotModel model = load_urdf_file(sc.robot.urdf_path);
   const std::string out_dir = out_dir_arg.empty() ? "runs/" + sc.name : out_dir_arg;

@@ -254,6 +254,18 @@ TEST(Entries, ToYamlParsesBackToTheSameValues) {
   }
 }
 
+// Every argument in order, each as parse_set_argument reads it; the first bad one throws.
+TEST(SetArgument, ListsParseInOrder) {
+  const std::vector<SetArg> sets = parse_set_arguments({"walk.steps=4", " duration_s = 3"});
+  ASSERT_EQ(sets.size(), 2u);
+  EXPECT_EQ(sets[0].key, "walk.steps");
+  EXPECT_EQ(sets[0].value_text, "4");
+  EXPECT_EQ(sets[1].key, "duration_s");
+  EXPECT_EQ(sets[1].value_text, "3");
+  EXPECT_TRUE(parse_set_arguments({}).empty());
+  EXPECT_THROW(parse_set_arguments({"walk.steps=4", "nokey"}), InputError);
+}
+
 TEST(SetArgument, ParsesAndRejects) {
   const SetArg a = parse_set_argument("walk.steps=4");
   EXPECT_EQ(a.key, "walk.steps");
