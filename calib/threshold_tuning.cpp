@@ -145,6 +145,8 @@ struct ReplayedTick {
   double single_support_s = 0.0;
   std::array<controller::DetectorInput, 2> input{};
   std::array<double, 6> admittance_m{};
+  std::array<Eigen::Vector3d, 2> sole_m{};  // from the encoders (the estimate)
+  Eigen::Vector3d swing_command_m = Eigen::Vector3d::Zero();  // trajectory + admittance
 };
 struct LoggedTick {
   std::array<double, 6> contact_state{};
@@ -323,6 +325,8 @@ TuningLog read_tuning_log(const std::string& path, const LabelOptions& options) 
   controller::WalkingController ctrl(model, cp, plan);
   out.current = ctrl.params().reactive.detector();
   out.observe_only = ctrl.params().reactive.observe_only;
+  out.reactive = ctrl.params().reactive;
+  out.stop_time_s = ctrl.params().swing.stop_time_s;
 
   const recorder::MessageSpec spec_sensors = app::sensors_spec(), spec_tel = app::telemetry_spec(),
                               spec_truth = app::truth_spec(), spec_event = app::event_spec();
@@ -365,6 +369,8 @@ TuningLog read_tuning_log(const std::string& path, const LabelOptions& options) 
         r.single_support_s = o.telemetry.single_support_duration_s;
         r.admittance_m = o.telemetry.admittance_m;
         for (int f = 0; f < 2; ++f) r.input[static_cast<std::size_t>(f)] = ctrl.reactive().detector_input(f);
+        r.sole_m = ctrl.estimate().sole_m;
+        r.swing_command_m = ctrl.reactive().command_m();
         replayed.push_back(r);
       } else if (m.channel_id == in_tel.id) {
         app::decode_message_into(in_tel, m, app::visit_telemetry, path, tm);
@@ -482,6 +488,9 @@ TuningLog read_tuning_log(const std::string& path, const LabelOptions& options) 
       t.horizontal_m = in.horizontal_m;
       t.vertical_n = in.vertical_n;
       t.contact_fz_n = in.contact_n.z();
+      t.contact_n = in.contact_n;
+      t.sole_m = r.sole_m[fi];
+      t.command_m = r.swing_command_m;
       t.clear_of_ground = in.clear_of_ground;
       t.swing_velocity_m_s = in.swing_velocity_m_s;
       t.swing_acceleration_m_s2 = in.swing_acceleration_m_s2;

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "controller/contact_detector.h"
+#include "controller/walking_params.h"
 
 namespace biped::calib {
 
@@ -57,6 +58,12 @@ struct SwingTick {
   Eigen::Vector2d horizontal_m = Eigen::Vector2d::Zero();  ///< x_c (world x, y) given to the detector, m
   double vertical_n = 0.0;    ///< F_z given to the detector (0 while not descending), N
   double contact_fz_n = 0.0;  ///< the contact-force estimate's z (also before airborne), N
+  /// The contact-force estimate (sole frame; the admittance's input, eq. (17)), N. Not on extension ticks.
+  Eigen::Vector3d contact_n = Eigen::Vector3d::Zero();
+  /// The swing sole from the encoders (the controller's estimate, world), m. Not on extension ticks.
+  Eigen::Vector3d sole_m = Eigen::Vector3d::Zero();
+  /// The swing sole's command, trajectory + admittance displacement (world), m. Not on extension ticks.
+  Eigen::Vector3d command_m = Eigen::Vector3d::Zero();
   bool clear_of_ground = false;  ///< the lift-off clearance is passed (see DetectorInput)
   Eigen::Vector3d swing_velocity_m_s = Eigen::Vector3d::Zero();      ///< planned swing velocity, world
   Eigen::Vector3d swing_acceleration_m_s2 = Eigen::Vector3d::Zero(); ///< planned swing acceleration, world
@@ -131,6 +138,8 @@ struct TuningLog {
   std::string robot;       ///< the URDF's robot name, total mass and sole-link mass
   controller::ContactDetectorParams current;  ///< the log's controller.reactive detector settings
   bool observe_only = false;       ///< controller.reactive.observe_only of the log
+  controller::ReactiveParams reactive;  ///< the log's controller.reactive settings (the admittance's gains)
+  double stop_time_s = 0.0;        ///< the log's controller.swing.stop_time_s
   double truth_period_s = 0.0;     ///< spacing of /truth samples, s
   std::size_t ticks = 0;           ///< /sensors frames replayed
   /// Ticks on which the replayed x_c differs from the logged admittance_m (0: the replay is the

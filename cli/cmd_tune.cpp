@@ -22,6 +22,7 @@
 #include "app/config.h"
 #include "base/input_error.h"
 #include "base/input_file.h"
+#include "calib/admittance_tuning.h"
 #include "calib/damping_tuning.h"
 #include "calib/threshold_tuning.h"
 #include "cli/commands.h"
@@ -206,6 +207,64 @@ void add_tune_damping(CLI::App& tune, int& rc) {
   });
 }
 
+void add_tune_admittance(CLI::App& tune, int& rc) {
+  static std::vector<std::string> logs;
+  static calib::AdmittanceTuningOptions options;
+  static double detect_within_ms = options.detect_within_s * 1e3;
+  static std::string yaml_out, report_dir;
+  auto* cmd = tune.add_subcommand(
+      "admittance",
+      "Identify from probe logs the swing foot's response to its command (free swing) and the impact the admittance "
+      "sees at a collision (Ceres, standard errors from its covariance), and choose the admittance of eq. (17) "
+      "(M, D_T, K_T) on the logged forces re-filtered: the fastest detection with the free-swing deviation below a "
+      "fraction of the threshold, the damping ratio in a range and the fast pole no faster than the foot follows");
+  cmd->add_option("LOGS", logs, "probe logs of `biped tune record` with collisions (files, or folders of .mcap files)")->required();
+  cmd->add_option("--detect-within-ms", detect_within_ms, "detection delay target (p90 over the collisions), ms (default 10)");
+  cmd->add_option("--deviation-fraction", options.deviation_fraction,
+                  "free-swing |x_c| at most this times the detection threshold, (0, 1] (default 0.25)");
+  cmd->add_option("--min-damping-ratio", options.min_damping_ratio, "lowest damping ratio (default 0.7)");
+  cmd->add_option("--max-damping-ratio", options.max_damping_ratio, "highest damping ratio (default 2)");
+  cmd->add_option("--horizontal-detect-m", options.detect_m,
+                  "the detection threshold x_contact the gains are chosen for, m (default: the logs')");
+  cmd->add_option("--out", yaml_out, "write the tuned controller.reactive admittance gains to this YAML file");
+  cmd->add_option("--report", report_dir, "write report.md and impact_fit.png into this folder");
+  cmd->callback([&rc] {
+    options.detect_within_s = detect_within_ms * 1e-3;
+    options.validate();
+    std::vector<calib::TuningLog> read;
+    for (const std::string& p : expand_logs(logs)) read.push_back(calib::read_tuning_log(p));
+    const calib::AdmittanceData data = calib::admittance_data(read);
+    const calib::AdmittanceTuning t = calib::tune_admittance(data, options);
+    const std::string figure = report_dir.empty() ? "" : "impact_fit.png";
+    const std::string md = calib::admittance_report_markdown(t, figure);
+    std::fputs(md.c_str(), stdout);
+    if (!report_dir.empty()) {
+      std::error_code ec;
+      fs::create_directories(report_dir, ec);
+      if (ec) throw InputError(report_dir + ": cannot create the report folder (" + ec.message() + ")");
+      plot::ResidualPanel p;
+      p.title = "impulse of each collision's first contact burst: residual of J = m_i v";
+      p.xlabel = "planned speed into the obstacle";
+      p.xunit = "m/s";
+      p.ylabel = "residual";
+      p.yunit = "N s";
+      for (const auto& r : t.impact.residuals) {
+        p.x.push_back(r[0]);
+        p.y.push_back(r[1]);
+      }
+      plot::Figure f = plot::residual_figure({p}, "biped tune admittance: impact fit residuals");
+      f.save_png(report_dir + "/" + figure);
+      write_text(report_dir + "/report.md", md);
+      std::printf("wrote %s/report.md and %s\n", report_dir.c_str(), figure.c_str());
+    }
+    if (!yaml_out.empty()) {
+      write_text(yaml_out, calib::admittance_tuned_yaml(t));
+      std::printf("wrote %s\n", yaml_out.c_str());
+    }
+    rc = 0;
+  });
+}
+
 void add_tune_validate(CLI::App& tune, int& rc) {
   static std::string tuned_path, suite_path, out;
   static std::vector<std::string> sets;
@@ -259,10 +318,11 @@ void add_tune_command(CLI::App& cli, int& rc) {
   static int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   static bool resume = false;
   auto* cmd = cli.add_subcommand("tune",
-                                 "Tune detection thresholds and gains from recorded walks (subcommands: record, thresholds, damping, validate)");
+                                 "Tune detection thresholds and gains from recorded walks (subcommands: record, thresholds, damping, admittance, validate)");
   cmd->require_subcommand(1);
   add_tune_validate(*cmd, rc);
   add_tune_damping(*cmd, rc);
+  add_tune_admittance(*cmd, rc);
   auto* record = cmd->add_subcommand(
       "record", "Walk a suite with every case's log kept (DIR/logs) and the detection observing only, not acting");
   record->add_option("SUITE", suite_path, "suite YAML (data/suites/*.yaml)")->required();

@@ -63,6 +63,8 @@ class WalkingController {
   const ControllerParams& params() const { return params_; }
   /// The reactive swing control, read only (e.g. what its detectors were given this tick).
   const ReactiveSwing& reactive() const { return reactive_; }
+  /// The state estimate of the last tick (sensors only).
+  const Estimate& estimate() const { return estimator_.estimate(); }
 
  private:
   EventSink event_sink(double t_s);

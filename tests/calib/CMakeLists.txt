@@ -8,3 +8,5 @@ biped_test(calib_threshold_tuning_test SOURCES threshold_tuning_test.cpp LIBS bi
 add_dependencies(calib_threshold_tuning_test biped)
 biped_test(calib_damping_tuning_test SOURCES damping_tuning_test.cpp LIBS biped::calib biped::sim LABELS calib TIMEOUT 120)
 add_dependencies(calib_damping_tuning_test biped)
+biped_test(calib_admittance_tuning_test SOURCES admittance_tuning_test.cpp LIBS biped::calib biped::sim LABELS calib TIMEOUT 180)
+add_dependencies(calib_admittance_tuning_test biped)

@@ -1,0 +1,285 @@
+// Admittance tuning from probe logs (calib/admittance_tuning.h): the fits recover known parameters
+// from synthetic signals (the foot's lag and delay, the impact's mass), re-filtering is the
+// controller's own admittance, the choice is no worse than a brute-force search on the same data,
+// on a recorded probe of paper_2cm the logged x_c and detection tick are reproduced exactly, and
+// bad input (no collisions, no logs, a bad option) gets a clear message.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <random>
+#include <string>
+
+#include "app/params.h"
+#include "app/scenario.h"
+#include "app/walk_loop.h"
+#include "base/input_error.h"
+#include "calib/admittance_tuning.h"
+#include "robot/sensor_frame.h"
+#include "robot/urdf_loader.h"
+#include "tests/support/run_biped.h"
+
+namespace biped::calib {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string scratch(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/admittance_tuning_test/" + name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+template <class F>
+std::string input_error_of(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
+
+// A probe walk of `scenario` (the detection observing only, /truth every tick).
+std::string record(const std::string& name, const std::string& scenario, std::vector<std::string> sets) {
+  const std::string dir = scratch(name);
+  sets.push_back("controller.reactive.observe_only=true");
+  std::vector<app::SetArg> s;
+  for (const std::string& x : sets) s.push_back(app::parse_set_argument(x));
+  const app::Scenario sc = app::load_scenario(std::string(BIPED_SOURCE_DIR) + "/data/scenarios/" + scenario, s);
+  const app::ParamSet params = app::load_params_for(sc);
+  const RobotModel model = load_urdf_file(sc.robot.urdf_path);
+  app::WalkOptions o;
+  o.log_path = dir + "/walk.mcap";
+  o.truth_period_ticks = 1;
+  app::run_walk(sc, params, model, o);
+  return o.log_path;
+}
+
+const std::string& probe_2cm() {
+  static const std::string log = record("probe_2cm", "paper_2cm.yaml", {"duration_s=9"});
+  return log;
+}
+
+// paper_2cm and paper_3cm, clean and with sensor noise: one collision each (the block).
+const std::vector<std::string>& probes() {
+  static const std::vector<std::string> logs = [] {
+    std::vector<std::string> v{probe_2cm()};
+    v.push_back(record("probe_2cm_n1", "paper_2cm.yaml", {"duration_s=9", "sim.sensor_noise=true", "seed=101"}));
+    v.push_back(record("probe_3cm", "paper_3cm.yaml", {"duration_s=6"}));
+    v.push_back(record("probe_3cm_n1", "paper_3cm.yaml", {"duration_s=6", "sim.sensor_noise=true", "seed=101"}));
+    return v;
+  }();
+  return logs;
+}
+
+std::string quoted(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& x : v) s += " '" + x + "'";
+  return s;
+}
+
+TEST(FootResponse, RecoversLagAndDelayFromSyntheticSwings) {
+  // sole(k) = lag_tau(command(k - 1 - d)) + offset + noise, tau 15 ms, d = 1.
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 5e-5);
+  const double tau = 0.015, a = 1.0 - std::exp(-kControlPeriod_s / tau);
+  std::vector<FreeSwing> free;
+  for (int s = 0; s < 20; ++s) {
+    FreeSwing fs;
+    const double offset = 0.001 * (s % 5) - 0.002;
+    Eigen::Vector2d x(0.1 * s, 0.05);
+    std::vector<Eigen::Vector2d> cmd;
+    for (int k = 0; k < 120; ++k) {
+      const double t = k * kControlPeriod_s;
+      cmd.push_back(Eigen::Vector2d(0.1 * s + 0.3 * (1.0 - std::cos(3.0 * t)) / 2.0, 0.05 + 0.01 * std::sin(5.0 * t + s)));
+    }
+    x = cmd[0];
+    for (int k = 0; k < 120; ++k) {
+      if (k > 0) x += a * (cmd[static_cast<std::size_t>(std::max(0, k - 2))] - x);
+      fs.command_m.push_back(cmd[static_cast<std::size_t>(k)]);
+      fs.sole_m.push_back(x + Eigen::Vector2d(offset + noise(rng), offset + noise(rng)));
+      fs.force_n.push_back(Eigen::Vector2d::Zero());
+      fs.logged_x_c.push_back(Eigen::Vector2d::Zero());
+    }
+    free.push_back(fs);
+  }
+  const FootResponseFit f = fit_foot_response(free);
+  ASSERT_TRUE(f.fitted) << f.problem;
+  EXPECT_EQ(f.delay_ticks, 1);
+  EXPECT_NEAR(f.time_constant_s.value, tau, 0.05 * tau);
+  EXPECT_GT(f.time_constant_s.stderr_, 0.0);
+  EXPECT_LT(f.time_constant_s.stderr_, 0.05 * tau);
+}
+
+TEST(ImpactFit, RecoversTheImpactMassAndStandsOutliers) {
+  // Bursts of two ticks whose impulse is 6.5 kg times the speed, 5 % noise, one gross outlier.
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  std::vector<Collision> cols;
+  for (int i = 0; i < 30; ++i) {
+    Collision c;
+    c.speed_m_s = 0.2 + 0.03 * i;
+    c.contact_index = 5;
+    const double j = 6.5 * c.speed_m_s * (1.0 + noise(rng)) * (i == 7 ? 3.0 : 1.0);
+    for (int k = 0; k < 12; ++k) {
+      const bool burst = k == 5 || k == 6;
+      c.force_n.push_back(burst ? j / (2.0 * kControlPeriod_s) : 0.0);
+      c.in_contact.push_back(burst || k == 9);  // a second touch later is not the first burst
+      c.command_m.push_back(0.0);
+      c.x_c_m.push_back(0.0);
+    }
+    cols.push_back(c);
+  }
+  const ImpactFit f = fit_impact(cols);
+  ASSERT_TRUE(f.fitted) << f.problem;
+  EXPECT_NEAR(f.impact_mass_kg.value, 6.5, 0.15);
+  EXPECT_GT(f.impact_mass_kg.stderr_, 0.0);
+  EXPECT_LT(f.impact_mass_kg.stderr_, 0.3);
+  EXPECT_EQ(f.median_burst_ticks, 2.0);
+  EXPECT_EQ(f.collisions, 30);
+  const ImpactFit none = fit_impact({});
+  EXPECT_FALSE(none.fitted);
+  EXPECT_NE(none.problem.find("collisions"), std::string::npos);
+}
+
+TEST(Redetection, IsTheControllersAdmittanceSteppedOverTheLoggedForce) {
+  Collision c;
+  c.contact_index = 10;
+  for (int k = 0; k < 40; ++k) {
+    c.force_n.push_back(k < 10 ? 1.0 : (k < 12 ? 400.0 : 0.0));
+    c.in_contact.push_back(k == 10 || k == 11);
+  }
+  const controller::AdmittanceAxisGains g{1.5, 150.0, 1500.0, 1.0};
+  const double detect = 0.006;
+  controller::AdmittanceAxis ax(kControlPeriod_s, 0.04);
+  ax.set_gains(g);
+  int first = -1;
+  for (int k = 0; k < 40 && first < 0; ++k) {
+    if (std::fabs(ax.step(-c.force_n[static_cast<std::size_t>(k)])) >= detect && k >= c.contact_index) first = k;
+  }
+  ASSERT_GT(first, c.contact_index);
+  const CollisionOutcome out = redetect_collision(c, g, 0.04, detect);
+  ASSERT_TRUE(out.detected);
+  // The crossing lies within the tick before the detecting one.
+  EXPECT_GT(out.delay_s, (first - c.contact_index - 1) * kControlPeriod_s);
+  EXPECT_LE(out.delay_s, (first - c.contact_index) * kControlPeriod_s + 1e-12);
+  // A threshold the force never reaches: not detected, the delay is the collision's span.
+  const CollisionOutcome miss = redetect_collision(c, g, 0.04, 0.039);
+  EXPECT_FALSE(miss.detected);
+  EXPECT_DOUBLE_EQ(miss.delay_s, 30 * kControlPeriod_s);
+}
+
+TEST(PoleHelpers, DampingRatioAndFastTimeConstant) {
+  const controller::AdmittanceAxisGains g{1.5, 150.0, 1500.0, 1.0};
+  EXPECT_NEAR(damping_ratio(g), 150.0 / (2.0 * std::sqrt(1.5 * 1500.0)), 1e-12);
+  // Poles of 1.5 s^2 + 150 s + 1500: (-150 -+ sqrt(150^2 - 4 * 1.5 * 1500)) / 3.
+  const double fast = (150.0 + std::sqrt(150.0 * 150.0 - 4.0 * 1.5 * 1500.0)) / 3.0;
+  EXPECT_NEAR(fast_time_constant_s(g), 1.0 / fast, 1e-12);
+  EXPECT_TRUE(std::isinf(damping_ratio({1.0, 10.0, 0.0, 1.0})));
+}
+
+// ---- a recorded probe ---------------------------------------------------------------------------
+
+const AdmittanceData& probe_data() {
+  static const AdmittanceData d = [] {
+    std::vector<TuningLog> logs;
+    for (const std::string& p : probes()) logs.push_back(read_tuning_log(p));
+    return admittance_data(logs);
+  }();
+  return d;
+}
+
+TEST(RecordedProbe, ReFilteringReproducesTheLoggedAdmittanceAndDetection) {
+  const AdmittanceData& d = probe_data();
+  ASSERT_FALSE(d.free.empty());
+  ASSERT_GE(d.collisions.size(), 3u) << "the paper cases' block is a horizontal collision";
+  EXPECT_EQ(d.refilter_error_m, 0.0);  // the controller's own admittance, bit for bit
+  const controller::AdmittanceAxisGains g = d.current.swing_gains().axis[0];
+  int checked = 0;
+  for (const Collision& c : d.collisions) {
+    // The logged x_c along the collision's direction, re-filtered from the first watched tick.
+    controller::AdmittanceAxis ax(kControlPeriod_s, d.current.max_displacement_m);
+    ax.set_gains(g);
+    for (std::size_t k = static_cast<std::size_t>(c.watch_index); k < c.force_n.size(); ++k) {
+      EXPECT_EQ(ax.step(-c.force_n[k]), c.x_c_m[k]) << k;
+    }
+    if (c.logged_detection_ticks < 0) continue;
+    const CollisionOutcome out = redetect_collision(c, g, d.current.max_displacement_m, d.current.horizontal_detect_m);
+    ASSERT_TRUE(out.detected);
+    EXPECT_EQ(static_cast<int>(std::ceil(out.delay_s / kControlPeriod_s - 1e-9)), c.logged_detection_ticks);
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+}
+
+TEST(RecordedProbe, TheChoiceIsNoWorseThanABruteForceSearch) {
+  const AdmittanceData& d = probe_data();
+  AdmittanceTuningOptions o;
+  const AdmittanceTuning t = tune_admittance(d, o);
+  EXPECT_TRUE(t.response.fitted);
+  EXPECT_TRUE(t.impact.fitted);
+  EXPECT_EQ(t.model_mismatched, 0);
+  EXPECT_LE(t.tuned.objective, t.grid_best.objective);
+  EXPECT_TRUE(t.tuned.deviation_ok && t.tuned.damping_ok && t.tuned.follow_ok);
+  // A denser search over the same ranges finds nothing clearly better.
+  double brute = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 16; ++i) {
+    const double m = 0.1 * std::pow(100.0, i / 15.0);
+    for (int j = 0; j < 16; ++j) {
+      const double k = 100.0 * std::pow(1000.0, j / 15.0);
+      for (int z = 0; z < 6; ++z) {
+        const double zeta = o.min_damping_ratio * std::pow(o.max_damping_ratio / o.min_damping_ratio, z / 5.0);
+        const controller::AdmittanceAxisGains g{m, 2.0 * zeta * std::sqrt(m * k), k, 1.0};
+        brute = std::min(brute, score_gains(d, t.response, g, o).objective);
+      }
+    }
+  }
+  EXPECT_LE(t.tuned.objective, 1.05 * brute);
+  const std::string yaml = admittance_tuned_yaml(t);
+  EXPECT_NE(yaml.find("swing_mass_kg:"), std::string::npos);
+  const std::string md = admittance_report_markdown(t, "impact_fit.png");
+  EXPECT_NE(md.find("impact's effective mass"), std::string::npos);
+  EXPECT_NE(md.find("| tuned |"), std::string::npos);
+}
+
+TEST(BadInput, NoLogsNoCollisionsBadOptions) {
+  EXPECT_NE(input_error_of([] { admittance_data({}); }).find("no probe logs"), std::string::npos);
+  // A flat probe walk has free swings but nothing to collide with.
+  const std::string flat = record("flat", "flat.yaml", {"duration_s=4"});
+  const AdmittanceData d = admittance_data({read_tuning_log(flat)});
+  EXPECT_TRUE(d.collisions.empty());
+  EXPECT_NE(input_error_of([&] { tune_admittance(d, {}); }).find("collisions"), std::string::npos);
+  AdmittanceTuningOptions o;
+  o.deviation_fraction = 0.0;
+  EXPECT_NE(input_error_of([&] { o.validate(); }).find("--deviation-fraction"), std::string::npos);
+  o = {};
+  o.min_damping_ratio = 3.0;
+  EXPECT_NE(input_error_of([&] { o.validate(); }).find("--min-damping-ratio"), std::string::npos);
+  // Through the command: exit 2 and the file named.
+  auto r = test_support::run_biped("tune admittance '" + flat + "'");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("collisions"), std::string::npos) << r.output;
+  r = test_support::run_biped("tune admittance '" + probe_2cm() + "' --deviation-fraction 2");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--deviation-fraction"), std::string::npos) << r.output;
+  r = test_support::run_biped("tune admittance /nonexistent/probe.mcap");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/probe.mcap"), std::string::npos) << r.output;
+}
+
+TEST(Command, WritesTheReportTheFigureAndTheYaml) {
+  const std::string out = scratch("cli");
+  const auto r = test_support::run_biped("tune admittance" + quoted(probes()) + " --report '" + out + "' --out '" + out +
+                                         "/tuned.yaml'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out + "/report.md"));
+  EXPECT_GT(fs::file_size(out + "/impact_fit.png"), 1000u);
+  EXPECT_TRUE(fs::exists(out + "/tuned.yaml"));
+  EXPECT_NE(r.output.find("| current |"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace biped::calib
