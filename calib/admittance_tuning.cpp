@@ -21,6 +21,8 @@ constexpr int kMinFreeTicks = 10;       // a free swing shorter than this is lef
 constexpr double kMinSpeed_m_s = 0.02;  // a collision the plan does not move into is left out
 constexpr double kPenaltyWeight = 30.0;
 constexpr double kTieBreakWeight = 0.1;
+// The penalties start this far inside their bounds, so that the optimum sits within them.
+constexpr double kBoundMargin = 0.98;
 
 std::string fmt(const char* f, double a) {
   char b[96];
@@ -473,12 +475,12 @@ std::vector<double> objective_residuals(const AdmittanceData& data, const FootRe
   const double tau_fast = fast_time_constant_s(g);
   // The sole follows the command of the tick before (d = 0) through the lag.
   const double follow = response.fitted ? response.time_constant_s.value + (response.delay_ticks + 1) * kH_s : 0.0;
-  r.push_back(kPenaltyWeight * std::max(0.0, dev / (o.deviation_fraction * detect_m) - 1.0));
+  r.push_back(kPenaltyWeight * std::max(0.0, dev / (kBoundMargin * o.deviation_fraction * detect_m) - 1.0));
   // Among equally fast choices the one with the least free-swing deviation (the margin to a false detection).
   r.push_back(kTieBreakWeight * dev / (o.deviation_fraction * detect_m));
   r.push_back(kPenaltyWeight * std::max(0.0, o.min_damping_ratio - zeta) / o.min_damping_ratio);
   r.push_back(kPenaltyWeight * std::max(0.0, std::min(zeta, 1e6) - o.max_damping_ratio) / o.max_damping_ratio);
-  r.push_back(kPenaltyWeight * std::max(0.0, follow / tau_fast - 1.0));
+  r.push_back(kPenaltyWeight * std::max(0.0, follow / (kBoundMargin * tau_fast) - 1.0));
   if (score != nullptr) {
     GainScore& s = *score;
     s.gains = g;
@@ -597,7 +599,8 @@ AdmittanceTuning tune_admittance(const AdmittanceData& data, const AdmittanceTun
   }
   const controller::AdmittanceAxisGains refined = gains_of(p.data(), kf);
   t.tuned = score_gains(data, t.response, refined, options);
-  if (!(t.tuned.objective <= t.grid_best.objective)) {
+  const auto meets = [](const GainScore& g) { return g.deviation_ok && g.damping_ok && g.follow_ok; };
+  if (!(t.tuned.objective <= t.grid_best.objective) || (meets(t.grid_best) && !meets(t.tuned))) {
     t.warnings.push_back("the Ceres refinement did not improve on the grid's best point: the grid's is kept");
     t.tuned = t.grid_best;
   }
