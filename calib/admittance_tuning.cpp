@@ -23,6 +23,8 @@ constexpr double kPenaltyWeight = 30.0;
 constexpr double kTieBreakWeight = 0.1;
 // The penalties start this far inside their bounds, so that the optimum sits within them.
 constexpr double kBoundMargin = 0.98;
+// The foot response's time constant is fitted down to 0.1 ms.
+const double kMinLogTau = std::log(1e-4);
 
 std::string fmt(const char* f, double a) {
   char b[96];
@@ -291,11 +293,12 @@ FootResponseFit fit_foot_response(const std::vector<FreeSwing>& free, int max_de
                                      new ResponseResidual(&soles[i], &cmds[i], d), static_cast<int>(soles[i].size())),
                                  loss, &log_tau, &offset[i]);
       }
-      problem.SetParameterLowerBound(&log_tau, 0, std::log(1e-4));
+      problem.SetParameterLowerBound(&log_tau, 0, kMinLogTau);
       problem.SetParameterUpperBound(&log_tau, 0, std::log(1.0));
       ceres::Solver::Summary summary;
       ceres::Solve(solver_options(), &problem, &summary);
-      if (var != nullptr) *var = variance_of(problem, &log_tau);
+      // At the lower bound the lag is below what 5 ms ticks resolve: no variance to give.
+      if (var != nullptr) *var = log_tau > kMinLogTau + 1e-6 ? variance_of(problem, &log_tau) : 0.0;
       return summary.final_cost;
     };
     const auto residuals = [&]() {
