@@ -111,15 +111,21 @@ const std::vector<ParamMigration>& param_migrations() {
             "the leg IK is not clamped to the joint limits"},
        }},
       {4,
-       "the lead at the rim off the plan was not confirmed on fresh cases by the rule stated before the run "
-       "(issue 29, item 4: data/suites/lead_at_rim_confirm.yaml, docs/experiments.md) and was removed",
+       "the lead at the rim off the plan was removed (not confirmed on fresh cases: "
+       "data/suites/lead_at_rim_confirm.yaml); version 6 brought it back, so a version-4 log keeps its value",
        {},
        {},
        {},
+       {}},
+      {5,
+       "the lead at the rim off the plan came back, confirmed by a larger run decided before it was walked "
+       "(issue 29, item 4: data/suites/lead_at_rim_decide.yaml, docs/experiments.md); version-5 builds walked without it",
        {
-           {"controller.off_plan.lead_at_rim", "false",
-            "the ground following's lead acts only where the ground following does"},
-       }},
+           {"controller.off_plan.lead_at_rim", "false"},
+       },
+       {},
+       {},
+       {}},
   };
   return steps;
 }

@@ -11,6 +11,9 @@ namespace biped::controller {
 namespace {
 // A desired ZMP within this of a sole is "on" it (landing_edge_reference_at_sole_only).
 constexpr double kZmpOnSole_m = 0.005;
+// A measured centre of pressure within this fraction of the sole's half length and half width
+// is on the sole (1 % beyond its outline for the force sensor's error at the rim).
+constexpr double kCopOnSoleFraction = 1.01;
 
 // The part of d beyond a dead band of +-band (0 inside it).
 double beyond(double d, double band) { return d > band ? d - band : (d < -band ? d + band : 0.0); }
@@ -142,7 +145,12 @@ void TerrainAdaptation::follow_ground(int foot, std::uint64_t tick, double fz_n,
     return std::abs(c.x()) < fraction * geometry_.sole_half_length_m && std::abs(c.y()) < fraction * geometry_.sole_half_width_m;
   };
   const bool loaded = gf_.enabled && gf_.gain_1_s > 0.0 && fz_n > gf_.min_load * weight_n;
-  if (!(loaded && cop_within(frac))) return;
+  const bool follow = loaded && cop_within(frac);
+  // Further out a sole that landed off the plan may pivot on its rim (or on a ridge or a corner
+  // of the ground under it): the lead alone then turns the ankle with it. A centre of pressure
+  // measured beyond the sole's outline is no sole resting on anything.
+  const bool lead_only = !follow && loaded && cop_within(kCopOnSoleFraction) && off_plan_.lead_at_rim && off_plan_gains(ft);
+  if (!follow && !lead_only) return;
   const Eigen::Vector2d ground = estimator.sole_roll_pitch(foot);
   const bool have_turn = ft.follow_tick + 1 == static_cast<std::int64_t>(tick);
   const Eigen::Vector2d turn = have_turn ? Eigen::Vector2d(ground - ft.follow_ground_rad) : Eigen::Vector2d::Zero();
@@ -157,7 +165,7 @@ void TerrainAdaptation::follow_ground(int foot, std::uint64_t tick, double fz_n,
       damping[ki] += gf_.lead * turn[k];
       hold[ki] += gf_.lead * turn[k];
     }
-    const double step = kControlPeriod_s * gf_.gain_1_s * beyond(ground[k] - hold[ki], band);
+    const double step = lead_only ? 0.0 : kControlPeriod_s * gf_.gain_1_s * beyond(ground[k] - hold[ki], band);
     damping[ki] += step;
     hold[ki] += step;
   }

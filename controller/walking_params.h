@@ -313,6 +313,7 @@ struct OffPlanParams {
   std::optional<double> damping_nms_rad = 400.0;
   std::optional<double> force_difference_damping_ns_m = 50000.0;
   std::optional<double> ground_follow_cop_fraction = 0.7;
+  bool lead_at_rim = true;
   double tilt_rad = 0.015;
   double tilt_window_s = 0.3;
   std::optional<double> tilted_damping_nms_rad = 200.0;
@@ -332,6 +333,7 @@ struct OffPlanParams {
       "force difference D_z in a double support with such a foot", Inherits{"controller.stabilizer.force_difference_damping_ns_m"});
     v("ground_follow_cop_fraction", p.ground_follow_cop_fraction, Range::above(0.0, 1.0),
       "such a foot's ground following out to this fraction of its sole", Inherits{"controller.ground_follow.cop_fraction"});
+    v("lead_at_rim", p.lead_at_rim, "... and its lead beyond that fraction too (a sole pivoting on its rim turns without the body)");
     v("tilt_rad", p.tilt_rad, {0.0, 0.5}, "a foot landed on the plan whose loaded sole tilts beyond this counts as off the plan; 0: off");
     v("tilt_window_s", p.tilt_window_s, {0.0, 2.0}, "... when it tilts within this of its touch-down ...");
     v("tilted_damping_nms_rad", p.tilted_damping_nms_rad, {1.0, 1e5}, "... with this foot damping D_R until its lift-off",

@@ -212,6 +212,8 @@ controller:
     force_difference_damping_ns_m: 50000.0
     # such a foot's ground following out to this fraction of its sole  ((0, 1] or inherit (= controller.ground_follow.cop_fraction))
     ground_follow_cop_fraction: 0.7
+    # ... and its lead beyond that fraction too (a sole pivoting on its rim turns without the body)
+    lead_at_rim: true
     # a foot landed on the plan whose loaded sole tilts beyond this counts as off the plan; 0: off  (rad, [0, 0.5])
     tilt_rad: 0.015
     # ... when it tilts within this of its touch-down ...  (s, [0, 2])

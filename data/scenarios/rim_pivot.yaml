@@ -2,10 +2,11 @@
 # random_field(1028): a fresh seed, on which no default was chosen before this file): 11 rows of
 # two 0.3 m tiles from x = 0.4 m to 3.7 m, every tile with its own four corner heights drawn in
 # 0-3 cm. The right foot's 4th landing (x = 2.0 m) comes down on a warped tile (one corner 2.9 cm, the others
-# under 0.6 cm); in its single support the sole rests on its outer rim and pivots there. (It was
-# added when only a lead of the ground following at the rim walked it; that addition was removed
-# at parameter schema 5 and the controller of then walks it without.) The controller is told
-# nothing of this terrain.
+# under 0.6 cm); in its single support the sole rests on its outer rim and pivots there, and
+# without the lead at the rim (controller.off_plan.lead_at_rim=false) the body rolls
+# with it, the lateral COG runs toward the swinging foot and the robot falls over the left foot
+# at 9.7 s. With it the ankle turns with the pivoting sole and every step is taken. The
+# controller is told nothing of this terrain.
 name: rim_pivot
 duration_s: 16.0
 seed: 1028

@@ -4,14 +4,14 @@
 # cases (fresh when first walked, at the commit that added this suite): the terrain scenarios and
 # step_up over fresh noise seeds, fresh random tile fields and height maps, sensor noise on.
 #   biped sweep data/suites/additions_confirm.yaml --out runs/sweep/additions_confirm && biped sweep report runs/sweep/additions_confirm
-# (Its no_lead_at_rim variant is gone with the lead at the rim, removed at parameter schema 5:
-# docs/experiments.md.)
 name: additions_confirm
 seeds:
   fresh: [8301, 8400]
   noise: [8301, 8305]
 variants:
   - name: method
+  - name: no_lead_at_rim
+    set: {controller.off_plan.lead_at_rim: false}
   - name: stiff_force_difference
     set: {controller.off_plan.force_difference_damping_ns_m: inherit}
 cases:

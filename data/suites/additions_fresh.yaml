@@ -4,14 +4,14 @@
 # removed: docs/experiments.md): the terrain scenarios and step_up over fresh noise seeds, fresh
 # random tile fields and height maps (sensor noise on, as by default).
 #   biped sweep data/suites/additions_fresh.yaml --out runs/sweep/additions_fresh && biped sweep report runs/sweep/additions_fresh
-# (Its no_lead_at_rim variant is gone with the lead at the rim, removed at parameter schema 5:
-# docs/experiments.md.)
 name: additions_fresh
 seeds:
   fresh: [8001, 8080]     # reported at the commit that added this suite
   noise: [8001, 8005]
 variants:
   - name: method
+  - name: no_lead_at_rim
+    set: {controller.off_plan.lead_at_rim: false}
   - name: stiff_force_difference
     set: {controller.off_plan.force_difference_damping_ns_m: inherit}
   - name: no_ground_following

@@ -4,8 +4,6 @@
 # contrasts to single seeds and to the settings of the time they were found; they are measured
 # here instead.)
 #   biped sweep data/suites/terrain_adaptation.yaml --out runs/sweep/adaptation && biped sweep report runs/sweep/adaptation
-# (Its no_lead_at_rim variant is gone with the lead at the rim, removed at parameter schema 5:
-# docs/experiments.md.)
 name: terrain_adaptation
 seeds:
   noise: [21, 25]         # looked at while these additions were found
@@ -18,6 +16,8 @@ variants:
     set: {controller.off_plan.ground_follow_cop_fraction: inherit}
   - name: zmp_under_ankle
     set: {controller.zmp_inward_offset_m: 0}
+  - name: no_lead_at_rim
+    set: {controller.off_plan.lead_at_rim: false}
   - name: stiff_force_difference          # the stabilizer's force difference control in every double support
     set: {controller.off_plan.force_difference_damping_ns_m: inherit}
   - name: stance_damping_for_every_foot

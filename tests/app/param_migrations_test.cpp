@@ -49,14 +49,15 @@ std::string version_0_name(const std::string& key) {
 }
 
 // The current parameter files without the given keys (named as now or as then), under the
-// names of parameter schema version 0: a log written before they existed.
-ParamSet without(const std::vector<std::string>& keys) {
+// names of parameter schema `version` (version 0 and 1: before the renames of step 1): a log of
+// that version written before they existed.
+ParamSet without(const std::vector<std::string>& keys, int version = 0) {
   std::vector<ParamEntry> kept;
   for (ParamEntry e : current().entries()) {
     bool dropped = false;
     for (const std::string& k : keys) dropped = dropped || current_name(k) == e.key;
     if (dropped) continue;
-    e.key = version_0_name(e.key);
+    if (version <= 1) e.key = version_0_name(e.key);
     kept.push_back(e);
   }
   return from_entries(kept);
@@ -88,7 +89,7 @@ TEST(ParamMigrations, AreConsecutiveStepsUpToThisBuildsVersionOnDeclaredKeys) {
       }
       EXPECT_TRUE(is_declared(current_name(a.key))) << a.key;
       // The value it gives binds: an older log lacking only this key is read without error.
-      ParamSet old_log = without({a.key});
+      ParamSet old_log = without({a.key}, steps[i].from);
       EXPECT_EQ(migrate_params(old_log, steps[i].from, "old.mcap").size(), 1u) << a.key;
       EXPECT_EQ(old_log.value_text(current_name(a.key)), a.value);
       EXPECT_NO_THROW(bind_controller_params(old_log)) << a.key;
@@ -264,22 +265,24 @@ TEST(MigrateParams, ALogFromBeforeTheOffPlanGroundFollowingFractionGetsTheStabil
   EXPECT_GT(*c.now.off_plan.ground_follow_cop_fraction, 0.0);
 }
 
-// A log of schema version 4 has the lead at the rim that version 5 removed: dropped, with a note
-// when it was on (the walk had it; this build cannot), none when it was off.
-TEST(MigrateParams, AVersion4LogsLeadAtTheRimIsDroppedWithANoteWhenItWasOn) {
+// The lead at the rim off the plan: version 5 removed it, version 6 brought it back. A version-5
+// log (its build walked without it) replays without it, with a note; a version-4 log keeps the
+// value it has, without a note.
+TEST(MigrateParams, AVersion5LogReplaysWithoutTheLeadAtTheRimAVersion4LogKeepsIt) {
   const std::string key = "controller.off_plan.lead_at_rim";
-  ParamSet log = current();
-  log.add(key, "true", "v4.mcap (params metadata)");
-  const std::vector<std::string> notes = migrate_params(log, 4, "v4.mcap");
+  ParamSet v5 = without({key}, 5);
+  const std::vector<std::string> notes = migrate_params(v5, 5, "v5.mcap");
   ASSERT_EQ(notes.size(), 1u);
-  EXPECT_EQ(notes[0].rfind("v4.mcap: parameter " + key + " = true was removed in parameter schema version 5: ", 0), 0u)
-      << notes[0];
-  EXPECT_FALSE(log.has(key));
-  EXPECT_EQ(log, current());
-  ParamSet off = current();
-  off.add(key, "false", "v4.mcap (params metadata)");
-  EXPECT_TRUE(migrate_params(off, 4, "v4.mcap").empty());
-  EXPECT_EQ(off, current());
+  EXPECT_NE(notes[0].find(key), std::string::npos) << notes[0];
+  EXPECT_FALSE(bind_controller_params(v5).off_plan.lead_at_rim);
+  EXPECT_TRUE(bind_controller_params(current()).off_plan.lead_at_rim);
+  for (const char* value : {"true", "false"}) {
+    ParamSet v4 = without({key}, 4);
+    v4.add(key, value, "v4.mcap (params metadata)");
+    const ParamSet before = v4;
+    EXPECT_TRUE(migrate_params(v4, 4, "v4.mcap").empty()) << value;
+    EXPECT_EQ(v4, before) << value;
+  }
 }
 
 // A log of schema version 3 has the two additions that version 4 removed: dropped, with a note

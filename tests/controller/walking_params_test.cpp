@@ -82,7 +82,7 @@ TEST(WalkingParams, EveryParameterIsDeclaredOnceWithADoc) {
     EXPECT_EQ(e.key.rfind("controller.", 0), 0u) << e.key;
     if (!e.group) ++fields;
   }
-  EXPECT_EQ(fields, 107u);  // 99; since the additions became groups, `additions` and 5 `enabled`; the eq. (16) rules; observe_only; attitude.ideal gone; two additions removed (schema 4); the foot model (2); pattern.replan_from; the lead at the rim removed (schema 5)
+  EXPECT_EQ(fields, 108u);  // 99; since the additions became groups, `additions` and 5 `enabled`; the eq. (16) rules; observe_only; attitude.ideal gone; two additions removed (schema 4); the foot model (2); pattern.replan_from
   EXPECT_TRUE(keys.count("controller.off_plan.damping_nms_rad"));
   EXPECT_TRUE(keys.count("controller.stabilizer"));
   // Not parameters (set by the code that builds the parts): not declared.
