@@ -10,14 +10,11 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
 
-#include "app/params.h"
-#include "app/scenario.h"
-#include "app/walk_loop.h"
-#include "base/input_error.h"
 #include "calib/admittance_tuning.h"
 #include "robot/sensor_frame.h"
-#include "robot/urdf_loader.h"
+#include "tests/support/probe_walks.h"
 #include "tests/support/run_biped.h"
 
 namespace biped::calib {
@@ -25,37 +22,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string scratch(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/admittance_tuning_test/" + name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+std::string scratch(const std::string& name) { return test_support::scratch_dir("admittance_tuning_test", name); }
 
-template <class F>
-std::string input_error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
+using test_support::input_error_of;
 
-// A probe walk of `scenario` (the detection observing only, /truth every tick).
 std::string record(const std::string& name, const std::string& scenario, std::vector<std::string> sets) {
-  const std::string dir = scratch(name);
-  sets.push_back("controller.reactive.observe_only=true");
-  std::vector<app::SetArg> s;
-  for (const std::string& x : sets) s.push_back(app::parse_set_argument(x));
-  const app::Scenario sc = app::load_scenario(std::string(BIPED_SOURCE_DIR) + "/data/scenarios/" + scenario, s);
-  const app::ParamSet params = app::load_params_for(sc);
-  const RobotModel model = load_urdf_file(sc.robot.urdf_path);
-  app::WalkOptions o;
-  o.log_path = dir + "/walk.mcap";
-  o.truth_period_ticks = 1;
-  app::run_walk(sc, params, model, o);
-  return o.log_path;
+  return test_support::record_probe(scratch(name), scenario, std::move(sets));
 }
 
 const std::string& probe_2cm() {

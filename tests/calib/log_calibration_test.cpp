@@ -24,6 +24,7 @@
 #include "recorder/message.h"
 #include "base/input_error.h"
 #include "robot/urdf_loader.h"
+#include "tests/support/probe_walks.h"
 
 namespace biped::calib {
 namespace {
@@ -75,15 +76,7 @@ int run_cli(const std::string& args, std::string* output) {
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
-template <class F>
-std::string input_error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
+using test_support::input_error_of;
 
 TEST(LogCalibration, FlatWalkFitsTheModelFootMass) {
   const LogCalibration c = calibrate_from_logs({walk_log()});

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <utility>
 
 #include "app/log_schema.h"
 #include "app/params.h"
@@ -20,6 +21,7 @@
 #include "recorder/mcap_reader.h"
 #include "recorder/mcap_writer.h"
 #include "robot/urdf_loader.h"
+#include "tests/support/probe_walks.h"
 #include "tests/support/run_biped.h"
 
 namespace biped::calib {
@@ -27,40 +29,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string scratch(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/threshold_tuning_test/" + name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+std::string scratch(const std::string& name) { return test_support::scratch_dir("threshold_tuning_test", name); }
 
-template <class F>
-std::string input_error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
+using test_support::input_error_of;
 
 // A short walk of `scenario` recorded as `biped tune record` records it (truth every tick), with
 // the detection observing only unless `acting`.
 std::string record(const std::string& name, const std::string& scenario, std::vector<std::string> sets, bool acting = false,
                    app::WalkSummary* summary = nullptr) {
-  const std::string dir = scratch(name);
-  if (!acting) sets.push_back("controller.reactive.observe_only=true");
-  std::vector<app::SetArg> s;
-  for (const std::string& x : sets) s.push_back(app::parse_set_argument(x));
-  const app::Scenario sc = app::load_scenario(std::string(BIPED_SOURCE_DIR) + "/data/scenarios/" + scenario, s);
-  const app::ParamSet params = app::load_params_for(sc);
-  const RobotModel model = load_urdf_file(sc.robot.urdf_path);
-  app::WalkOptions o;
-  o.log_path = dir + "/walk.mcap";
-  o.truth_period_ticks = 1;
-  const app::WalkSummary walk = app::run_walk(sc, params, model, o);
-  if (summary != nullptr) *summary = walk;
-  return o.log_path;
+  return test_support::record_probe(scratch(name), scenario, std::move(sets), acting, summary);
 }
 
 // paper_2cm for a few swings past the block (the right foot's second swing hits it), paper_3cm
