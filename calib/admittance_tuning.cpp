@@ -2,6 +2,8 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -149,6 +151,7 @@ AdmittanceData admittance_data(const std::vector<TuningLog>& logs) {
   }
   d.current = logs.front().reactive;
   d.stop_time_s = logs.front().stop_time_s;
+  d.foot_mass_kg = logs.front().foot_mass_kg;
   for (const TuningLog& log : logs) {
     if (!same_admittance(log.reactive, d.current)) {
       throw InputError(log.path + ": its admittance (controller.reactive.swing_*, max_displacement_m, phase_gains) differs "
@@ -404,41 +407,85 @@ ImpactFit fit_impact(const std::vector<Collision>& collisions) {
   return fit;
 }
 
-CollisionOutcome redetect_collision(const Collision& col, const controller::AdmittanceAxisGains& gains,
-                                    double max_displacement_m, double detect_m) {
-  CollisionOutcome out;
-  controller::AdmittanceAxis ax(kH_s, max_displacement_m);
+std::vector<double> refilter(const std::vector<double>& input, const std::vector<double>& logged_x, int watch_index,
+                             const controller::AdmittanceAxisGains& gains, const RefilterModel& model) {
+  controller::AdmittanceAxis ax(kH_s, model.max_displacement_m);
   ax.set_gains(gains);
+  std::vector<double> x(input.size(), 0.0);
+  // Before the first tick (and past a shorter logged_x: none logged) x_c is zero.
+  const auto at = [](const std::vector<double>& v, long k) {
+    return k >= 0 && static_cast<std::size_t>(k) < v.size() ? v[static_cast<std::size_t>(k)] : 0.0;
+  };
+  for (std::size_t k = static_cast<std::size_t>(std::max(0, watch_index)); k < input.size(); ++k) {
+    // The foot follows the command of d + 1 ticks before: its acceleration from a different x_c
+    // reaches the force estimate (which takes out only the planned acceleration) that much later.
+    const long j = static_cast<long>(k) - 1 - model.response_delay_ticks;
+    const double dd = (at(x, j) - 2.0 * at(x, j - 1) + at(x, j - 2)) - (at(logged_x, j) - 2.0 * at(logged_x, j - 1) + at(logged_x, j - 2));
+    x[k] = ax.step(input[k] - model.foot_mass_kg * dd / (kH_s * kH_s));
+  }
+  return x;
+}
+
+CollisionOutcome redetect_collision(const Collision& col, const controller::AdmittanceAxisGains& gains,
+                                    const RefilterModel& model, double detect_m) {
+  CollisionOutcome out;
+  std::vector<double> input(col.force_n.size());
+  for (std::size_t k = 0; k < input.size(); ++k) input[k] = -col.force_n[k];
+  const std::vector<double> x = refilter(input, col.x_c_m, col.watch_index, gains, model);
   double prev = 0.0;
-  for (std::size_t k = 0; k < col.force_n.size(); ++k) {
-    // Not watched yet: the controller holds x_c at zero.
-    const double x = static_cast<int>(k) < col.watch_index ? 0.0 : std::fabs(ax.step(-col.force_n[k]));
-    if (static_cast<int>(k) >= col.contact_index && x >= detect_m) {
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const double ax = std::fabs(x[k]);
+    if (static_cast<int>(k) >= col.contact_index && ax >= detect_m) {
       out.detected = true;
       const double ticks = static_cast<double>(static_cast<int>(k) - col.contact_index);
       // Interpolated within the tick before (a crossing at the contact tick itself counts 0).
-      const double frac = ticks > 0.0 ? std::clamp((detect_m - prev) / std::max(1e-15, x - prev), 0.0, 1.0) : 1.0;
-      out.delay_s = (ticks - 1.0 + frac) * kH_s;
-      if (ticks == 0.0) out.delay_s = 0.0;
+      const double frac = ticks > 0.0 ? std::clamp((detect_m - prev) / std::max(1e-15, ax - prev), 0.0, 1.0) : 1.0;
+      out.delay_s = ticks > 0.0 ? (ticks - 1.0 + frac) * kH_s : 0.0;
       return out;
     }
-    prev = x;
+    prev = ax;
   }
-  out.delay_s = static_cast<double>(static_cast<int>(col.force_n.size()) - col.contact_index) * kH_s;
+  out.delay_s = static_cast<double>(static_cast<int>(x.size()) - col.contact_index) * kH_s;
   return out;
 }
 
 double free_swing_deviation_m(const std::vector<FreeSwing>& free, const controller::AdmittanceAxisGains& gains,
-                              double max_displacement_m) {
+                              const RefilterModel& model) {
   double worst = 0.0;
   for (const FreeSwing& fs : free) {
     for (int a = 0; a < 2; ++a) {
-      controller::AdmittanceAxis ax(kH_s, max_displacement_m);
-      ax.set_gains(gains);
-      for (const Eigen::Vector2d& f : fs.force_n) worst = std::max(worst, std::fabs(ax.step(f[a])));
+      std::vector<double> input, logged;
+      for (std::size_t k = 0; k < fs.force_n.size(); ++k) {
+        input.push_back(fs.force_n[k][a]);
+        logged.push_back(fs.logged_x_c[k][a]);
+      }
+      for (double v : refilter(input, logged, 0, gains, model)) worst = std::max(worst, std::fabs(v));
     }
   }
   return worst;
+}
+
+double feedback_spectral_radius(const controller::AdmittanceAxisGains& gains, const RefilterModel& model) {
+  // State: x_k, v_k, x_{k-1}, ..., x_{k-2-d}; the next tick's input is the foot-inertia feedback
+  // -m (x_j - 2 x_{j-1} + x_{j-2}) / h^2 with j = k - d (refilter's j for tick k + 1).
+  controller::AdmittanceAxis ax(kH_s, 1.0);
+  ax.set_gains(gains);
+  const int d = model.response_delay_ticks;
+  const int n = 2 + 2 + d;  // x, v and the past x_{k-1} .. x_{k-2-d}
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(n, n);
+  S.topLeftCorner<2, 2>() = ax.phi();
+  // Past values: column 0 is x_k, column 1 + i (i >= 1) is x_{k-i}.
+  const auto col_of = [&](int lag) { return lag == 0 ? 0 : 1 + lag; };
+  Eigen::RowVectorXd c = Eigen::RowVectorXd::Zero(n);
+  const double g = -model.foot_mass_kg / (kH_s * kH_s);
+  c(col_of(d)) += g;
+  c(col_of(d + 1)) += -2.0 * g;
+  c(col_of(d + 2)) += g;
+  S.topRows<2>() += ax.gamma() * c;
+  S(2, 0) = 1.0;                                  // x_{k-1} <- x_k
+  for (int lag = 2; lag <= d + 2; ++lag) S(col_of(lag), col_of(lag - 1)) = 1.0;
+  const Eigen::VectorXcd ev = S.eigenvalues();
+  return ev.cwiseAbs().maxCoeff();
 }
 
 double damping_ratio(const controller::AdmittanceAxisGains& g) {
@@ -456,24 +503,28 @@ double fast_time_constant_s(const controller::AdmittanceAxisGains& g) {
 
 namespace {
 
+RefilterModel refilter_model(const AdmittanceData& data, const FootResponseFit& response) {
+  return {data.current.max_displacement_m, data.foot_mass_kg, response.fitted ? response.delay_ticks : 0};
+}
+
 // The penalised objective's residuals: per collision delay / target / sqrt(n),
 // then the three penalties.
 std::vector<double> objective_residuals(const AdmittanceData& data, const FootResponseFit& response,
                                         const controller::AdmittanceAxisGains& g, const AdmittanceTuningOptions& o,
                                         GainScore* score) {
   const double detect_m = o.detect_m > 0.0 ? o.detect_m : data.current.horizontal_detect_m;
-  const double max_disp = data.current.max_displacement_m;
+  const RefilterModel model = refilter_model(data, response);
   std::vector<double> r;
   std::vector<double> delays;
   const double n = static_cast<double>(std::max<std::size_t>(1, data.collisions.size()));
   int missed = 0;
   for (const Collision& col : data.collisions) {
-    const CollisionOutcome out = redetect_collision(col, g, max_disp, detect_m);
+    const CollisionOutcome out = redetect_collision(col, g, model, detect_m);
     if (!out.detected) ++missed;
     delays.push_back(out.delay_s);
     r.push_back(out.delay_s / o.detect_within_s / std::sqrt(n));
   }
-  const double dev = free_swing_deviation_m(data.free, g, max_disp);
+  const double dev = free_swing_deviation_m(data.free, g, model);
   const double zeta = damping_ratio(g);
   const double tau_fast = fast_time_constant_s(g);
   // The sole follows the command of the tick before (d = 0) through the lag.
@@ -484,6 +535,12 @@ std::vector<double> objective_residuals(const AdmittanceData& data, const FootRe
   r.push_back(kPenaltyWeight * std::max(0.0, o.min_damping_ratio - zeta) / o.min_damping_ratio);
   r.push_back(kPenaltyWeight * std::max(0.0, std::min(zeta, 1e6) - o.max_damping_ratio) / o.max_damping_ratio);
   r.push_back(kPenaltyWeight * std::max(0.0, follow / (kBoundMargin * tau_fast) - 1.0));
+  // The foot's inertia fed back must leave no mode slower than the admittance's own slowest.
+  RefilterModel alone = model;
+  alone.foot_mass_kg = 0.0;
+  const double rho_alone = feedback_spectral_radius(g, alone);
+  const double rho = feedback_spectral_radius(g, model);
+  r.push_back(10.0 * kPenaltyWeight * std::max(0.0, rho / (kBoundMargin * rho_alone + (1.0 - kBoundMargin)) - 1.0));
   if (score != nullptr) {
     GainScore& s = *score;
     s.gains = g;
@@ -499,6 +556,9 @@ std::vector<double> objective_residuals(const AdmittanceData& data, const FootRe
     s.deviation_ok = dev <= o.deviation_fraction * detect_m;
     s.damping_ok = zeta >= o.min_damping_ratio && zeta <= o.max_damping_ratio;
     s.follow_ok = follow <= tau_fast;
+    s.feedback_radius = rho;
+    s.alone_radius = rho_alone;
+    s.stable_ok = rho <= rho_alone;
     s.delay_ok = missed == 0 && s.p90_delay_s <= o.detect_within_s;
   }
   return r;
@@ -543,6 +603,7 @@ AdmittanceTuning tune_admittance(const AdmittanceData& data, const AdmittanceTun
   t.data.current = data.current;
   t.data.stop_time_s = data.stop_time_s;
   t.data.refilter_error_m = data.refilter_error_m;
+  t.data.foot_mass_kg = data.foot_mass_kg;
   t.warnings = data.warnings;
   t.response = fit_foot_response(data.free);
   if (!t.response.fitted) throw InputError("the foot's response to its command could not be fitted: " + t.response.problem);
@@ -554,7 +615,8 @@ AdmittanceTuning tune_admittance(const AdmittanceData& data, const AdmittanceTun
   for (const Collision& col : data.collisions) {
     if (col.logged_detection_ticks < 0) continue;
     ++t.model_checked;
-    const CollisionOutcome out = redetect_collision(col, current, data.current.max_displacement_m, data.current.horizontal_detect_m);
+    const CollisionOutcome out =
+        redetect_collision(col, current, refilter_model(data, t.response), data.current.horizontal_detect_m);
     const int ticks = out.detected ? static_cast<int>(std::llround(std::ceil(out.delay_s / kH_s - 1e-9))) : -1;
     if (ticks != col.logged_detection_ticks) ++t.model_mismatched;
   }
@@ -581,7 +643,7 @@ AdmittanceTuning tune_admittance(const AdmittanceData& data, const AdmittanceTun
   std::array<double, 3> p{std::log(t.grid_best.gains.mass_kg), std::log(t.grid_best.gains.stiffness_n_per_m),
                           t.grid_best.damping_ratio};
   {
-    const int residual_count = static_cast<int>(data.collisions.size() + 5);
+    const int residual_count = static_cast<int>(data.collisions.size() + 6);
     ceres::NumericDiffOptions nd;
     nd.relative_step_size = 1e-3;
     auto* cost = new ceres::NumericDiffCostFunction<GainObjective, ceres::CENTRAL, ceres::DYNAMIC, 3>(
@@ -602,12 +664,12 @@ AdmittanceTuning tune_admittance(const AdmittanceData& data, const AdmittanceTun
   }
   const controller::AdmittanceAxisGains refined = gains_of(p.data(), kf);
   t.tuned = score_gains(data, t.response, refined, options);
-  const auto meets = [](const GainScore& g) { return g.deviation_ok && g.damping_ok && g.follow_ok; };
+  const auto meets = [](const GainScore& g) { return g.deviation_ok && g.damping_ok && g.follow_ok && g.stable_ok; };
   if (!(t.tuned.objective <= t.grid_best.objective) || (meets(t.grid_best) && !meets(t.tuned))) {
     t.warnings.push_back("the Ceres refinement did not improve on the grid's best point: the grid's is kept");
     t.tuned = t.grid_best;
   }
-  if (!(t.tuned.deviation_ok && t.tuned.damping_ok && t.tuned.follow_ok)) {
+  if (!meets(t.tuned)) {
     t.warnings.push_back("the tuned gains do not meet every requirement (see the table): loosen them or record more probes");
   }
   return t;
@@ -639,14 +701,18 @@ std::string admittance_report_markdown(const AdmittanceTuning& t, const std::str
   o << "Requirements: detection within " << fmt("%.0f", t.options.detect_within_s * 1e3) << " ms (p90), free-swing |x_c| at most "
     << fmt("%.2f", t.options.deviation_fraction) << " x " << fmt("%.1f", detect_m * 1e3) << " mm, damping ratio in ["
     << fmt("%.2f", t.options.min_damping_ratio) << ", " << fmt("%.2f", t.options.max_damping_ratio)
-    << "], fast pole no faster than tau_f + (delay + 1) ticks.\n\n";
-  o << "| | M (kg) | D_T (N s/m) | K_T (N/m) | zeta | fast tau (ms) | free-swing max |x_c| (mm) | delay median / p90 / max (ms) | "
-       "missed | objective |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    << "], fast pole no faster than tau_f + (delay + 1) ticks, and with the foot's "
+    << fmt("%.2f", t.data.foot_mass_kg) << " kg below the sensor fed back (the force estimate sees its acceleration a tick "
+       "late) no pole slower than the admittance's own (magnitudes per tick; above 1 unstable).\n\n";
+  o << "| | M (kg) | D_T (N s/m) | K_T (N/m) | zeta | fast tau (ms) | slowest pole with the foot's inertia / alone | "
+       "free-swing max |x_c| (mm) | delay median / p90 / max (ms) | missed | objective |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|\n";
   const auto row = [&](const char* name, const GainScore& s) {
     const auto mark = [](bool ok) { return ok ? "" : " (!)"; };
     o << "| " << name << " | " << fmt("%.3g", s.gains.mass_kg) << " | " << fmt("%.4g", s.gains.damping_n_s_per_m) << " | "
       << fmt("%.4g", s.gains.stiffness_n_per_m) << " | " << fmt("%.2f", s.damping_ratio) << mark(s.damping_ok) << " | "
-      << fmt("%.1f", s.fast_time_constant_s * 1e3) << mark(s.follow_ok) << " | " << fmt("%.2f", s.deviation_m * 1e3)
+      << fmt("%.1f", s.fast_time_constant_s * 1e3) << mark(s.follow_ok) << " | " << fmt("%.3f", s.feedback_radius) << " / "
+      << fmt("%.3f", s.alone_radius) << mark(s.stable_ok) << " | " << fmt("%.2f", s.deviation_m * 1e3)
       << mark(s.deviation_ok) << " | " << fmt("%.1f", s.median_delay_s * 1e3) << " / " << fmt("%.1f", s.p90_delay_s * 1e3)
       << " / " << fmt("%.1f", s.max_delay_s * 1e3) << mark(s.delay_ok) << " | " << s.missed << " | "
       << fmt("%.3g", s.objective) << " |\n";

@@ -19,15 +19,18 @@
 //      impulse J = h sum f grows with the speed into the obstacle as J = m_i v, m_i the impact's
 //      effective mass ((1 + e) times the mass that stops, e the restitution).
 // 3. The model of a collision: the logged contact force of each collision re-filtered through
-//    candidate gains (exact ZOH, the controller's own AdmittanceAxis); the detection is the first
+//    candidate gains (exact ZOH, the controller's own AdmittanceAxis), with the foot's own inertia
+//    fed back as the force estimate sees it (RefilterModel); the detection is the first
 //    tick |x_c| >= x_contact, interpolated between ticks. The impact's force is the input, not
 //    an outcome: it is over before the admittance has moved the foot, so the gains change when
 //    the collision is detected (and the free swing), not the impact's peak, which is reported.
 // 4. Choice (tune_admittance): M, D_T, K_T (K_f kept: only the ratios matter) minimising the
 //    collisions' mean (delay / target)^2 subject to, as penalties: the largest free-swing |x_c|
-//    re-filtered at the candidate gains at most a fraction of the threshold, and the admittance's
+//    re-filtered at the candidate gains (the same feedback) at most a fraction of the threshold, and the admittance's
 //    fast pole no faster than the foot can follow (its time constant at least tau_f + (d + 1) h:
-//    the sole follows the command of the tick before); the
+//    the sole follows the command of the tick before), and with the foot's inertia fed back no
+//    discrete pole slower than the admittance's own slowest (feedback_spectral_radius: a virtual
+//    mass too small for the foot makes that loop oscillate at the tick rate, or diverge); the
 //    damping ratio D_T / (2 sqrt(M K_T)) is bounded to its range. Among equally fast gains the
 //    least free-swing deviation wins (a small weight on it). A grid over (M, K_T, zeta) gives the
 //    start, Ceres refines it over (log M, log K_T, zeta); both are reported.
@@ -81,6 +84,7 @@ struct AdmittanceData {
   std::vector<std::string> logs;
   controller::ReactiveParams current;  ///< of the first log
   double stop_time_s = 0.0;            ///< controller.swing.stop_time_s of the first log
+  double foot_mass_kg = 0.0;           ///< the mass below the ankle sensor (the controller's foot geometry)
   std::vector<FreeSwing> free;
   std::vector<Collision> collisions;
   /// Largest |re-filtered - logged| x_c over the free ticks at the log's gains, m (0: exact).
@@ -125,6 +129,22 @@ struct ImpactFit {
 /// Fits it (Ceres, Huber loss after a least-squares pass).
 ImpactFit fit_impact(const std::vector<Collision>& collisions);
 
+/// What re-filtering needs besides the gains. The force estimate takes out the foot's planned
+/// acceleration only: a different x_c moves the foot (below the sensor, foot_mass_kg) with another
+/// acceleration, which the estimate then sees as a force, d + 1 ticks later (the foot follows the
+/// command of the tick before). That feedback is added to the logged force; at the logs' gains it
+/// is zero. With a virtual mass M below foot_mass_kg it makes the loop unstable.
+struct RefilterModel {
+  double max_displacement_m = 0.04;
+  double foot_mass_kg = 0.0;
+  int response_delay_ticks = 0;
+};
+/// x_c of eq. (17) with `gains` over `input` (the admittance's force input per tick, N; the
+/// logged run's x_c in `logged_x`), the controller's own AdmittanceAxis stepped from
+/// `watch_index` (0 before it, as the controller holds it), with the feedback above.
+std::vector<double> refilter(const std::vector<double>& input, const std::vector<double>& logged_x, int watch_index,
+                             const controller::AdmittanceAxisGains& gains, const RefilterModel& model);
+
 /// The detection of one collision with other gains: its logged force re-filtered.
 struct CollisionOutcome {
   bool detected = false;
@@ -134,11 +154,15 @@ struct CollisionOutcome {
 /// |x_c| reaches `detect_m` at or after the contact tick, within the collision's ticks (else
 /// the delay is the ticks' span).
 CollisionOutcome redetect_collision(const Collision& col, const controller::AdmittanceAxisGains& gains,
-                                    double max_displacement_m, double detect_m);
+                                    const RefilterModel& model, double detect_m);
 
 /// Largest free-swing |x_c| (either axis, any swing) re-filtered through `gains`, m.
 double free_swing_deviation_m(const std::vector<FreeSwing>& free, const controller::AdmittanceAxisGains& gains,
-                              double max_displacement_m);
+                              const RefilterModel& model);
+
+/// The largest magnitude of the discrete poles of the admittance with that feedback (free swing,
+/// no contact): above 1 the loop is unstable, near it a tick-rate oscillation decays slowly.
+double feedback_spectral_radius(const controller::AdmittanceAxisGains& gains, const RefilterModel& model);
 
 /// Damping ratio D / (2 sqrt(M K)) (infinite for K = 0).
 double damping_ratio(const controller::AdmittanceAxisGains& g);
@@ -162,7 +186,9 @@ struct GainScore {
   double median_delay_s = 0.0, p90_delay_s = 0.0, max_delay_s = 0.0;
   int missed = 0;  ///< collisions not detected within their logged ticks
   double deviation_m = 0.0, damping_ratio = 0.0, fast_time_constant_s = 0.0;
-  bool deviation_ok = false, damping_ok = false, follow_ok = false, delay_ok = false;
+  /// The largest pole magnitude per tick with the foot's inertia fed back, and of the admittance alone.
+  double feedback_radius = 0.0, alone_radius = 0.0;
+  bool deviation_ok = false, damping_ok = false, follow_ok = false, delay_ok = false, stable_ok = false;
 };
 
 /// The whole result.

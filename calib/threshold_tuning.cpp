@@ -327,6 +327,7 @@ TuningLog read_tuning_log(const std::string& path, const LabelOptions& options) 
   out.observe_only = ctrl.params().reactive.observe_only;
   out.reactive = ctrl.params().reactive;
   out.stop_time_s = ctrl.params().swing.stop_time_s;
+  out.foot_mass_kg = ctrl.geometry().foot_mass_kg;
 
   const recorder::MessageSpec spec_sensors = app::sensors_spec(), spec_tel = app::telemetry_spec(),
                               spec_truth = app::truth_spec(), spec_event = app::event_spec();

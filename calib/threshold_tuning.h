@@ -140,6 +140,7 @@ struct TuningLog {
   bool observe_only = false;       ///< controller.reactive.observe_only of the log
   controller::ReactiveParams reactive;  ///< the log's controller.reactive settings (the admittance's gains)
   double stop_time_s = 0.0;        ///< the log's controller.swing.stop_time_s
+  double foot_mass_kg = 0.0;       ///< the mass below each ankle sensor (the controller's foot geometry)
   double truth_period_s = 0.0;     ///< spacing of /truth samples, s
   std::size_t ticks = 0;           ///< /sensors frames replayed
   /// Ticks on which the replayed x_c differs from the logged admittance_m (0: the replay is the

@@ -65,6 +65,8 @@ class WalkingController {
   const ReactiveSwing& reactive() const { return reactive_; }
   /// The state estimate of the last tick (sensors only).
   const Estimate& estimate() const { return estimator_.estimate(); }
+  /// The feet's geometry and the mass below each ankle sensor, from the robot model.
+  const FootGeometry& geometry() const { return geometry_; }
 
  private:
   EventSink event_sink(double t_s);

@@ -1,17 +1,20 @@
 # Validation of the tuned swing admittance (issue 27, items 3 and 5), its rule stated before it was
-# walked: `biped tune admittance` on the probe walks of tune_probe.yaml (tuning seeds, recorded at
-# f3d768c) chose M 0.193 kg, D_T 27.89 N s/m, K_T 2057 N/m against today's 1.5 / 150 / 1500. Here, cases nobody
-# walked before (random tile fields 9701-9900, the paper's blocks and flat walks with sensor noise
-# 9701-9720), walked with the current and the tuned gains, paired, two-sided exact McNemar at 0.05
-# over all cases: p < 0.05 in the tuned gains' favour makes them the defaults; anything else keeps
-# today's.
+# walked: paired with the current gains, two-sided exact McNemar at 0.05 over all cases; p < 0.05
+# in the tuned gains' favour makes them the defaults, anything else keeps today's.
+# First run (fields 9701-9900, noise 9701-9720, looked at now): the gains chosen without the foot's
+# inertia in the model (M 0.193 kg, D_T 27.89, K_T 2057) fell on all 260 cases, flat ones too
+# (current 245 / 260): the force estimate sees the foot's own acceleration a tick late, and a
+# virtual mass that small makes that loop diverge. With the inertia fed back and the stability
+# requirement, `biped tune admittance` on the probe walks of tune_probe.yaml (recorded at f3d768c)
+# chooses M 1.0 kg, D_T 63.03 N s/m, K_T 500 N/m; this run: new fresh cases, random tile fields
+# 9901-10100, the paper's blocks and flat walks with sensor noise 9741-9760.
 #   biped tune record data/suites/tune_probe.yaml --out runs/tune_probe
 #   biped tune admittance runs/tune_probe/logs --out runs/tuned_admittance.yaml --report runs/tune_admittance
 #   biped tune validate runs/tuned_admittance.yaml data/suites/tune_admittance_validate.yaml --out runs/tune_admittance_validate
 name: tune_admittance_validate
 seeds:
-  fresh: [9701, 9900]
-  noise: [9701, 9720]
+  fresh: [9901, 10100]
+  noise: [9741, 9760]
 variants:
   - name: method
 cases:

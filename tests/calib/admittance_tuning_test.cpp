@@ -12,7 +12,9 @@
 #include <string>
 #include <utility>
 
+#include "app/walk_loop.h"
 #include "calib/admittance_tuning.h"
+#include "controller/telemetry.h"
 #include "robot/sensor_frame.h"
 #include "tests/support/probe_walks.h"
 #include "tests/support/run_biped.h"
@@ -133,15 +135,38 @@ TEST(Redetection, IsTheControllersAdmittanceSteppedOverTheLoggedForce) {
     if (std::fabs(ax.step(-c.force_n[static_cast<std::size_t>(k)])) >= detect && k >= c.contact_index) first = k;
   }
   ASSERT_GT(first, c.contact_index);
-  const CollisionOutcome out = redetect_collision(c, g, 0.04, detect);
+  RefilterModel rigid;  // no foot mass: the logged force as it is
+  const CollisionOutcome out = redetect_collision(c, g, rigid, detect);
   ASSERT_TRUE(out.detected);
   // The crossing lies within the tick before the detecting one.
   EXPECT_GT(out.delay_s, (first - c.contact_index - 1) * kControlPeriod_s);
   EXPECT_LE(out.delay_s, (first - c.contact_index) * kControlPeriod_s + 1e-12);
   // A threshold the force never reaches: not detected, the delay is the collision's span.
-  const CollisionOutcome miss = redetect_collision(c, g, 0.04, 0.039);
+  const CollisionOutcome miss = redetect_collision(c, g, rigid, 0.039);
   EXPECT_FALSE(miss.detected);
   EXPECT_DOUBLE_EQ(miss.delay_s, 30 * kControlPeriod_s);
+}
+
+// The force estimate sees the foot's own acceleration from x_c a tick late: a virtual mass well
+// below the foot's (here under half of it) makes that loop grow tick by tick; above it the same
+// kick dies out.
+TEST(Refilter, AVirtualMassBelowTheFootsIsUnstable) {
+  std::vector<double> input(200, 0.0), logged(200, 0.0);
+  input[5] = 20.0;  // one tick of 20 N in an otherwise free swing
+  RefilterModel m;
+  m.foot_mass_kg = 1.0;
+  const auto peak = [&](double mass_kg) {
+    double p = 0.0;
+    for (double v : refilter(input, logged, 0, {mass_kg, 40.0, 1000.0, 1.0}, m)) p = std::max(p, std::fabs(v));
+    return p;
+  };
+  EXPECT_LT(peak(2.0), 0.002);
+  EXPECT_GE(peak(0.3), m.max_displacement_m);  // runs into the displacement limit
+  // At the logged gains (logged = what they gave) the feedback is zero: the plain admittance.
+  const controller::AdmittanceAxisGains g{1.5, 150.0, 1500.0, 1.0};
+  const std::vector<double> plain = refilter(input, logged, 0, g, RefilterModel{});
+  const std::vector<double> again = refilter(input, plain, 0, g, m);
+  for (std::size_t k = 0; k < plain.size(); ++k) EXPECT_EQ(again[k], plain[k]) << k;
 }
 
 TEST(PoleHelpers, DampingRatioAndFastTimeConstant) {
@@ -179,7 +204,8 @@ TEST(RecordedProbe, ReFilteringReproducesTheLoggedAdmittanceAndDetection) {
       EXPECT_EQ(ax.step(-c.force_n[k]), c.x_c_m[k]) << k;
     }
     if (c.logged_detection_ticks < 0) continue;
-    const CollisionOutcome out = redetect_collision(c, g, d.current.max_displacement_m, d.current.horizontal_detect_m);
+    const RefilterModel model{d.current.max_displacement_m, d.foot_mass_kg, 0};
+    const CollisionOutcome out = redetect_collision(c, g, model, d.current.horizontal_detect_m);
     ASSERT_TRUE(out.detected);
     EXPECT_EQ(static_cast<int>(std::ceil(out.delay_s / kControlPeriod_s - 1e-9)), c.logged_detection_ticks);
     ++checked;
@@ -195,7 +221,14 @@ TEST(RecordedProbe, TheChoiceIsNoWorseThanABruteForceSearch) {
   EXPECT_TRUE(t.impact.fitted);
   EXPECT_EQ(t.model_mismatched, 0);
   EXPECT_LE(t.tuned.objective, t.grid_best.objective);
-  EXPECT_TRUE(t.tuned.deviation_ok && t.tuned.damping_ok && t.tuned.follow_ok);
+  EXPECT_TRUE(t.tuned.deviation_ok && t.tuned.damping_ok && t.tuned.follow_ok && t.tuned.stable_ok);
+  // A choice made without the foot's inertia fed back (M 0.193, D_T 27.89, K_T 2057) fell on every
+  // closed-loop walk, flat ones too, after false detections in free swing: re-filtered with it, its
+  // free swing runs away; the current gains' does not.
+  EXPECT_GT(d.foot_mass_kg, 0.1);
+  const RefilterModel model{d.current.max_displacement_m, d.foot_mass_kg, t.response.delay_ticks};
+  EXPECT_GT(free_swing_deviation_m(d.free, {0.1929, 27.89, 2057.0, 1.0}, model), d.current.horizontal_detect_m);
+  EXPECT_LT(free_swing_deviation_m(d.free, d.current.swing_gains().axis[0], model), 0.25 * d.current.horizontal_detect_m);
   // A denser search over the same ranges finds nothing clearly better.
   double brute = std::numeric_limits<double>::infinity();
   for (int i = 0; i < 16; ++i) {
@@ -215,6 +248,20 @@ TEST(RecordedProbe, TheChoiceIsNoWorseThanABruteForceSearch) {
   const std::string md = admittance_report_markdown(t, "impact_fit.png");
   EXPECT_NE(md.find("impact's effective mass"), std::string::npos);
   EXPECT_NE(md.find("| tuned |"), std::string::npos);
+}
+
+// The tuned gains in closed loop: a flat walk with sensor noise, no false detection, no fall.
+TEST(RecordedProbe, TheTunedGainsWalkFlatGroundWithoutAFalseDetection) {
+  const AdmittanceTuning t = tune_admittance(probe_data(), {});
+  const controller::AdmittanceAxisGains& g = t.tuned.gains;
+  app::WalkSummary walk;
+  test_support::record_probe(scratch("tuned_flat"), "flat.yaml",
+                             {"sim.sensor_noise=true", "seed=11", "controller.reactive.swing_mass_kg=" + std::to_string(g.mass_kg),
+                              "controller.reactive.swing_damping_ns_m=" + std::to_string(g.damping_n_s_per_m),
+                              "controller.reactive.swing_stiffness_n_m=" + std::to_string(g.stiffness_n_per_m)},
+                             true, &walk);
+  EXPECT_FALSE(walk.fell);
+  for (const auto& e : walk.events) EXPECT_NE(e.kind, static_cast<int>(controller::EventKind::kHorizontalContact)) << e.t_s;
 }
 
 TEST(BadInput, NoLogsNoCollisionsBadOptions) {
