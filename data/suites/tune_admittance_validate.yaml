@@ -7,7 +7,7 @@
 # virtual mass that small makes that loop diverge. With the inertia fed back and the stability
 # requirement, `biped tune admittance` on the probe walks of tune_probe.yaml (recorded at f3d768c)
 # chooses M 1.0 kg, D_T 63.03 N s/m, K_T 500 N/m; this run: new fresh cases, random tile fields
-# 9901-10100, the paper's blocks and flat walks with sensor noise 9741-9760. Walked at 0ba2c55:
+# 9901-10100, the paper's blocks and flat walks with sensor noise 9741-9760. Walked at 148bdd5:
 # current 252 / 260 (96.9 %, 94.0-98.4 %), tuned 244 / 260 (93.8 %, 90.2-96.2 %); 15 / 7
 # discordant against the tuned gains, p = 0.134 (fields 14 / 6, paper 1 / 1, flat 0 / 0): not
 # better, today's gains stay. These seeds are tuning seeds now.
