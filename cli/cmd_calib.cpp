@@ -12,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "calib/log_calibration.h"
+#include "calib/solver_log.h"
 #include "base/input_error.h"
 
 namespace biped::app {
@@ -29,6 +30,7 @@ void add_calib_command(CLI::App& cli, int& rc) {
   cmd->add_option("--stencil-ticks", stencil,
                   "half-width of the acceleration's central difference, control ticks [1, 20] (default 4)");
   cmd->callback([&rc] {
+    calib::quiet_solver_log();
     calib::LogCalibrationOptions o;
     o.accel_stencil_ticks = stencil;
     const calib::LogCalibration c = calib::calibrate_from_logs(logs, o);

@@ -24,6 +24,7 @@
 #include "base/input_file.h"
 #include "calib/admittance_tuning.h"
 #include "calib/damping_tuning.h"
+#include "calib/solver_log.h"
 #include "calib/threshold_tuning.h"
 #include "cli/commands.h"
 #include "plot/tuning_figures.h"
@@ -164,6 +165,7 @@ void add_tune_damping(CLI::App& tune, int& rc) {
   cmd->add_option("--out", yaml_out, "write the tuned controller.stabilizer gains to this YAML file");
   cmd->add_option("--report", report_dir, "write report.md and fit_residuals.png into this folder");
   cmd->callback([&rc] {
+    calib::quiet_solver_log();
     options.validate();
     std::vector<calib::DampingLog> read;
     for (const std::string& p : expand_logs(logs)) read.push_back(calib::read_damping_log(p));
@@ -229,6 +231,7 @@ void add_tune_admittance(CLI::App& tune, int& rc) {
   cmd->add_option("--out", yaml_out, "write the tuned controller.reactive admittance gains to this YAML file");
   cmd->add_option("--report", report_dir, "write report.md and impact_fit.png into this folder");
   cmd->callback([&rc] {
+    calib::quiet_solver_log();
     options.detect_within_s = detect_within_ms * 1e-3;
     options.validate();
     std::vector<calib::TuningLog> read;
@@ -363,6 +366,7 @@ void add_tune_command(CLI::App& cli, int& rc) {
   thr->add_option("--out", yaml_out, "write the tuned controller.reactive thresholds to this YAML file");
   thr->add_option("--report", report_dir, "write report.md and its figures (PNG) into this folder");
   thr->callback([&rc] {
+    calib::quiet_solver_log();
     calib::TuningOptions o;
     o.max_false_per_1000 = max_false;
     if (!std::isfinite(max_false) || max_false < 0.0 || max_false > 1000.0) {
