@@ -265,6 +265,14 @@ TEST(MigrateParams, ALogFromBeforeTheOffPlanGroundFollowingFractionGetsTheStabil
   EXPECT_GT(*c.now.off_plan.ground_follow_cop_fraction, 0.0);
 }
 
+// A log from before the slid-off rise replays without it.
+TEST(MigrateParams, AVersion6LogReplaysWithoutTheSlidOffRise) {
+  ParamSet v6 = without({"controller.clearance.slid_off_m"}, 6);
+  EXPECT_EQ(migrate_params(v6, 6, "v6.mcap").size(), 1u);
+  EXPECT_EQ(bind_controller_params(v6).clearance.slid_off_m, 0.0);
+  EXPECT_GT(bind_controller_params(current()).clearance.slid_off_m, 0.0);
+}
+
 // The lead at the rim off the plan: version 5 removed it, version 6 brought it back. A version-5
 // log (its build walked without it) replays without it, with a note; a version-4 log keeps the
 // value it has, without a note.
