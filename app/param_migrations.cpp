@@ -127,8 +127,8 @@ const std::vector<ParamMigration>& param_migrations() {
        {},
        {}},
       {6,
-       "a foot that slid off what it touched down on rises clear of it before moving forward "
-       "(controller.clearance.slid_off_m; issue 29: data/suites/slid_off_confirm.yaml, docs/experiments.md)",
+       "controller.clearance.slid_off_m: a foot that slid off what it touched down on rises clear of it before "
+       "moving forward (on by default at its first commit, off since: docs/experiments.md); older builds had none",
        {
            {"controller.clearance.slid_off_m", "0"},
        },

@@ -216,7 +216,7 @@ struct ClearanceParams {
   bool rise_to_stance_height = true;
   double rise_to_stance_margin_m = 0.003;
   double obstacle_clearance_m = 0.02;
-  double slid_off_m = 0.005;
+  double slid_off_m = 0.0;
 
   template <class V>
   void visit(V& v) { visit_fields(*this, v); }

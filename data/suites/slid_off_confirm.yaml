@@ -10,9 +10,10 @@
 # McNemar at 0.05 in its favour; and on the fresh fields (10201-10300) not worse at 0.05. Both:
 # the default becomes 0.005; else it stays 0 (off).
 # Walked at 972b32d: phase map 201 against 189 of 270 (14 gained, 2 lost, p = 0.0042), fields 92
-# against 94 of 100 (5 gained, 7 lost, p = 0.77, not worse at 0.05): confirmed, the default is
-# 0.005 since (parameter schema 7); the variants are now the method and the switch off. These
-# seeds are tuning seeds now.
+# against 94 of 100 (5 gained, 7 lost, p = 0.77, not worse at 0.05): confirmed by this rule and
+# made the default; but fields.yaml (400 looked-at fields and height maps, which this rule left
+# out) then lost clearly with it: 9 gained, 28 lost, p = 0.0026 (height maps 4 / 15). Off again
+# (default 0) until its trigger spares the fields. These seeds are tuning seeds now.
 #   biped sweep data/suites/slid_off_confirm.yaml --out runs/sweep/slid_off_confirm && biped sweep report runs/sweep/slid_off_confirm
 name: slid_off_confirm
 seeds:
@@ -20,8 +21,8 @@ seeds:
   fields: [10201, 10300]
 variants:
   - name: method
-  - name: no_slid_off
-    set: {controller.clearance.slid_off_m: 0}
+  - name: slid_off
+    set: {controller.clearance.slid_off_m: 0.005}
 cases:
   - generator: phase_map
     foot: both

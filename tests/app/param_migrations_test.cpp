@@ -270,7 +270,6 @@ TEST(MigrateParams, AVersion6LogReplaysWithoutTheSlidOffRise) {
   ParamSet v6 = without({"controller.clearance.slid_off_m"}, 6);
   EXPECT_EQ(migrate_params(v6, 6, "v6.mcap").size(), 1u);
   EXPECT_EQ(bind_controller_params(v6).clearance.slid_off_m, 0.0);
-  EXPECT_GT(bind_controller_params(current()).clearance.slid_off_m, 0.0);
 }
 
 // The lead at the rim off the plan: version 5 removed it, version 6 brought it back. A version-5
