@@ -720,8 +720,9 @@ std::string admittance_report_markdown(const AdmittanceTuning& t, const std::str
   row("current", t.current);
   row("grid best", t.grid_best);
   row("tuned", t.tuned);
-  o << "\n(!): a requirement not met. Delays and deviations are the logged forces re-filtered (a different admittance "
-       "moves the foot a little differently after the impact and in free swing).\n";
+  o << "\n(!): a requirement not met. Delays and deviations are the logged forces re-filtered, with the foot's inertia "
+       "fed back; not modelled: the held foot and its release after a detection, and the z axis, which the same M, D_T, "
+       "K_T drive while the foot descends (K_f = controller.reactive.landing_vertical_force_gain).\n";
   if (!figure_name.empty()) o << "\n![impact fit residuals](" << figure_name << ")\n";
   if (!t.warnings.empty()) {
     o << "\n## Warnings\n\n";

@@ -35,6 +35,9 @@
 //    least free-swing deviation wins (a small weight on it). A grid over (M, K_T, zeta) gives the
 //    start, Ceres refines it over (log M, log K_T, zeta); both are reported.
 //
+// Not modelled: the held foot and its release after a detection, and the z axis, which the same
+// gains drive while the foot descends (with controller.reactive.landing_vertical_force_gain).
+//
 // No file is written here and no clock is read: the command (cli/cmd_tune.cpp) writes the
 // report, the figure and the YAML snippet.
 #pragma once
