@@ -183,12 +183,14 @@ AdmittanceData admittance_data(const std::vector<TuningLog>& logs) {
         const SwingTick& t = sw.ticks[i];
         if (watched_end(i) || t.truth != 0) break;
         if (sw.contact.tick_index >= 0 && static_cast<int>(i) >= sw.contact.tick_index) break;
-        fs.force_n.push_back(t.contact_n.head<2>());
-        fs.logged_x_c.push_back(t.horizontal_m);
-        fs.command_m.push_back(t.command_m.head<2>());
-        fs.sole_m.push_back(t.sole_m.head<2>());
+        for (std::size_t a = 0; a < 2; ++a) {
+          fs.force_n[a].push_back(t.contact_n[static_cast<Eigen::Index>(a)]);
+          fs.logged_x_c[a].push_back(t.horizontal_m[static_cast<Eigen::Index>(a)]);
+          fs.command_m[a].push_back(t.command_m[static_cast<Eigen::Index>(a)]);
+          fs.sole_m[a].push_back(t.sole_m[static_cast<Eigen::Index>(a)]);
+        }
       }
-      if (static_cast<int>(fs.force_n.size()) >= kMinFreeTicks) d.free.push_back(std::move(fs));
+      if (static_cast<int>(fs.ticks()) >= kMinFreeTicks) d.free.push_back(std::move(fs));
 
       // Collision.
       const TruthContact& c = sw.contact;
@@ -243,14 +245,14 @@ AdmittanceData admittance_data(const std::vector<TuningLog>& logs) {
     d.warnings.push_back(std::to_string(skipped_slow) + " collisions the plan did not move into (speed below " +
                          fmt("%.2f", kMinSpeed_m_s) + " m/s): left out");
   }
-  // Re-filtering at the logs' gains reproduces the logged x_c.
+  // Re-filtering at the logs' gains reproduces the logged x_c (the foot's inertia feedback is
+  // zero there: the plain admittance).
+  const RefilterModel plain{d.current.max_displacement_m, 0.0, 0};
   for (const FreeSwing& fs : d.free) {
-    for (int a = 0; a < 2; ++a) {
-      controller::AdmittanceAxis ax(kH_s, d.current.max_displacement_m);
-      ax.set_gains(g);
-      for (std::size_t k = 0; k < fs.force_n.size(); ++k) {
-        const double x = ax.step(fs.force_n[k][a]);
-        d.refilter_error_m = std::max(d.refilter_error_m, std::fabs(x - fs.logged_x_c[k][a]));
+    for (std::size_t a = 0; a < 2; ++a) {
+      const std::vector<double> x = refilter(fs.force_n[a], fs.logged_x_c[a], 0, g, plain);
+      for (std::size_t k = 0; k < x.size(); ++k) {
+        d.refilter_error_m = std::max(d.refilter_error_m, std::fabs(x[k] - fs.logged_x_c[a][k]));
       }
     }
   }
@@ -263,21 +265,16 @@ AdmittanceData admittance_data(const std::vector<TuningLog>& logs) {
 
 FootResponseFit fit_foot_response(const std::vector<FreeSwing>& free, int max_delay_ticks) {
   FootResponseFit best;
-  // Per swing and axis, the sole and the command as plain vectors.
-  std::vector<std::vector<double>> soles, cmds;
+  // One segment per swing and axis.
+  std::vector<const std::vector<double>*> soles, cmds;
   for (const FreeSwing& fs : free) {
-    for (int a = 0; a < 2; ++a) {
-      std::vector<double> s, c;
-      for (std::size_t k = 0; k < fs.sole_m.size(); ++k) {
-        s.push_back(fs.sole_m[k][a]);
-        c.push_back(fs.command_m[k][a]);
-      }
-      soles.push_back(std::move(s));
-      cmds.push_back(std::move(c));
+    for (std::size_t a = 0; a < 2; ++a) {
+      soles.push_back(&fs.sole_m[a]);
+      cmds.push_back(&fs.command_m[a]);
     }
   }
   best.segments = static_cast<int>(soles.size());
-  for (const auto& s : soles) best.samples += static_cast<int>(s.size());
+  for (const auto* s : soles) best.samples += static_cast<int>(s->size());
   if (best.samples < 50) {
     best.problem = "too few free-swing samples (" + std::to_string(best.samples) + ")";
     return best;
@@ -286,14 +283,14 @@ FootResponseFit fit_foot_response(const std::vector<FreeSwing>& free, int max_de
   for (int d = 0; d <= max_delay_ticks; ++d) {
     double log_tau = std::log(0.01);
     std::vector<double> offset(soles.size(), 0.0);
-    for (std::size_t i = 0; i < soles.size(); ++i) offset[i] = soles[i][0] - cmds[i][0];
+    for (std::size_t i = 0; i < soles.size(); ++i) offset[i] = (*soles[i])[0] - (*cmds[i])[0];
     const auto solve = [&](ceres::LossFunction* loss, double* var) {
       ceres::Problem::Options po;
       po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
       ceres::Problem problem(po);
       for (std::size_t i = 0; i < soles.size(); ++i) {
         problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ResponseResidual, ceres::DYNAMIC, 1, 1>(
-                                     new ResponseResidual(&soles[i], &cmds[i], d), static_cast<int>(soles[i].size())),
+                                     new ResponseResidual(soles[i], cmds[i], d), static_cast<int>(soles[i]->size())),
                                  loss, &log_tau, &offset[i]);
       }
       problem.SetParameterLowerBound(&log_tau, 0, kMinLogTau);
@@ -307,8 +304,8 @@ FootResponseFit fit_foot_response(const std::vector<FreeSwing>& free, int max_de
     const auto residuals = [&]() {
       std::vector<double> r;
       for (std::size_t i = 0; i < soles.size(); ++i) {
-        ResponseResidual f(&soles[i], &cmds[i], d);
-        std::vector<double> ri(soles[i].size());
+        ResponseResidual f(soles[i], cmds[i], d);
+        std::vector<double> ri(soles[i]->size());
         f(&log_tau, &offset[i], ri.data());
         r.insert(r.end(), ri.begin(), ri.end());
       }
@@ -453,13 +450,8 @@ double free_swing_deviation_m(const std::vector<FreeSwing>& free, const controll
                               const RefilterModel& model) {
   double worst = 0.0;
   for (const FreeSwing& fs : free) {
-    for (int a = 0; a < 2; ++a) {
-      std::vector<double> input, logged;
-      for (std::size_t k = 0; k < fs.force_n.size(); ++k) {
-        input.push_back(fs.force_n[k][a]);
-        logged.push_back(fs.logged_x_c[k][a]);
-      }
-      for (double v : refilter(input, logged, 0, gains, model)) worst = std::max(worst, std::fabs(v));
+    for (std::size_t a = 0; a < 2; ++a) {
+      for (double v : refilter(fs.force_n[a], fs.logged_x_c[a], 0, gains, model)) worst = std::max(worst, std::fabs(v));
     }
   }
   return worst;

@@ -58,10 +58,10 @@ namespace biped::calib {
 struct FreeSwing {
   std::string log;
   int foot = 0, number = 0;
-  std::vector<Eigen::Vector2d> force_n;     ///< world x, y
-  std::vector<Eigen::Vector2d> logged_x_c;  ///< the logged (replayed) x_c on the same ticks
-  std::vector<Eigen::Vector2d> command_m;   ///< swing command (trajectory + x_c)
-  std::vector<Eigen::Vector2d> sole_m;      ///< encoder sole
+  /// Per world axis (0 x, 1 y), per watched tick: the force, N; the logged (replayed) x_c, m;
+  /// the swing command (trajectory + x_c), m; the encoder sole, m.
+  std::array<std::vector<double>, 2> force_n, logged_x_c, command_m, sole_m;
+  std::size_t ticks() const { return force_n[0].size(); }
 };
 
 /// One horizontal collision along its axis, signed so that the foot moved in the + direction;

@@ -73,10 +73,12 @@ TEST(FootResponse, RecoversLagAndDelayFromSyntheticSwings) {
     x = cmd[0];
     for (int k = 0; k < 120; ++k) {
       if (k > 0) x += a * (cmd[static_cast<std::size_t>(std::max(0, k - 2))] - x);
-      fs.command_m.push_back(cmd[static_cast<std::size_t>(k)]);
-      fs.sole_m.push_back(x + Eigen::Vector2d(offset + noise(rng), offset + noise(rng)));
-      fs.force_n.push_back(Eigen::Vector2d::Zero());
-      fs.logged_x_c.push_back(Eigen::Vector2d::Zero());
+      for (std::size_t a = 0; a < 2; ++a) {
+        fs.command_m[a].push_back(cmd[static_cast<std::size_t>(k)][static_cast<Eigen::Index>(a)]);
+        fs.sole_m[a].push_back(x[static_cast<Eigen::Index>(a)] + offset + noise(rng));
+        fs.force_n[a].push_back(0.0);
+        fs.logged_x_c[a].push_back(0.0);
+      }
     }
     free.push_back(fs);
   }
@@ -222,12 +224,14 @@ TEST(RecordedProbe, TheChoiceIsNoWorseThanABruteForceSearch) {
   EXPECT_EQ(t.model_mismatched, 0);
   EXPECT_LE(t.tuned.objective, t.grid_best.objective);
   EXPECT_TRUE(t.tuned.deviation_ok && t.tuned.damping_ok && t.tuned.follow_ok && t.tuned.stable_ok);
-  // A choice made without the foot's inertia fed back (M 0.193, D_T 27.89, K_T 2057) fell on every
-  // closed-loop walk, flat ones too, after false detections in free swing: re-filtered with it, its
-  // free swing runs away; the current gains' does not.
+  // A virtual mass well below the foot's (an eighth of it): with the foot's inertia fed back its
+  // free swing runs away past the threshold (such gains make false detections on flat ground in
+  // closed loop), and the stability requirement rejects it; the current gains' stays well inside.
   EXPECT_GT(d.foot_mass_kg, 0.1);
   const RefilterModel model{d.current.max_displacement_m, d.foot_mass_kg, t.response.delay_ticks};
-  EXPECT_GT(free_swing_deviation_m(d.free, {0.1929, 27.89, 2057.0, 1.0}, model), d.current.horizontal_detect_m);
+  const controller::AdmittanceAxisGains light{d.foot_mass_kg / 8.0, 30.0, 2000.0, 1.0};
+  EXPECT_GT(free_swing_deviation_m(d.free, light, model), d.current.horizontal_detect_m);
+  EXPECT_FALSE(score_gains(d, t.response, light, o).stable_ok);
   EXPECT_LT(free_swing_deviation_m(d.free, d.current.swing_gains().axis[0], model), 0.25 * d.current.horizontal_detect_m);
   // A denser search over the same ranges finds nothing clearly better.
   double brute = std::numeric_limits<double>::infinity();
