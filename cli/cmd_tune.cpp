@@ -57,6 +57,13 @@ std::vector<std::string> expand_logs(const std::vector<std::string>& args) {
   return out;
 }
 
+// The --report folder, made if missing; InputError naming it when it cannot be.
+void make_report_folder(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir + ": cannot create the report folder (" + ec.message() + ")");
+}
+
 void write_text(const std::string& path, const std::string& text) {
   std::ofstream f(path);
   f << text;
@@ -174,9 +181,7 @@ void add_tune_damping(CLI::App& tune, int& rc) {
     const std::string md = calib::damping_report_markdown(t, figure);
     std::fputs(md.c_str(), stdout);
     if (!report_dir.empty()) {
-      std::error_code ec;
-      fs::create_directories(report_dir, ec);
-      if (ec) throw InputError(report_dir + ": cannot create the report folder (" + ec.message() + ")");
+      make_report_folder(report_dir);
       std::vector<plot::ResidualPanel> panels;
       const auto panel = [&](const calib::StiffnessFit& f, const char* title, const char* xunit, double yk, const char* yunit) {
         plot::ResidualPanel p;
@@ -242,9 +247,7 @@ void add_tune_admittance(CLI::App& tune, int& rc) {
     const std::string md = calib::admittance_report_markdown(t, figure);
     std::fputs(md.c_str(), stdout);
     if (!report_dir.empty()) {
-      std::error_code ec;
-      fs::create_directories(report_dir, ec);
-      if (ec) throw InputError(report_dir + ": cannot create the report folder (" + ec.message() + ")");
+      make_report_folder(report_dir);
       plot::ResidualPanel p;
       p.title = "impulse of each collision's first contact burst: residual of J = m_i v";
       p.xlabel = "planned speed into the obstacle";
@@ -376,9 +379,7 @@ void add_tune_command(CLI::App& cli, int& rc) {
     const calib::ThresholdTuning t = calib::tune_thresholds(paths, o);
     std::fputs(calib::format_tuning(t).c_str(), stdout);
     if (!report_dir.empty()) {
-      std::error_code ec;
-      fs::create_directories(report_dir, ec);
-      if (ec) throw InputError(report_dir + ": cannot create the report folder (" + ec.message() + ")");
+      make_report_folder(report_dir);
       const std::vector<std::string> figures = write_figures(t, report_dir);
       write_text(report_dir + "/report.md", calib::tuning_report_markdown(t, figures));
       std::printf("wrote %s/report.md and %zu figures\n", report_dir.c_str(), figures.size());
