@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include <ceres/ceres.h>
 
@@ -1113,6 +1114,57 @@ void choose_from_curve(SignalTuning& st, double step, const controller::ContactD
 
 
 
+namespace {
+
+ContactDetectorParams with_threshold(ContactDetectorParams p, Signal signal, double th) {
+  if (signal == Signal::kHorizontal) {
+    p.horizontal_detect_m = th;
+    p.horizontal_release_m = std::min(p.horizontal_release_m, th);
+  } else {
+    p.vertical_detect_n = th;
+    p.vertical_release_n = std::min(p.vertical_release_n, th);
+  }
+  return p;
+}
+
+// x rounded down to a multiple of 1 / per_unit.
+double floor_to(double x, double per_unit) { return std::floor(x * per_unit + 1e-9) / per_unit; }
+
+}  // namespace
+
+double delay_edge(const std::vector<const Swing*>& swings, const ContactDetectorParams& base, Signal signal, double from,
+                  double to, double tolerance) {
+  if (!(tolerance > 0.0)) throw std::invalid_argument("delay_edge: tolerance must be > 0");
+  // The contacts measured at `from`: their swing and delay.
+  std::vector<std::pair<const Swing*, double>> measured;
+  {
+    const ContactDetectorParams p = with_threshold(base, signal, from);
+    for (const Swing* sw : swings) {
+      const SwingScore s = score(*sw, redetect(*sw, p), signal);
+      if (s.target && s.detected && !s.false_detection && !s.crossing_in_contact && !s.crossing_on_extension &&
+          !s.crossing_after_cut) {
+        measured.emplace_back(sw, s.delay_s);
+      }
+    }
+  }
+  auto same = [&](double th) {
+    const ContactDetectorParams p = with_threshold(base, signal, th);
+    for (const auto& [sw, delay] : measured) {
+      const SwingScore s = score(*sw, redetect(*sw, p), signal);
+      if (!s.detected || s.delay_s != delay) return false;
+    }
+    return true;
+  };
+  if (to <= from) return from;
+  if (same(to)) return to;
+  double lo = from, hi = to;  // invariant: same(lo), !same(hi)
+  while (hi - lo > tolerance) {
+    const double mid = 0.5 * (lo + hi);
+    (same(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 ThresholdTuning tune_thresholds(const std::vector<std::string>& paths, const TuningOptions& options) {
   options.validate();
   if (paths.empty()) throw InputError("tune thresholds: no logs given (expected one or more probe logs of `biped tune record`)");
@@ -1251,14 +1303,7 @@ ThresholdTuning tune_thresholds(const std::vector<TuningLog>& logs, const Tuning
     for (int k = 0; k < options.curve_points; ++k) {
       // Spaced geometrically: as many points where the swing maxima lie as over the delays' range.
       const double th = lo * std::pow(hi / lo, static_cast<double>(k) / static_cast<double>(options.curve_points - 1));
-      ContactDetectorParams p = t.current;
-      if (h) {
-        p.horizontal_detect_m = th;
-        p.horizontal_release_m = std::min(p.horizontal_release_m, th);
-      } else {
-        p.vertical_detect_n = th;
-        p.vertical_release_n = std::min(p.vertical_release_n, th);
-      }
+      const ContactDetectorParams p = with_threshold(t.current, sig, th);
       CurvePoint cp;
       cp.threshold = th;
       cp.predicted_false_per_1000 = predicted_false_per_1000(st.model, th);
@@ -1274,6 +1319,26 @@ ThresholdTuning tune_thresholds(const std::vector<TuningLog>& logs, const Tuning
       st.curve.push_back(cp);
     }
     if (st.max_abs_false_z > kTailMisfitZ) choose_from_curve(st, step, t.current);
+    // Between the fastest threshold within the bound and the largest one as fast on every
+    // contact measured there: the middle on a log scale (ThresholdChoice::delay_edge).
+    if (st.choice.feasible) {
+      ThresholdChoice& c = st.choice;
+      c.false_edge = c.detect;
+      c.delay_edge = delay_edge(swings, t.current, sig, c.false_edge, co.search_max, co.tolerance);
+      const double top = std::max(c.false_edge, floor_to(c.delay_edge, step));
+      c.detect = std::clamp(std::round(std::sqrt(c.false_edge * c.delay_edge) * step) / step, c.false_edge, top);
+      if (c.from_curve) {
+        const double ratio = h ? t.current.horizontal_release_m / t.current.horizontal_detect_m
+                               : t.current.vertical_release_n / t.current.vertical_detect_n;
+        c.release = std::min(c.detect, ceil_to(ratio * c.detect, step));
+      } else {
+        const double worst = st.model.tail.quantile(co.release_quantile);
+        c.release = std::min(c.detect, ceil_to(std::clamp(worst, co.release_min_fraction * c.detect,
+                                                          co.release_max_fraction * c.detect), step));
+      }
+      c.predicted_false_per_1000 = predicted_false_per_1000(st.model, c.detect);
+      c.predicted_mean_delay_s = predicted_mean_delay_s(st.model, c.detect);
+    }
     if (h) {
       t.tuned.horizontal_detect_m = st.choice.detect;
       t.tuned.horizontal_release_m = st.choice.release;
@@ -1344,6 +1409,11 @@ std::string format_tuning(const ThresholdTuning& t) {
         << " standard deviations from re-detection): the smallest threshold from which on no swing is re-detected "
            "falsely; these swings exclude at most "
         << fmt("%.0f", s.choice.false_bound_95_per_1000) << " false detections per 1000 swings (95 %), not the bound\n";
+    }
+    if (s.choice.delay_edge > 0.0) {
+      o << "    between " << value_text(s, s.choice.false_edge) << " (the fastest within the bound) and "
+        << value_text(s, s.choice.delay_edge)
+        << " (the largest detecting every contact measured there on the same tick): their geometric mean\n";
     }
     for (int k = 0; k < 2; ++k) {
       const ScoreSummary& sc = k == 0 ? s.current_score : s.tuned_score;

@@ -386,6 +386,14 @@ struct ThresholdChoice {
   /// With from_curve: the false detections per 1000 swings that the swings can exclude at 95 %
   /// (none seen in n swings: 3000 / n, the rule of three).
   double false_bound_95_per_1000 = 0.0;
+  /// The two edges the threshold is chosen between (tune_thresholds). false_edge: the smallest
+  /// threshold within the bound (the tail model's, or the re-detected curve's with from_curve),
+  /// the fastest detection. delay_edge: the largest threshold at which re-detection still detects
+  /// every contact it detects at false_edge on the same tick (delay_edge()). Over that interval
+  /// the delay is the same and the false detections only fall; `detect` is its middle on a log
+  /// scale (their geometric mean), the same ratio of margin to either edge, both of them
+  /// estimates from a finite set of swings. 0 when not set (choose_threshold alone).
+  double false_edge = 0.0, delay_edge = 0.0;
 };
 
 /// Binomial standard deviations between the tail model's and the re-detected false detections
@@ -462,6 +470,15 @@ struct SignalTuning {
 /// 1 / step_per_unit, its release at `current`'s ratio of release to threshold. Leaves st.choice
 /// as it is when even the curve's largest threshold has a false detection.
 void choose_from_curve(SignalTuning& st, double step_per_unit, const controller::ContactDetectorParams& current);
+
+/// The largest threshold in [from, to] at which re-detection of `signal` on `swings` (the
+/// other settings as in `base`, the release at most the threshold, as on the curve) detects every
+/// contact it detects at `from` on the same tick, none of them later or missed, and each is still
+/// a contact to detect (not preceded by a false crossing). Every swing's first crossing can only
+/// come later as the threshold rises, so this holds on an interval: bisection to `tolerance`
+/// (signal unit, > 0). `from` itself when even a little more delays a contact.
+double delay_edge(const std::vector<const Swing*>& swings, const controller::ContactDetectorParams& base, Signal signal,
+                  double from, double to, double tolerance);
 
 /// Labels of the swings by kind, over all logs.
 struct LabelCounts {

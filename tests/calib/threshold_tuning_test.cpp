@@ -426,6 +426,50 @@ TEST(ThresholdTuningChoice, FromTheReDetectedCurveTheSmallestThresholdAboveEvery
   EXPECT_EQ(st.choice.detect, 0.04);
 }
 
+// The delay edge: the largest threshold at which every contact detected at `from` is detected
+// on the same tick, against a brute-force scan of the same re-detection.
+TEST(ThresholdTuningChoice, TheDelayEdgeMatchesABruteForceScanOfReDetection) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<Swing> made;
+    for (int k = 0; k < 4; ++k) {
+      std::vector<double> fz(40, 0.0);
+      for (int i = 20; i < 34; ++i) fz[static_cast<std::size_t>(i)] = 10.0 * u(rng);
+      // A landing at tick 34 rising over three ticks from a random first value.
+      const double first = 30.0 + 200.0 * u(rng);
+      for (int i = 34; i < 40; ++i) fz[static_cast<std::size_t>(i)] = first + 150.0 * (i - 34) * u(rng);
+      made.push_back(hand_made_swing(2, std::vector<double>(40, 0.0), fz));
+    }
+    std::vector<const Swing*> swings;
+    for (const Swing& sw : made) swings.push_back(&sw);
+    controller::ContactDetectorParams base;
+    base.vertical_release_n = 5.0;
+    const double from = 20.0;
+    const double edge = delay_edge(swings, base, Signal::kVertical, from, 500.0, 1e-4);
+    // Brute force: the delays at `from`, then the last threshold of a fine scan keeping them all.
+    auto delays = [&](double th) {
+      controller::ContactDetectorParams p = base;
+      p.vertical_detect_n = th;
+      std::vector<double> d;
+      for (const Swing* sw : swings) {
+        const SwingScore s = score(*sw, redetect(*sw, p), Signal::kVertical);
+        d.push_back(s.detected ? s.delay_s : -1.0);
+      }
+      return d;
+    };
+    const std::vector<double> at_from = delays(from);
+    double brute = from;
+    for (double th = from; th <= 500.0; th += 0.01) {
+      if (delays(th) != at_from) break;
+      brute = th;
+    }
+    EXPECT_NEAR(edge, brute, 0.011) << trial;
+    EXPECT_EQ(delays(edge), at_from) << trial;
+    EXPECT_NE(delays(edge + 0.02), at_from) << trial;  // not vacuous: just above, a contact is later
+  }
+}
+
 TEST(ThresholdTuningChoice, PredictionsAreMonotoneInTheThreshold) {
   const SignalModel m = synthetic_model(Signal::kVertical);
   double last_false = 1e300, last_delay = -1.0;
@@ -514,6 +558,12 @@ TEST(ThresholdTuningLogs, TuningIsDeterministicAndWithinItsBound) {
     SCOPED_TRACE(s.key_detect);
     if (s.choice.feasible) {
       EXPECT_LE(s.choice.predicted_false_per_1000, a.max_false_per_1000);
+      // Between the edges, and as fast there as at the fastest within the bound.
+      EXPECT_GE(s.choice.detect, s.choice.false_edge);
+      EXPECT_LE(s.choice.detect, std::max(s.choice.false_edge, s.choice.delay_edge));
+      EXPECT_GT(s.choice.false_edge, 0.0);
+      // With no contact to keep, the edge is the end of the range.
+      EXPECT_EQ(delay_edge({}, a.current, s.signal, 1.0, 2.0, 1e-3), 2.0);
     }
     EXPECT_LE(s.choice.release, s.choice.detect);
     EXPECT_GT(s.choice.release, 0.0);
