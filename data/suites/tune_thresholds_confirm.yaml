@@ -9,6 +9,9 @@
 # fields, the height maps and the phase map; the tuned values become the defaults only if they
 # also gain more than they lose over all cases with p < 0.05. Also checked: no horizontal
 # detection on the flat walks.
+# Walked at a94645e: defaults 453 / 510, tuned 458 / 510; 18 lost, 23 gained, p = 0.53 (fields 9 / 8,
+# height maps 2 / 2, paper 3 / 9, phase map 4 / 4, flat 0 / 0, no horizontal detection on flat): not
+# worse by this rule, and not better: the defaults stay. These seeds are tuning seeds now.
 #   biped tune record data/suites/tune_probe.yaml --out runs/tune_probe
 #   biped tune thresholds runs/tune_probe/logs --out runs/tuned.yaml
 #   biped tune validate runs/tuned.yaml data/suites/tune_thresholds_confirm.yaml --out runs/tune_thresholds_confirm
