@@ -587,6 +587,18 @@ GainScore score_gains(const AdmittanceData& data, const FootResponseFit& respons
   return s;
 }
 
+std::vector<int> detection_ticks(const AdmittanceData& data, const FootResponseFit& response,
+                                 const controller::AdmittanceAxisGains& gains, const AdmittanceTuningOptions& o) {
+  const double detect_m = o.detect_m > 0.0 ? o.detect_m : data.current.horizontal_detect_m;
+  const RefilterModel model = refilter_model(data, response);
+  std::vector<int> ticks;
+  for (const Collision& col : data.collisions) {
+    const CollisionOutcome out = redetect_collision(col, gains, model, detect_m);
+    ticks.push_back(out.detected ? static_cast<int>(std::llround(std::ceil(out.delay_s / kH_s - 1e-9))) : -1);
+  }
+  return ticks;
+}
+
 AdmittanceTuning tune_admittance(const AdmittanceData& data, const AdmittanceTuningOptions& options) {
   options.validate();
   AdmittanceTuning t;
@@ -661,6 +673,31 @@ AdmittanceTuning tune_admittance(const AdmittanceData& data, const AdmittanceTun
     t.warnings.push_back("the Ceres refinement did not improve on the grid's best point: the grid's is kept");
     t.tuned = t.grid_best;
   }
+  t.fastest = t.tuned;
+  // As fast on every collision's tick, the least deviation (step 5), on a denser grid than the start's.
+  {
+    const std::vector<int> fast = detection_ticks(data, t.response, t.fastest.gains, options);
+    const auto as_fast = [&](const controller::AdmittanceAxisGains& g) {
+      const std::vector<int> k = detection_ticks(data, t.response, g, options);
+      for (std::size_t i = 0; i < k.size(); ++i) {
+        if (fast[i] >= 0 && (k[i] < 0 || k[i] > fast[i])) return false;
+      }
+      return true;
+    };
+    for (int i = 0; i < 16; ++i) {
+      const double m = 0.1 * std::pow(100.0, i / 15.0);
+      for (int j = 0; j < 16; ++j) {
+        const double k = 100.0 * std::pow(1000.0, j / 15.0);
+        for (int z = 0; z < 6; ++z) {
+          const double zeta = options.min_damping_ratio * std::pow(options.max_damping_ratio / options.min_damping_ratio, z / 5.0);
+          const controller::AdmittanceAxisGains g{m, 2.0 * zeta * std::sqrt(m * k), k, kf};
+          const GainScore s = score_gains(data, t.response, g, options);
+          if (!meets(s) || !(s.deviation_m < t.tuned.deviation_m) || !as_fast(g)) continue;
+          t.tuned = s;
+        }
+      }
+    }
+  }
   if (!meets(t.tuned)) {
     t.warnings.push_back("the tuned gains do not meet every requirement (see the table): loosen them or record more probes");
   }
@@ -711,7 +748,11 @@ std::string admittance_report_markdown(const AdmittanceTuning& t, const std::str
   };
   row("current", t.current);
   row("grid best", t.grid_best);
+  row("fastest", t.fastest);
   row("tuned", t.tuned);
+  o << "\nfastest: the objective's minimum (grid, then Ceres); tuned: of the gains (a 16 x 16 x 6 grid over M 0.1-10 kg, "
+       "K_T 100-1e5 N/m and the damping ratio's range) that meet the requirements and detect every collision on the "
+       "fastest's tick or sooner, the one with the least free-swing deviation.\n";
   o << "\n(!): a requirement not met. Delays and deviations are the logged forces re-filtered, with the foot's inertia "
        "fed back; not modelled: the held foot and its release after a detection, and the z axis, which the same M, D_T, "
        "K_T drive while the foot descends (K_f = controller.reactive.landing_vertical_force_gain).\n";

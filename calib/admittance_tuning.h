@@ -33,7 +33,12 @@
 //    mass too small for the foot makes that loop oscillate at the tick rate, or diverge); the
 //    damping ratio D_T / (2 sqrt(M K_T)) is bounded to its range. Among equally fast gains the
 //    least free-swing deviation wins (a small weight on it). A grid over (M, K_T, zeta) gives the
-//    start, Ceres refines it over (log M, log K_T, zeta); both are reported.
+//    start, Ceres refines it over (log M, log K_T, zeta): the fastest gains.
+// 5. The controller detects on its ticks: gains that detect every collision on the same tick as
+//    the fastest (or sooner) are as fast. Among those meeting the requirements, on a denser grid,
+//    the tuned gains are the ones with the least free-swing deviation (the stiffest foot that is
+//    as fast: the most margin to a false detection, the least the admittance moves the planned
+//    swing).
 //
 // Not modelled: the held foot and its release after a detection, and the z axis, which the same
 // gains drive while the foot descends (with controller.reactive.landing_vertical_force_gain).
@@ -200,7 +205,9 @@ struct AdmittanceTuning {
   AdmittanceTuningOptions options;
   FootResponseFit response;
   ImpactFit impact;
-  GainScore current, grid_best, tuned;
+  GainScore current, grid_best;
+  GainScore fastest;  ///< the objective's minimum (step 4)
+  GainScore tuned;    ///< as fast as `fastest` on every collision's tick, the least deviation (step 5)
   /// At the logs' gains and threshold: collisions whose re-filtered detection tick differs from
   /// the logged one, of those the logs detected.
   int model_mismatched = 0, model_checked = 0;
@@ -210,6 +217,11 @@ struct AdmittanceTuning {
 /// Scores gains on the data with the fitted models.
 GainScore score_gains(const AdmittanceData& data, const FootResponseFit& response,
                       const controller::AdmittanceAxisGains& gains, const AdmittanceTuningOptions& options);
+
+/// Each collision's detection tick at `gains` (the first tick at or after the contact tick with
+/// |x_c| >= the threshold, counted from it), -1 where it is not detected.
+std::vector<int> detection_ticks(const AdmittanceData& data, const FootResponseFit& response,
+                                 const controller::AdmittanceAxisGains& gains, const AdmittanceTuningOptions& options);
 
 /// Identifies, checks the model and chooses the gains. Throws biped::InputError when a model
 /// cannot be fitted (no collision in the logs, too few free-swing samples).

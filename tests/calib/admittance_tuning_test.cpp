@@ -222,8 +222,19 @@ TEST(RecordedProbe, TheChoiceIsNoWorseThanABruteForceSearch) {
   EXPECT_TRUE(t.response.fitted);
   EXPECT_TRUE(t.impact.fitted);
   EXPECT_EQ(t.model_mismatched, 0);
-  EXPECT_LE(t.tuned.objective, t.grid_best.objective);
+  EXPECT_LE(t.fastest.objective, t.grid_best.objective);
   EXPECT_TRUE(t.tuned.deviation_ok && t.tuned.damping_ok && t.tuned.follow_ok && t.tuned.stable_ok);
+  // The tuned gains detect every collision on the fastest's tick or sooner, with no more deviation.
+  const std::vector<int> fast = detection_ticks(d, t.response, t.fastest.gains, o);
+  const std::vector<int> tuned = detection_ticks(d, t.response, t.tuned.gains, o);
+  ASSERT_EQ(fast.size(), tuned.size());
+  for (std::size_t i = 0; i < fast.size(); ++i) {
+    if (fast[i] >= 0) {
+      EXPECT_GE(tuned[i], 0) << i;
+      EXPECT_LE(tuned[i], fast[i]) << i;
+    }
+  }
+  EXPECT_LE(t.tuned.deviation_m, t.fastest.deviation_m);
   // A virtual mass well below the foot's (an eighth of it): with the foot's inertia fed back its
   // free swing runs away past the threshold (such gains make false detections on flat ground in
   // closed loop), and the stability requirement rejects it; the current gains' stays well inside.
@@ -233,20 +244,29 @@ TEST(RecordedProbe, TheChoiceIsNoWorseThanABruteForceSearch) {
   EXPECT_GT(free_swing_deviation_m(d.free, light, model), d.current.horizontal_detect_m);
   EXPECT_FALSE(score_gains(d, t.response, light, o).stable_ok);
   EXPECT_LT(free_swing_deviation_m(d.free, d.current.swing_gains().axis[0], model), 0.25 * d.current.horizontal_detect_m);
-  // A denser search over the same ranges finds nothing clearly better.
-  double brute = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 16; ++i) {
-    const double m = 0.1 * std::pow(100.0, i / 15.0);
-    for (int j = 0; j < 16; ++j) {
-      const double k = 100.0 * std::pow(1000.0, j / 15.0);
-      for (int z = 0; z < 6; ++z) {
-        const double zeta = o.min_damping_ratio * std::pow(o.max_damping_ratio / o.min_damping_ratio, z / 5.0);
+  // A search over other points of the same ranges finds nothing clearly better: neither a lower
+  // objective than the fastest, nor, as fast on every tick and meeting the requirements, a
+  // clearly smaller deviation than the tuned.
+  double brute = std::numeric_limits<double>::infinity(), brute_deviation = brute;
+  for (int i = 0; i < 12; ++i) {
+    const double m = 0.12 * std::pow(80.0, i / 11.0);
+    for (int j = 0; j < 12; ++j) {
+      const double k = 130.0 * std::pow(700.0, j / 11.0);
+      for (int z = 0; z < 5; ++z) {
+        const double zeta = o.min_damping_ratio * std::pow(o.max_damping_ratio / o.min_damping_ratio, z / 4.0);
         const controller::AdmittanceAxisGains g{m, 2.0 * zeta * std::sqrt(m * k), k, 1.0};
-        brute = std::min(brute, score_gains(d, t.response, g, o).objective);
+        const GainScore s = score_gains(d, t.response, g, o);
+        brute = std::min(brute, s.objective);
+        if (!(s.deviation_ok && s.damping_ok && s.follow_ok && s.stable_ok)) continue;
+        const std::vector<int> ticks = detection_ticks(d, t.response, g, o);
+        bool as_fast = true;
+        for (std::size_t q = 0; q < ticks.size(); ++q) as_fast = as_fast && (fast[q] < 0 || (ticks[q] >= 0 && ticks[q] <= fast[q]));
+        if (as_fast) brute_deviation = std::min(brute_deviation, s.deviation_m);
       }
     }
   }
-  EXPECT_LE(t.tuned.objective, 1.05 * brute);
+  EXPECT_LE(t.fastest.objective, 1.05 * brute);
+  EXPECT_LE(t.tuned.deviation_m, 1.1 * brute_deviation);
   const std::string yaml = admittance_tuned_yaml(t);
   EXPECT_NE(yaml.find("swing_mass_kg:"), std::string::npos);
   const std::string md = admittance_report_markdown(t, "impact_fit.png");
