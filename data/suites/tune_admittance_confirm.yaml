@@ -9,6 +9,10 @@
 # fields, the height maps and the phase map; the tuned gains become the defaults only if they
 # also gain more than they lose over all cases with p < 0.05. Also checked: no horizontal
 # detection on the flat walks.
+# Walked at 7eb1ef1: defaults 452 / 510, tuned 459 / 510; 23 lost, 30 gained, p = 0.41 (fields 7 / 15,
+# height maps 3 / 5, paper 6 / 7, phase map 7 / 3, flat 0 / 0, no horizontal detection on flat): not
+# worse by this rule, and not better: the defaults stay. paper_3cm is released in 35 of 40 with the
+# tuned gains (14 of 40 with the defaults). These seeds are tuning seeds now.
 #   biped tune record data/suites/tune_probe.yaml --out runs/tune_probe
 #   biped tune admittance runs/tune_probe/logs --out runs/tuned_admittance.yaml
 #   biped tune validate runs/tuned_admittance.yaml data/suites/tune_admittance_confirm.yaml --out runs/tune_admittance_confirm
