@@ -328,7 +328,8 @@ std::string format_calibration(const LogCalibration& c) {
 std::string thresholds_yaml(const LogCalibration& c) {
   std::ostringstream o;
   char buf[256];
-  o << "# Contact-detection thresholds recommended by `biped calib` from the free-swing force noise of:\n";
+  o << "# Contact-detection thresholds recommended by `biped calib` from the free-swing force noise, and the mass\n"
+       "# below the ankle sensors it fitted (sensor_foot_mass_kg: the two feet's mean, for the contact force estimate), of:\n";
   for (const std::string& p : c.log_paths) o << "#   " << p << "\n";
   std::snprintf(buf, sizeof buf, "# fitted foot mass: right %.4f kg, left %.4f kg (URDF %.4f kg); K_T %.0f N/m\n",
                 c.feet[0].fit.mass_kg, c.feet[1].fit.mass_kg, c.feet[0].model_mass_kg, c.swing_stiffness_n_m);
@@ -336,9 +337,9 @@ std::string thresholds_yaml(const LogCalibration& c) {
   o << "controller:\n  reactive:\n";
   std::snprintf(buf, sizeof buf,
                 "    vertical_detect_n: %.6g\n    vertical_release_n: %.6g\n    horizontal_detect_m: %.6g\n"
-                "    horizontal_release_m: %.6g\n",
+                "    horizontal_release_m: %.6g\n    sensor_foot_mass_kg: %.6g\n",
                 c.recommended.vertical_detect_n, c.recommended.vertical_release_n, c.recommended.horizontal_detect_m,
-                c.recommended.horizontal_release_m);
+                c.recommended.horizontal_release_m, 0.5 * (c.feet[0].fit.mass_kg + c.feet[1].fit.mass_kg));
   o << buf;
   return o.str();
 }

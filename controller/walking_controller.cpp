@@ -56,6 +56,17 @@ WaistForComOptions waist_options() {
 
 }  // namespace
 
+namespace {
+
+// The URDF's feet, with the mass below the ankle sensors a calibration fitted when one is given.
+FootGeometry foot_geometry(const RobotModel& model, const ReactiveParams& reactive) {
+  FootGeometry g = FootGeometry::of(model);
+  if (reactive.sensor_foot_mass_kg > 0.0) g.foot_mass_kg = reactive.sensor_foot_mass_kg;
+  return g;
+}
+
+}  // namespace
+
 WalkingController::WalkingController(const RobotModel& model, const ControllerParams& params,
                                      const WalkPlanParams& walk)
     : model_(model),
@@ -63,7 +74,7 @@ WalkingController::WalkingController(const RobotModel& model, const ControllerPa
       walk_(walk),
       kin_(model),
       kin_state_(kin_.make_state()),
-      geometry_(FootGeometry::of(model)),
+      geometry_(foot_geometry(model, params_.reactive)),
       waist_options_(waist_options()),
       estimator_(estimator_params(params_), kin_, geometry_),
       pattern_(planner_params(params_, geometry_)),

@@ -97,6 +97,7 @@ struct ReactiveParams {
   double swing_stiffness_n_m = 1500.0;
   double swing_force_gain = 1.0;
   double landing_vertical_force_gain = 1.0;
+  double sensor_foot_mass_kg = 0.0;
   double max_displacement_m = 0.04;
   double horizontal_detect_m = 0.012;
   double horizontal_release_m = 0.006;
@@ -144,6 +145,9 @@ struct ReactiveParams {
     v("swing_force_gain", p.swing_force_gain, {0.0, 10.0}, "K_f of eq. (17), x and y; 0: the force is blocked");
     v("landing_vertical_force_gain", p.landing_vertical_force_gain, {0.0, 10.0},
       "K_f of the swing foot's z axis while it comes down; 0: stiff");
+    v("sensor_foot_mass_kg", p.sensor_foot_mass_kg, {0.0, 20.0},
+      "the mass below each ankle sensor in the contact force estimate (the reading less this mass times g minus the "
+      "planned foot acceleration); 0: the URDF's sole link; `biped calib --out` writes the mean of its two fits");
     v("max_displacement_m", p.max_displacement_m, {0.001, 0.2}, "limit on the admittance displacement |x_c| per axis");
     v("horizontal_detect_m", p.horizontal_detect_m, {1e-4, 0.2}, "x_contact of eq. (22): a collision beyond this |x_c|");
     v("horizontal_release_m", p.horizontal_release_m, {0.0, 0.2},

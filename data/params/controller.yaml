@@ -118,6 +118,8 @@ controller:
     swing_force_gain: 1.0
     # K_f of the swing foot's z axis while it comes down; 0: stiff  ([0, 10])
     landing_vertical_force_gain: 1.0
+    # the mass below each ankle sensor in the contact force estimate (the reading less this mass times g minus the planned foot acceleration); 0: the URDF's sole link; `biped calib --out` writes the mean of its two fits  (kg, [0, 20])
+    sensor_foot_mass_kg: 0.0
     # limit on the admittance displacement |x_c| per axis  (m, [0.001, 0.2])
     max_displacement_m: 0.04
     # x_contact of eq. (22): a collision beyond this |x_c|  (m, [0.0001, 0.2])

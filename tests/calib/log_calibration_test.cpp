@@ -210,11 +210,16 @@ TEST(LogCalibration, CommandLine) {
   const std::string y = file_bytes(yaml);
   EXPECT_NE(y.find("#   " + walk_log()), std::string::npos) << y;
   EXPECT_NE(y.find("controller:\n  reactive:\n    vertical_detect_n: "), std::string::npos) << y;
-  for (const char* k : {"vertical_release_n: ", "horizontal_detect_m: ", "horizontal_release_m: "}) {
+  for (const char* k : {"vertical_release_n: ", "horizontal_detect_m: ", "horizontal_release_m: ", "sensor_foot_mass_kg: "}) {
     EXPECT_NE(y.find(k), std::string::npos) << k;
   }
-  // The snippet is a parameter file the project's loader accepts.
+  // The snippet is a parameter file the project's loader accepts, and the fitted mass in it is
+  // the two feet's mean, what the controller's contact estimate then uses.
   EXPECT_NO_THROW(app::parse_param_text(y, yaml));
+  const LogCalibration c = calibrate_from_logs({walk_log()});
+  const double mass = app::parse_param_text(y, yaml).get_double("controller.reactive.sensor_foot_mass_kg");
+  EXPECT_NEAR(mass, 0.5 * (c.feet[0].fit.mass_kg + c.feet[1].fit.mass_kg), 1e-5);
+  EXPECT_NE(mass, c.feet[0].model_mass_kg);
 
   const std::string missing = dir + "/missing.mcap";
   EXPECT_EQ(run_cli("calib '" + missing + "'", &out), 2) << out;

@@ -102,6 +102,37 @@ TEST(WalkingController, TelemetryIsConsistentWhileWalking) {
   EXPECT_EQ(c.steps_completed(), 4);
 }
 
+// The mass below the ankle sensors in the contact force estimate: the URDF's sole link unless a
+// calibration's fit is given (controller.reactive.sensor_foot_mass_kg, what `biped calib --out`
+// writes). Fed the same sensor frames, a controller given 0.5 kg more sees the swinging foot
+// pushed up by that weight: its vertical admittance moves while the foot comes down, and nothing
+// differs before the first lift-off.
+TEST(WalkingController, TheContactEstimateUsesTheCalibratedFootMassWhenGiven) {
+  sim::Simulation sim(model(), setup());
+  WalkingController urdf(model(), ControllerParams{}, flat_walk(2));
+  ControllerParams p;
+  p.reactive.sensor_foot_mass_kg = urdf.geometry().foot_mass_kg + 0.5;
+  WalkingController fitted(model(), p, flat_walk(2));
+  EXPECT_NEAR(urdf.geometry().foot_mass_kg, 1.639, 1e-3);
+  EXPECT_EQ(fitted.geometry().foot_mass_kg, p.reactive.sensor_foot_mass_kg);
+  bool lifted = false;
+  double largest = 0.0;
+  for (int k = 0; k < 1200; ++k) {
+    const SensorFrame frame = sim.sensors();
+    const ControllerOutput& a = urdf.step(frame);
+    const Telemetry ta = a.telemetry;
+    const Telemetry tb = fitted.step(frame).telemetry;
+    lifted = lifted || ta.phase == static_cast<int>(WalkPhase::kSingleSupport);
+    for (std::size_t i = 0; i < ta.admittance_m.size(); ++i) {
+      if (!lifted) ASSERT_EQ(ta.admittance_m[i], tb.admittance_m[i]) << "tick " << k;
+      largest = std::max(largest, std::fabs(ta.admittance_m[i] - tb.admittance_m[i]));
+    }
+    sim.step(a.command);
+  }
+  EXPECT_TRUE(lifted);
+  EXPECT_GT(largest, 1e-4);
+}
+
 TEST(WalkingController, InwardOffsetMovesThePlannedSingleSupportZmpTowardTheOtherFoot) {
   // The planned (ideal) ZMP in the middle of each single support of a flat walk, with and
   // without zmp_inward_offset_m: it moves by the offset toward the swing foot's side (the
