@@ -135,6 +135,19 @@ const std::vector<ParamMigration>& param_migrations() {
        {},
        {},
        {}},
+      {7,
+       "controller.clearance.slid_off_m was removed (no threshold of it helped the phase map without costing the "
+       "fields: docs/experiments.md); controller.reactive.sensor_foot_mass_kg came, older builds used the URDF's "
+       "sole link",
+       {
+           {"controller.reactive.sensor_foot_mass_kg", "0"},
+       },
+       {},
+       {},
+       {
+           {"controller.clearance.slid_off_m", "0",
+            "a foot lifting off below where it touched down rises as any other (the slid-off rise is gone)"},
+       }},
   };
   return steps;
 }

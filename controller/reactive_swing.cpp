@@ -46,8 +46,8 @@ ReactiveSwing::ReactiveSwing(const ReactiveParams& params, const ReleaseParams& 
       com_height_m_(com_height_m),
       timing_(params.timing(kControlPeriod_s)),
       swing_(swing),
-      feet_{Foot{make_admittance(params), ContactDetector(params.detector()), Eigen::Vector3d::Zero(), Obstacle{}, {}, false, Eigen::Vector3d::Zero()},
-            Foot{make_admittance(params), ContactDetector(params.detector()), Eigen::Vector3d::Zero(), Obstacle{}, {}, false, Eigen::Vector3d::Zero()}} {}
+      feet_{Foot{make_admittance(params), ContactDetector(params.detector()), Eigen::Vector3d::Zero(), Obstacle{}, {}},
+            Foot{make_admittance(params), ContactDetector(params.detector()), Eigen::Vector3d::Zero(), Obstacle{}, {}}} {}
 
 FootMode ReactiveSwing::swing_mode() const {
   if (mode_ != FootMode::kSwing) return mode_;
@@ -83,16 +83,6 @@ void ReactiveSwing::start_swing(int foot, const Eigen::Vector3d& start_m, const 
     st.min_apex_m = ob.top_m + cl.obstacle_clearance_m;
     st.horizontal_start_height_m = ob.top_m;
   }
-  // A foot that stands lower than where it touched down slid off what it touched: that is still
-  // right there, at about that height (a block's edge with the toe now against its face).
-  if (cl.enabled && cl.slid_off_m > 0.0 && ft.touched && (ft.touch_m.head<2>() - st.start_m.head<2>()).norm() < kObstacleRecall_m &&
-      ft.touch_m.z() - st.start_m.z() > cl.slid_off_m) {
-    // The sole touched it tilted, its centre below the edge: the foot rises clear of that height
-    // (by obstacle_clearance_m) before it moves forward.
-    st.min_apex_m = std::max(st.min_apex_m, ft.touch_m.z() + cl.obstacle_clearance_m);
-    st.horizontal_start_height_m = std::max(st.horizontal_start_height_m, ft.touch_m.z() + cl.obstacle_clearance_m);
-  }
-  ft.touched = false;
   ob.valid = false;
   swing_.start(st);
   command_m_ = st.start_m;
@@ -322,8 +312,6 @@ Eigen::Vector3d ReactiveSwing::on_landing(int foot, const Eigen::Vector3d& posit
   ft.x_c.setZero();
   ft.admittance.reset();
   ft.detector.reset(true);
-  ft.touched = true;
-  ft.touch_m = position_m;
   if (params_.swing_replan && !params_.observe_only) {
     // Stopped by something and not carried over it: remember it for this foot's next swing.
     ft.obstacle.valid = record_.collided && !record_.release_acted;

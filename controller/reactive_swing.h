@@ -114,8 +114,6 @@ class ReactiveSwing {
     Eigen::Vector3d x_c = Eigen::Vector3d::Zero();  ///< admittance displacement
     Obstacle obstacle;                              ///< until its next lift-off
     DetectorInput input;                            ///< of the last react(), read only by tuning
-    bool touched = false;                           ///< touch_m holds this foot's last touch-down
-    Eigen::Vector3d touch_m = Eigen::Vector3d::Zero();  ///< where the encoders put it at that touch-down
   };
   /// What the current swing met, for the obstacle memory (reset at each lift-off).
   struct SwingRecord {

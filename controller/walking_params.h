@@ -220,7 +220,6 @@ struct ClearanceParams {
   bool rise_to_stance_height = true;
   double rise_to_stance_margin_m = 0.003;
   double obstacle_clearance_m = 0.02;
-  double slid_off_m = 0.0;
 
   template <class V>
   void visit(V& v) { visit_fields(*this, v); }
@@ -238,9 +237,6 @@ struct ClearanceParams {
     v("obstacle_clearance_m", p.obstacle_clearance_m, {0.0, 0.2},
       "after landing in front of an obstacle, the next swing rises to where it let go and its apex is this much higher "
       "(with swing_replan)");
-    v("slid_off_m", p.slid_off_m, {0.0, 0.1},
-      "a foot that lifts off more than this below where it touched down slid off what it touched (a block's edge, toe "
-      "against its face): its next swing rises obstacle_clearance_m above that height before moving forward; 0: off");
   }
 };
 

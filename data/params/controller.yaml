@@ -180,8 +180,6 @@ controller:
     rise_to_stance_margin_m: 0.003
     # after landing in front of an obstacle, the next swing rises to where it let go and its apex is this much higher (with swing_replan)  (m, [0, 0.2])
     obstacle_clearance_m: 0.02
-    # a foot that lifts off more than this below where it touched down slid off what it touched (a block's edge, toe against its face): its next swing rises obstacle_clearance_m above that height before moving forward; 0: off  (m, [0, 0.1])
-    slid_off_m: 0.0
   landing:  # addition: the landing phase after an off-plan landing, reaching down
     # this group on; false: no landing phase, no reaching down
     enabled: true

@@ -82,8 +82,9 @@ TEST(ParamMigrations, AreConsecutiveStepsUpToThisBuildsVersionOnDeclaredKeys) {
         // it is read without it and without a note.
         EXPECT_FALSE(is_declared(current_name(a.key))) << a.key;
         EXPECT_EQ(removed_as(current_name(a.key)), a.value) << a.key;
-        ParamSet old_log = without({});
-        EXPECT_TRUE(migrate_params(old_log, steps[i].from, "old.mcap").empty()) << a.key;
+        ParamSet old_log = without({}, steps[i].from);
+        const std::vector<std::string> notes = migrate_params(old_log, steps[i].from, "old.mcap");
+        EXPECT_TRUE(notes.empty()) << a.key << ": " << (notes.empty() ? "" : notes.front());
         EXPECT_FALSE(old_log.has(current_name(a.key))) << a.key;
         continue;
       }
@@ -265,11 +266,20 @@ TEST(MigrateParams, ALogFromBeforeTheOffPlanGroundFollowingFractionGetsTheStabil
   EXPECT_GT(*c.now.off_plan.ground_follow_cop_fraction, 0.0);
 }
 
-// A log from before the slid-off rise replays without it.
-TEST(MigrateParams, AVersion6LogReplaysWithoutTheSlidOffRise) {
-  ParamSet v6 = without({"controller.clearance.slid_off_m"}, 6);
-  EXPECT_EQ(migrate_params(v6, 6, "v6.mcap").size(), 1u);
-  EXPECT_EQ(bind_controller_params(v6).clearance.slid_off_m, 0.0);
+// The slid-off rise came in version 7 (off by default) and went in version 8: a log that walked
+// with it off replays without a note about it, one that walked with it on gets a note; either way
+// the contact estimate takes the URDF's foot mass, as those builds did.
+TEST(MigrateParams, AVersion7LogsSlidOffRiseIsDroppedAndItsFootMassIsTheUrdfs) {
+  for (const char* value : {"0", "0.005"}) {
+    ParamSet v7 = without({"controller.reactive.sensor_foot_mass_kg"}, 7);
+    v7.add("controller.clearance.slid_off_m", value, "v7.mcap (params metadata)");
+    const std::vector<std::string> notes = migrate_params(v7, 7, "v7.mcap");
+    EXPECT_FALSE(v7.has("controller.clearance.slid_off_m"));
+    EXPECT_EQ(bind_controller_params(v7).reactive.sensor_foot_mass_kg, 0.0);
+    std::size_t about_slid_off = 0;
+    for (const std::string& n : notes) about_slid_off += n.find("slid_off_m") != std::string::npos;
+    EXPECT_EQ(about_slid_off, std::string(value) == "0" ? 0u : 1u) << value;
+  }
 }
 
 // The lead at the rim off the plan: version 5 removed it, version 6 brought it back. A version-5

@@ -333,33 +333,3 @@ TEST(ReactiveSwing, ObservingOnlyDetectsAndLogsButDoesNotAct) {
 
 }  // namespace
 }  // namespace biped::controller
-
-namespace biped::controller {
-namespace {
-
-// The right foot came down at 1.8 cm on a block's edge and slid off it to the floor (it lifts off
-// at 0, toe against the block's face): with controller.clearance.slid_off_m its next swing rises
-// obstacle_clearance_m above the touch-down height before it moves forward. A foot lifting off
-// where it touched down, or with the switch at 0, moves forward at once.
-TEST(ReactiveSwing, AFootThatSlidOffWhatItTouchedRisesClearOfItBeforeMovingForward) {
-  const auto first_forward_z = [](double slid_off_m, double lift_off_z_m) {
-    ClearanceParams cl;
-    cl.slid_off_m = slid_off_m;
-    SwingRig rig(ReactiveParams{}, Eigen::Vector3d(0.0, -0.105, 0.0), 0.0, cl);
-    rig.reactive.on_landing(kRight, Eigen::Vector3d(0.25, -0.105, 0.018));
-    const Eigen::Vector3d start(0.25, -0.105, lift_off_z_m);
-    rig.reactive.start_swing(kRight, start, Eigen::Vector3d(0.75, -0.105, 0.0), 0.0, 3.0, 140, rig.log.sink(3.0));
-    for (int k = 1; k <= 140; ++k) {
-      const Eigen::Vector3d p = rig.reactive.advance(kRight, 3.0 + k * kDt);
-      if (p.x() > start.x() + 1e-4) return p.z();
-    }
-    return -1.0;
-  };
-  const ClearanceParams defaults;
-  EXPECT_GE(first_forward_z(0.005, 0.0), 0.018 + defaults.obstacle_clearance_m - 0.002);
-  EXPECT_LT(first_forward_z(0.0, 0.0), 0.01);     // off
-  EXPECT_LT(first_forward_z(0.005, 0.016), 0.03);  // lifted off where it touched down: no slide
-}
-
-}  // namespace
-}  // namespace biped::controller
