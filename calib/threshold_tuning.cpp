@@ -1405,7 +1405,7 @@ std::string format_tuning(const ThresholdTuning& t) {
       << value_text(s, s.choice.detect) << (s.choice.feasible ? "" : " (the bound is not reached in the search range)")
       << "; release " << value_text(s, s.current_release) << " -> " << value_text(s, s.choice.release) << "\n";
     if (s.choice.from_curve) {
-      o << "    chosen from the re-detected curve (the tail model is " << fmt("%.1f", s.max_abs_false_z)
+      o << "    its fastest edge from the re-detected curve (the tail model is " << fmt("%.1f", s.max_abs_false_z)
         << " standard deviations from re-detection): the smallest threshold from which on no swing is re-detected "
            "falsely; these swings exclude at most "
         << fmt("%.0f", s.choice.false_bound_95_per_1000) << " false detections per 1000 swings (95 %), not the bound\n";
@@ -1503,9 +1503,17 @@ std::string tuning_report_markdown(const ThresholdTuning& t, const std::vector<s
     if (!s.choice.from_curve) continue;
     o << "\n" << s.key_detect << " is chosen from the re-detected curve, not from the tail model (" << fmt("%.1f", s.max_abs_false_z)
       << " standard deviations from re-detection, above " << fmt("%g", kTailMisfitZ)
-      << "): the smallest curve threshold from which on no swing is re-detected falsely, its "
+      << "): its fastest edge is the smallest curve threshold from which on no swing is re-detected falsely, the "
          "release at the logs' ratio; the swings exclude at most "
       << fmt("%.0f", s.choice.false_bound_95_per_1000) << " false detections per 1000 (95 %), not the bound.\n";
+  }
+  for (const SignalTuning& s : t.signals) {
+    if (!(s.choice.delay_edge > 0.0)) continue;
+    o << "\n" << s.key_detect << " lies between " << value_text(s, s.choice.false_edge)
+      << ", the smallest threshold within the bound (the fastest detection), and " << value_text(s, s.choice.delay_edge)
+      << ", the largest at which re-detection still detects every contact it detects there on the same tick: over that "
+         "interval the delay is the same and the false detections only fall, and the tuned value is its middle on a log "
+         "scale (the geometric mean), the same ratio of margin to either edge.\n";
   }
   o << "\nFirst crossings not scored (current / tuned): ";
   for (const SignalTuning& s : t.signals) {

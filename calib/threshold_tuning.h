@@ -380,8 +380,8 @@ struct ThresholdChoice {
   double predicted_mean_delay_s = 0.0;
   bool feasible = true;  ///< false: even search_max exceeds the bound (detect = search_max)
   /// True when the tail model was too far from re-detection (SignalTuning::max_abs_false_z above
-  /// kTailMisfitZ) and the threshold was chosen from the re-detected curve instead: the smallest
-  /// curve threshold from which on no swing is re-detected falsely.
+  /// kTailMisfitZ) and the fastest edge (false_edge) came from the re-detected curve instead: the
+  /// smallest curve threshold from which on no swing is re-detected falsely.
   bool from_curve = false;
   /// With from_curve: the false detections per 1000 swings that the swings can exclude at 95 %
   /// (none seen in n swings: 3000 / n, the rule of three).
