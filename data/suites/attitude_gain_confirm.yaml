@@ -7,6 +7,9 @@
 # with a two-sided exact McNemar p below 0.05, and on each of the fields, the height maps, the
 # paper cases and the phase map it loses no more than it gains or p is at least 0.05; the flat
 # walks must all walk. Otherwise the default stays 0.01.
+# Walked at 29be94e: 455 against 455 of 510; 28 gained, 28 lost, p = 1 (fields 14 / 12,
+# height maps 5 / 4, paper 3 / 6, phase map 6 / 6, flat 40 / 40 both): not confirmed, the default
+# stays 0.01. These seeds are tuning seeds now.
 #   biped sweep data/suites/attitude_gain_confirm.yaml --out runs/sweep/attitude_gain_confirm && biped sweep report runs/sweep/attitude_gain_confirm
 name: attitude_gain_confirm
 seeds:
