@@ -499,6 +499,11 @@ RefilterModel refilter_model(const AdmittanceData& data, const FootResponseFit& 
   return {data.current.max_displacement_m, data.foot_mass_kg, response.fitted ? response.delay_ticks : 0};
 }
 
+// The detection tick of a re-filtered collision, counted from its contact tick; -1: not detected.
+int detection_tick(const CollisionOutcome& out) {
+  return out.detected ? static_cast<int>(std::llround(std::ceil(out.delay_s / kH_s - 1e-9))) : -1;
+}
+
 // The penalised objective's residuals: per collision delay / target / sqrt(n),
 // then the three penalties.
 std::vector<double> objective_residuals(const AdmittanceData& data, const FootResponseFit& response,
@@ -510,9 +515,11 @@ std::vector<double> objective_residuals(const AdmittanceData& data, const FootRe
   std::vector<double> delays;
   const double n = static_cast<double>(std::max<std::size_t>(1, data.collisions.size()));
   int missed = 0;
+  std::vector<int> ticks;
   for (const Collision& col : data.collisions) {
     const CollisionOutcome out = redetect_collision(col, g, model, detect_m);
     if (!out.detected) ++missed;
+    if (score != nullptr) ticks.push_back(detection_tick(out));
     delays.push_back(out.delay_s);
     r.push_back(out.delay_s / o.detect_within_s / std::sqrt(n));
   }
@@ -552,6 +559,7 @@ std::vector<double> objective_residuals(const AdmittanceData& data, const FootRe
     s.alone_radius = rho_alone;
     s.stable_ok = rho <= rho_alone;
     s.delay_ok = missed == 0 && s.p90_delay_s <= o.detect_within_s;
+    s.detection_ticks = std::move(ticks);
   }
   return r;
 }
@@ -587,16 +595,29 @@ GainScore score_gains(const AdmittanceData& data, const FootResponseFit& respons
   return s;
 }
 
-std::vector<int> detection_ticks(const AdmittanceData& data, const FootResponseFit& response,
-                                 const controller::AdmittanceAxisGains& gains, const AdmittanceTuningOptions& o) {
-  const double detect_m = o.detect_m > 0.0 ? o.detect_m : data.current.horizontal_detect_m;
-  const RefilterModel model = refilter_model(data, response);
-  std::vector<int> ticks;
-  for (const Collision& col : data.collisions) {
-    const CollisionOutcome out = redetect_collision(col, gains, model, detect_m);
-    ticks.push_back(out.detected ? static_cast<int>(std::llround(std::ceil(out.delay_s / kH_s - 1e-9))) : -1);
+bool GainScore::as_fast_as(const GainScore& fastest) const {
+  for (std::size_t i = 0; i < fastest.detection_ticks.size(); ++i) {
+    const int f = fastest.detection_ticks[i], k = detection_ticks[i];
+    if (f >= 0 && (k < 0 || k > f)) return false;
   }
-  return ticks;
+  return true;
+}
+
+std::vector<controller::AdmittanceAxisGains> gain_grid(const GainGrid& g, const AdmittanceTuningOptions& o,
+                                                       double force_gain) {
+  const auto at = [](double lo, double hi, int i, int n) { return n > 1 ? lo * std::pow(hi / lo, i / (n - 1.0)) : lo; };
+  std::vector<controller::AdmittanceAxisGains> out;
+  for (int i = 0; i < g.masses; ++i) {
+    const double m = at(g.mass_lo_kg, g.mass_hi_kg, i, g.masses);
+    for (int j = 0; j < g.stiffnesses; ++j) {
+      const double k = at(g.stiffness_lo_n_m, g.stiffness_hi_n_m, j, g.stiffnesses);
+      for (int z = 0; z < g.damping_ratios; ++z) {
+        const double zeta = at(o.min_damping_ratio, o.max_damping_ratio, z, g.damping_ratios);
+        out.push_back({m, 2.0 * zeta * std::sqrt(m * k), k, force_gain});
+      }
+    }
+  }
+  return out;
 }
 
 AdmittanceTuning tune_admittance(const AdmittanceData& data, const AdmittanceTuningOptions& options) {
@@ -621,8 +642,7 @@ AdmittanceTuning tune_admittance(const AdmittanceData& data, const AdmittanceTun
     ++t.model_checked;
     const CollisionOutcome out =
         redetect_collision(col, current, refilter_model(data, t.response), data.current.horizontal_detect_m);
-    const int ticks = out.detected ? static_cast<int>(std::llround(std::ceil(out.delay_s / kH_s - 1e-9))) : -1;
-    if (ticks != col.logged_detection_ticks) ++t.model_mismatched;
+    if (detection_tick(out) != col.logged_detection_ticks) ++t.model_mismatched;
   }
 
   // Grid over (M, K, zeta), then Ceres from the best point.
@@ -668,37 +688,17 @@ AdmittanceTuning tune_admittance(const AdmittanceData& data, const AdmittanceTun
   }
   const controller::AdmittanceAxisGains refined = gains_of(p.data(), kf);
   t.tuned = score_gains(data, t.response, refined, options);
-  const auto meets = [](const GainScore& g) { return g.deviation_ok && g.damping_ok && g.follow_ok && g.stable_ok; };
-  if (!(t.tuned.objective <= t.grid_best.objective) || (meets(t.grid_best) && !meets(t.tuned))) {
+  if (!(t.tuned.objective <= t.grid_best.objective) || (t.grid_best.meets_requirements() && !t.tuned.meets_requirements())) {
     t.warnings.push_back("the Ceres refinement did not improve on the grid's best point: the grid's is kept");
     t.tuned = t.grid_best;
   }
   t.fastest = t.tuned;
   // As fast on every collision's tick, the least deviation (step 5), on a denser grid than the start's.
-  {
-    const std::vector<int> fast = detection_ticks(data, t.response, t.fastest.gains, options);
-    const auto as_fast = [&](const controller::AdmittanceAxisGains& g) {
-      const std::vector<int> k = detection_ticks(data, t.response, g, options);
-      for (std::size_t i = 0; i < k.size(); ++i) {
-        if (fast[i] >= 0 && (k[i] < 0 || k[i] > fast[i])) return false;
-      }
-      return true;
-    };
-    for (int i = 0; i < 16; ++i) {
-      const double m = 0.1 * std::pow(100.0, i / 15.0);
-      for (int j = 0; j < 16; ++j) {
-        const double k = 100.0 * std::pow(1000.0, j / 15.0);
-        for (int z = 0; z < 6; ++z) {
-          const double zeta = options.min_damping_ratio * std::pow(options.max_damping_ratio / options.min_damping_ratio, z / 5.0);
-          const controller::AdmittanceAxisGains g{m, 2.0 * zeta * std::sqrt(m * k), k, kf};
-          const GainScore s = score_gains(data, t.response, g, options);
-          if (!meets(s) || !(s.deviation_m < t.tuned.deviation_m) || !as_fast(g)) continue;
-          t.tuned = s;
-        }
-      }
-    }
+  for (const controller::AdmittanceAxisGains& g : gain_grid(GainGrid{}, options, kf)) {
+    const GainScore s = score_gains(data, t.response, g, options);
+    if (s.meets_requirements() && s.deviation_m < t.tuned.deviation_m && s.as_fast_as(t.fastest)) t.tuned = s;
   }
-  if (!meets(t.tuned)) {
+  if (!t.tuned.meets_requirements()) {
     t.warnings.push_back("the tuned gains do not meet every requirement (see the table): loosen them or record more probes");
   }
   return t;

@@ -197,6 +197,13 @@ struct GainScore {
   /// The largest pole magnitude per tick with the foot's inertia fed back, and of the admittance alone.
   double feedback_radius = 0.0, alone_radius = 0.0;
   bool deviation_ok = false, damping_ok = false, follow_ok = false, delay_ok = false, stable_ok = false;
+  /// Each collision's detection tick (the first tick at or after the contact tick with |x_c| >=
+  /// the threshold, counted from it), -1 where it is not detected.
+  std::vector<int> detection_ticks;
+  /// Every requirement but the delay target met.
+  bool meets_requirements() const { return deviation_ok && damping_ok && follow_ok && stable_ok; }
+  /// Detects every collision `fastest` detects, on its tick or sooner.
+  bool as_fast_as(const GainScore& fastest) const;
 };
 
 /// The whole result.
@@ -218,10 +225,17 @@ struct AdmittanceTuning {
 GainScore score_gains(const AdmittanceData& data, const FootResponseFit& response,
                       const controller::AdmittanceAxisGains& gains, const AdmittanceTuningOptions& options);
 
-/// Each collision's detection tick at `gains` (the first tick at or after the contact tick with
-/// |x_c| >= the threshold, counted from it), -1 where it is not detected.
-std::vector<int> detection_ticks(const AdmittanceData& data, const FootResponseFit& response,
-                                 const controller::AdmittanceAxisGains& gains, const AdmittanceTuningOptions& options);
+/// A grid of gains: masses and stiffnesses spaced geometrically over their ranges (ends
+/// included), damping ratios geometrically over the options' range; K_f = force_gain.
+struct GainGrid {
+  int masses = 16;
+  double mass_lo_kg = 0.1, mass_hi_kg = 10.0;
+  int stiffnesses = 16;
+  double stiffness_lo_n_m = 100.0, stiffness_hi_n_m = 1e5;
+  int damping_ratios = 6;
+};
+std::vector<controller::AdmittanceAxisGains> gain_grid(const GainGrid& grid, const AdmittanceTuningOptions& options,
+                                                       double force_gain);
 
 /// Identifies, checks the model and chooses the gains. Throws biped::InputError when a model
 /// cannot be fitted (no collision in the logs, too few free-swing samples).

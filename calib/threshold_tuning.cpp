@@ -704,6 +704,16 @@ SwingScore score(const Swing& swing, const Redetection& r, Signal signal) {
   return s;
 }
 
+namespace {
+
+// A target whose first crossing came before its contact (falsely, in an earlier contact, or on
+// the probe's extension, or after the cut) has no delay to measure.
+bool delay_measured(const SwingScore& s) {
+  return s.target && !s.false_detection && !s.crossing_in_contact && !s.crossing_on_extension && !s.crossing_after_cut;
+}
+
+}  // namespace
+
 ScoreSummary summarise(const std::vector<const Swing*>& swings, const ContactDetectorParams& params, Signal signal) {
   ScoreSummary out;
   std::vector<double> delays_ms;
@@ -718,9 +728,7 @@ ScoreSummary summarise(const std::vector<const Swing*>& swings, const ContactDet
       ++out.swings;
       if (s.false_detection) ++out.false_detections;
     }
-    // A target whose first crossing came before its contact (falsely, in an earlier contact, or
-    // on the probe's extension) has no delay to measure.
-    if (s.target && !s.false_detection && !s.crossing_in_contact && !s.crossing_on_extension && !s.crossing_after_cut) {
+    if (delay_measured(s)) {
       ++out.targets;
       if (s.detected) {
         ++out.detected;
@@ -987,6 +995,16 @@ void ChoiceOptions::validate() const {
   range("tolerance", tolerance, 0.0, search_max - search_min, true);
 }
 
+namespace {
+
+// The release of a threshold chosen from the tail model: the release_quantile of the swing
+// maxima, clamped to its fractions of the threshold.
+double model_release(const SignalModel& m, const ChoiceOptions& o, double detect) {
+  return std::clamp(m.tail.quantile(o.release_quantile), o.release_min_fraction * detect, o.release_max_fraction * detect);
+}
+
+}  // namespace
+
 ThresholdChoice choose_threshold(const SignalModel& m, const ChoiceOptions& o) {
   o.validate();
   ThresholdChoice c;
@@ -1004,8 +1022,7 @@ ThresholdChoice choose_threshold(const SignalModel& m, const ChoiceOptions& o) {
     }
     c.detect = hi;
   }
-  const double worst = m.tail.quantile(o.release_quantile);
-  c.release = std::clamp(worst, o.release_min_fraction * c.detect, o.release_max_fraction * c.detect);
+  c.release = model_release(m, o, c.detect);
   c.predicted_false_per_1000 = predicted_false_per_1000(m, c.detect);
   c.predicted_mean_delay_s = predicted_mean_delay_s(m, c.detect);
   return c;
@@ -1085,6 +1102,14 @@ std::uint64_t swing_hash(const Swing& sw) {
 // x rounded up to a multiple of 1 / per_unit, as the decimal the snippet prints parses back.
 double ceil_to(double x, double per_unit) { return std::ceil(x * per_unit - 1e-9) / per_unit; }
 
+// The release of a threshold chosen from the re-detected curve: at the logs' ratio of release to
+// threshold, rounded up, at most the threshold.
+double curve_release(const ContactDetectorParams& current, Signal signal, double detect, double step) {
+  const double ratio = signal == Signal::kHorizontal ? current.horizontal_release_m / current.horizontal_detect_m
+                                                     : current.vertical_release_n / current.vertical_detect_n;
+  return std::min(detect, ceil_to(ratio * detect, step));
+}
+
 }  // namespace
 
 // ---- choosing from the re-detected curve ------------------------------------------------------
@@ -1098,12 +1123,9 @@ void choose_from_curve(SignalTuning& st, double step, const controller::ContactD
     from = k;
   }
   if (from < 0) return;
-  const bool h = st.signal == Signal::kHorizontal;
-  const double ratio = h ? current.horizontal_release_m / current.horizontal_detect_m
-                         : current.vertical_release_n / current.vertical_detect_n;
   ThresholdChoice& c = st.choice;
   c.detect = ceil_to(st.curve[static_cast<std::size_t>(from)].threshold, step);
-  c.release = std::min(c.detect, ceil_to(ratio * c.detect, step));
+  c.release = curve_release(current, st.signal, c.detect, step);
   c.predicted_false_per_1000 = predicted_false_per_1000(st.model, c.detect);
   c.predicted_mean_delay_s = predicted_mean_delay_s(st.model, c.detect);
   c.feasible = true;
@@ -1141,8 +1163,7 @@ double delay_edge(const std::vector<const Swing*>& swings, const ContactDetector
     const ContactDetectorParams p = with_threshold(base, signal, from);
     for (const Swing* sw : swings) {
       const SwingScore s = score(*sw, redetect(*sw, p), signal);
-      if (s.target && s.detected && !s.false_detection && !s.crossing_in_contact && !s.crossing_on_extension &&
-          !s.crossing_after_cut) {
+      if (delay_measured(s) && s.detected) {
         measured.emplace_back(sw, s.delay_s);
       }
     }
@@ -1327,15 +1348,8 @@ ThresholdTuning tune_thresholds(const std::vector<TuningLog>& logs, const Tuning
       c.delay_edge = delay_edge(swings, t.current, sig, c.false_edge, co.search_max, co.tolerance);
       const double top = std::max(c.false_edge, floor_to(c.delay_edge, step));
       c.detect = std::clamp(std::round(std::sqrt(c.false_edge * c.delay_edge) * step) / step, c.false_edge, top);
-      if (c.from_curve) {
-        const double ratio = h ? t.current.horizontal_release_m / t.current.horizontal_detect_m
-                               : t.current.vertical_release_n / t.current.vertical_detect_n;
-        c.release = std::min(c.detect, ceil_to(ratio * c.detect, step));
-      } else {
-        const double worst = st.model.tail.quantile(co.release_quantile);
-        c.release = std::min(c.detect, ceil_to(std::clamp(worst, co.release_min_fraction * c.detect,
-                                                          co.release_max_fraction * c.detect), step));
-      }
+      c.release = c.from_curve ? curve_release(t.current, sig, c.detect, step)
+                               : std::min(c.detect, ceil_to(model_release(st.model, co, c.detect), step));
       c.predicted_false_per_1000 = predicted_false_per_1000(st.model, c.detect);
       c.predicted_mean_delay_s = predicted_mean_delay_s(st.model, c.detect);
     }

@@ -223,10 +223,11 @@ TEST(RecordedProbe, TheChoiceIsNoWorseThanABruteForceSearch) {
   EXPECT_TRUE(t.impact.fitted);
   EXPECT_EQ(t.model_mismatched, 0);
   EXPECT_LE(t.fastest.objective, t.grid_best.objective);
-  EXPECT_TRUE(t.tuned.deviation_ok && t.tuned.damping_ok && t.tuned.follow_ok && t.tuned.stable_ok);
+  EXPECT_TRUE(t.tuned.meets_requirements());
   // The tuned gains detect every collision on the fastest's tick or sooner, with no more deviation.
-  const std::vector<int> fast = detection_ticks(d, t.response, t.fastest.gains, o);
-  const std::vector<int> tuned = detection_ticks(d, t.response, t.tuned.gains, o);
+  const std::vector<int>& fast = t.fastest.detection_ticks;
+  const std::vector<int>& tuned = t.tuned.detection_ticks;
+  ASSERT_EQ(fast.size(), d.collisions.size());
   ASSERT_EQ(fast.size(), tuned.size());
   for (std::size_t i = 0; i < fast.size(); ++i) {
     if (fast[i] >= 0) {
@@ -248,22 +249,19 @@ TEST(RecordedProbe, TheChoiceIsNoWorseThanABruteForceSearch) {
   // objective than the fastest, nor, as fast on every tick and meeting the requirements, a
   // clearly smaller deviation than the tuned.
   double brute = std::numeric_limits<double>::infinity(), brute_deviation = brute;
-  for (int i = 0; i < 12; ++i) {
-    const double m = 0.12 * std::pow(80.0, i / 11.0);
-    for (int j = 0; j < 12; ++j) {
-      const double k = 130.0 * std::pow(700.0, j / 11.0);
-      for (int z = 0; z < 5; ++z) {
-        const double zeta = o.min_damping_ratio * std::pow(o.max_damping_ratio / o.min_damping_ratio, z / 4.0);
-        const controller::AdmittanceAxisGains g{m, 2.0 * zeta * std::sqrt(m * k), k, 1.0};
-        const GainScore s = score_gains(d, t.response, g, o);
-        brute = std::min(brute, s.objective);
-        if (!(s.deviation_ok && s.damping_ok && s.follow_ok && s.stable_ok)) continue;
-        const std::vector<int> ticks = detection_ticks(d, t.response, g, o);
-        bool as_fast = true;
-        for (std::size_t q = 0; q < ticks.size(); ++q) as_fast = as_fast && (fast[q] < 0 || (ticks[q] >= 0 && ticks[q] <= fast[q]));
-        if (as_fast) brute_deviation = std::min(brute_deviation, s.deviation_m);
-      }
+  const std::vector<controller::AdmittanceAxisGains> other = gain_grid({12, 0.12, 9.6, 12, 130.0, 91000.0, 5}, o, 1.0);
+  EXPECT_EQ(other.size(), 12u * 12u * 5u);
+  for (const controller::AdmittanceAxisGains& g : other) {
+    const GainScore s = score_gains(d, t.response, g, o);
+    brute = std::min(brute, s.objective);
+    if (!s.meets_requirements()) continue;
+    // As fast on every tick, counted here apart from GainScore::as_fast_as.
+    bool as_fast = true;
+    for (std::size_t q = 0; q < fast.size(); ++q) {
+      const int k = s.detection_ticks[q];
+      as_fast = as_fast && (fast[q] < 0 || (k >= 0 && k <= fast[q]));
     }
+    if (as_fast) brute_deviation = std::min(brute_deviation, s.deviation_m);
   }
   EXPECT_LE(t.fastest.objective, 1.05 * brute);
   EXPECT_LE(t.tuned.deviation_m, 1.1 * brute_deviation);
