@@ -6,7 +6,7 @@
 // world_step and the simulator's step-part profile on, and the cost of each part of the step
 // (servo commands, collision, contact joints, the solver, feedback, sensor sampling).
 //
-//   bench_sim [--seconds 10] [--repeats 3] [--upper-body locked|full] [--stepper world_step|quick_step]
+//   bench_sim [--seconds 10] [--repeats 3] [--upper-body locked|full] [--stepper world_step|tree_step|quick_step]
 //   (run from the project root or anywhere; the filters are for profiling one case with perf)
 #include <cstdio>
 #include <cstdlib>
@@ -31,15 +31,16 @@ int main(int argc, char** argv) {
     else if (i + 1 < argc && std::strcmp(argv[i], "--stepper") == 0) only_stepper = argv[i + 1];
     else {
       std::fprintf(stderr, "usage: bench_sim [--seconds S] [--repeats N] [--upper-body locked|full] "
-                           "[--stepper world_step|quick_step]\n");
+                           "[--stepper world_step|tree_step|quick_step]\n");
       return 2;
     }
   }
   if (!(seconds > 0.0) || repeats < 1 ||
       (!only_upper_body.empty() && only_upper_body != "locked" && only_upper_body != "full") ||
-      (!only_stepper.empty() && only_stepper != "world_step" && only_stepper != "quick_step")) {
+      (!only_stepper.empty() && only_stepper != "world_step" && only_stepper != "tree_step" &&
+       only_stepper != "quick_step")) {
     std::fprintf(stderr, "bench_sim: --seconds must be > 0, --repeats >= 1, --upper-body locked or full, "
-                         "--stepper world_step or quick_step\n");
+                         "--stepper world_step, tree_step or quick_step\n");
     return 2;
   }
   const RobotModel model = load_urdf_file(biped::app::project_data_dir() + "/hrp2/hrp2.urdf");
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
                                                                      {sim::UpperBody::kFull, "full"}};
   for (const auto& m : modes) {
     if (!only_upper_body.empty() && only_upper_body != m.name) continue;
-    for (const char* stepper : {"world_step", "quick_step"}) {
+    for (const char* stepper : {"world_step", "tree_step", "quick_step"}) {
       if (!only_stepper.empty() && only_stepper != stepper) continue;
       double best = 0.0, best_cpu = 0.0;
       std::string all;

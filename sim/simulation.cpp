@@ -124,7 +124,7 @@ Simulation::Simulation(const RobotModel& model, const SimSetup& setup)
   ensure_ode_ready();
   dRandSetSeed(static_cast<unsigned long>(setup_.seed));
   substeps_ = static_cast<int>(std::lround(kControlPeriod_s / setup_.params.physics_step_s));
-  unbounded_servos_ = setup_.params.stepper == "world_step" && !setup_.params.servo.always_bounded;
+  unbounded_servos_ = setup_.params.stepper != "quick_step" && !setup_.params.servo.always_bounded;
 
   foot_link_ = {model_.frame(FrameNames::kRightSole).link, model_.frame(FrameNames::kLeftSole).link};
   ft_frame_ = {model_.frame_index(FrameNames::kRightAnkleFt), model_.frame_index(FrameNames::kLeftAnkleFt)};
@@ -151,6 +151,27 @@ Simulation::Simulation(const RobotModel& model, const SimSetup& setup)
 
   build_bodies();
   place_initial();
+  if (setup_.params.stepper == "tree_step") {
+    if (setup_.params.foot_compliance.enabled) {
+      throw InputError("sim.stepper = tree_step: the tree stepper simulates hinges only, not the compliant foot's "
+                       "joints (sim.foot_compliance.enabled = true); use sim.stepper = world_step");
+    }
+    std::vector<dBodyID> bodies;
+    for (const BodyInfo& b : bodies_) bodies.push_back(b.body);
+    std::vector<dJointID> hinges;
+    std::vector<dJointFeedback*> feedback;
+    for (std::size_t i = 0; i < hinges_.size(); ++i) {
+      hinges.push_back(hinges_[i].joint);
+      feedback.push_back(&hinge_feedback_[i]);
+    }
+    try {
+      tree_ = std::make_unique<TreeStepper>(world_, bodies, hinges, feedback);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("sim.stepper = tree_step: the model's bodies and hinges are not a tree (") + e.what() +
+                       "); use sim.stepper = world_step");
+    }
+    tree_contacts_.reserve(feedback_.size());
+  }
   sample_sensors();
   sample_truth();
 }
@@ -526,8 +547,24 @@ void Simulation::create_contact_joints() {
   const double h = setup_.params.physics_step_s;
   const double erp = h * cp.stiffness_n_m / (h * cp.stiffness_n_m + cp.damping_ns_m);
   const double cfm = 1.0 / (h * cp.stiffness_n_m + cp.damping_ns_m);
+  tree_contacts_.clear();
   for (const PendingContact& p : pending_contacts_) {
     if (feedback_used_ >= static_cast<int>(feedback_.size())) break;  // capacity sized generously
+    if (tree_) {
+      const std::size_t k = static_cast<std::size_t>(feedback_used_++);
+      TreeContact t;
+      t.geom = p.geom;
+      t.body = p.body;
+      t.mu = cp.friction_mu;
+      t.soft_erp = erp;
+      t.soft_cfm = cfm;
+      t.feedback = &feedback_[k];
+      tree_contacts_.push_back(t);
+      feedback_foot_[k] = p.foot;
+      feedback_body_[k] = p.body;
+      feedback_point_[k] = vec(p.geom.pos);
+      continue;
+    }
     dContact c{};
     c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
     c.surface.mu = cp.friction_mu;
@@ -627,14 +664,20 @@ void Simulation::physics_step(double alpha) {
   clock.lap(part_cost_.collision_s);
   create_contact_joints();
   clock.lap(part_cost_.contact_joints_s);
-  if (unbounded_servos_) save_bodies();
+  if (unbounded_servos_ && !tree_) save_bodies();
+  if (tree_ && push_active_) {
+    dBodyAddForceAtPos(bodies_[0].body, push_force_.x(), push_force_.y(), push_force_.z(), push_point_.x(),
+                       push_point_.y(), push_point_.z());
+  }
   for (;;) {
-    if (push_active_) {
+    if (push_active_ && !tree_) {
       dBodyAddForceAtPos(bodies_[0].body, push_force_.x(), push_force_.y(), push_force_.z(), push_point_.x(),
                          push_point_.y(), push_point_.z());
     }
     t_solver_messages = &solver_messages_;
-    if (setup_.params.stepper == "quick_step") {
+    if (tree_) {
+      tree_->solve(setup_.params.physics_step_s, tree_contacts_);
+    } else if (setup_.params.stepper == "quick_step") {
       dWorldQuickStep(world_, setup_.params.physics_step_s);
     } else {
       dWorldStep(world_, setup_.params.physics_step_s);
@@ -653,8 +696,9 @@ void Simulation::physics_step(double alpha) {
     }
     if (!again) break;
     ++repeated_steps_;
-    restore_bodies();
+    if (!tree_) restore_bodies();  // the tree stepper has not moved the bodies yet
   }
+  if (tree_) tree_->integrate(setup_.params.physics_step_s);
   clock.lap(part_cost_.solver_s);
   // Keep a servo bounded while it stays near its limit torque, to avoid repeating steps.
   for (std::size_t i = 0; unbounded_servos_ && i < hinges_.size(); ++i) {

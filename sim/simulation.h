@@ -16,6 +16,7 @@
 #include "robot/sensor_frame.h"
 #include "sim/sim_params.h"
 #include "sim/terrain.h"
+#include "sim/tree_stepper.h"
 
 namespace biped::sim {
 
@@ -183,7 +184,8 @@ class Simulation {
   /// True when c is a duplicate of a contact already found for the same body (the deeper one
   /// is kept).
   bool merge_duplicate_contact(const PendingContact& c);
-  /// One contact joint per pending contact, with the surface of ContactParams.
+  /// One contact joint per pending contact, with the surface of ContactParams (tree_step: the
+  /// same contacts for the tree stepper instead).
   void create_contact_joints();
   Eigen::Isometry3d body_link_pose(int body) const;
   Eigen::Vector3d imu_velocity_world() const;
@@ -221,8 +223,10 @@ class Simulation {
   std::array<int, 2> plate_body_{-1, -1};
   std::array<dJointID, 2> bush_joint_{nullptr, nullptr};
   std::array<dJointFeedback, 2> bush_feedback_{};
+  std::unique_ptr<TreeStepper> tree_;              ///< sim.stepper = tree_step
+  std::vector<TreeContact> tree_contacts_;
   std::vector<BodyState> saved_bodies_;            ///< state at the start of the physics step
-  bool unbounded_servos_ = false;                  ///< world_step and not servo.always_bounded
+  bool unbounded_servos_ = false;                  ///< world_step or tree_step, and not servo.always_bounded
   std::uint64_t solver_messages_ = 0;
   StepPartCost part_cost_;
   std::uint64_t repeated_steps_ = 0;               ///< physics steps solved again with more bounded servos

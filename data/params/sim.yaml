@@ -7,7 +7,7 @@
 sim:
   # ODE step; the control period 0.005 s must be a whole multiple of it  (s, [0.0001, 0.005])
   physics_step_s: 0.001
-  # world_step (dWorldStep, Dantzig LCP) or quick_step (iterative)  (one of world_step | quick_step)
+  # world_step (dWorldStep, Dantzig LCP), tree_step (dWorldStep's equations solved along the robot's tree, rigid foot only) or quick_step (iterative)  (one of world_step | tree_step | quick_step)
   stepper: world_step
   # iterations when the stepper is quick_step  (integer in [1, 1000])
   quick_step_iterations: 50

@@ -41,7 +41,7 @@ TEST(ParamsCommand, ListsEveryKeyWithItsDefaultUnitAllowedValuesAndDoc) {
                         "COG height above the stance soles while walking",
                         "controller.off_plan.damping_nms_rad", "N m s/rad",
                         "or inherit (= controller.stabilizer.damping_nms_rad)", "sim.stepper",
-                        "one of world_step | quick_step"});
+                        "one of world_step | tree_step | quick_step"});
   EXPECT_EQ(run("params --list").output, r.output);
 }
 

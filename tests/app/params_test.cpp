@@ -100,7 +100,7 @@ TEST(Binding, BadValuesNameTheSourceTheKeyTheValueAndWhatTheDeclarationAccepts) 
   EXPECT_EQ(bound_with("controller.reactive.horizontal_release_ticks", "2.5"),
             "--set: controller.reactive.horizontal_release_ticks = 2.5: expected an integer in [1, 200]");
   EXPECT_EQ(bound_with("controller.lookahead_steps", "13"), "--set: controller.lookahead_steps = 13: expected an integer in [1, 12]");
-  EXPECT_EQ(bound_with("sim.stepper", "euler"), "--set: sim.stepper = euler: expected one of world_step | quick_step");
+  EXPECT_EQ(bound_with("sim.stepper", "euler"), "--set: sim.stepper = euler: expected one of world_step | tree_step | quick_step");
   EXPECT_EQ(bound_with("sim.noise.force_n", "-1"), "--set: sim.noise.force_n = -1: expected a number in [0, 1000]");
   EXPECT_EQ(bound_with("controller.stabilizer.damping_nms_rad", "1e6"),
             "--set: controller.stabilizer.damping_nms_rad = 1e6: expected a number in [1, 100000]");

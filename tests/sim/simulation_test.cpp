@@ -310,11 +310,17 @@ TEST(Determinism, NoiseChangesTheStreamAndTheSeedMatters) {
 
 // The servo rows left unbounded while within their torque limit (the fast path) must give the
 // solution of the reference formulation with every servo row bounded.
-double max_encoder_difference(double effort_scale, double amplitude_rad, int ticks, std::uint64_t* repeats) {
+double max_encoder_difference(double effort_scale, double amplitude_rad, int ticks, std::uint64_t* repeats,
+                              const std::string& fast_stepper = "world_step", bool airborne = false) {
   auto setup = [&](bool always_bounded) {
     SimSetup s = standing_setup(UpperBody::kFull);
+    if (airborne) {
+      s.params.gravity_m_s2 = 0.0;
+      s.params.spawn_clearance_m = 0.1;
+    }
     s.params.servo.effort_scale = effort_scale;
     s.params.servo.always_bounded = always_bounded;
+    if (!always_bounded) s.params.stepper = fast_stepper;
     return s;
   };
   Simulation ref(model(), setup(true)), fast(model(), setup(false));
@@ -348,6 +354,16 @@ TEST(Servos, SaturatedServosAreBoundedAndMatchTheReference) {
   const double diff = max_encoder_difference(0.2, 0.3, 60, &repeats);
   EXPECT_GT(repeats, 0u);
   EXPECT_LT(diff, 1e-4);
+}
+
+// The tree stepper bounds the servos that saturate the same way (its own solve again, nothing
+// moved yet) and follows dWorldStep with every servo bounded. Off the ground (no gravity): on
+// it, the two differ where dWorldStep's friction leaves the pyramid (see TreeStep below).
+TEST(Servos, TreeStepBoundsSaturatedServosAndMatchesTheReference) {
+  std::uint64_t repeats = 0;
+  const double diff = max_encoder_difference(0.2, 0.3, 100, &repeats, "tree_step", true);
+  EXPECT_GT(repeats, 0u);
+  EXPECT_LT(diff, 1e-9);
 }
 
 // HRP-2's shock absorber (sim.foot_compliance): standing still, each foot sinks onto its sole
@@ -446,8 +462,63 @@ TEST(Stepper, WorldStepHoldsTheJointsTogether) {
   EXPECT_GT(max_anchor_error_while_swaying("quick_step", 20), 3.0 * world);
 }
 
-TEST(Stepper, WithoutGravityOrContactTheCentreOfMassStaysStill) {
+// The tree stepper solves dWorldStep's equations: the joints hold as tightly.
+TEST(Stepper, TreeStepHoldsTheJointsTogetherAsWorldStepDoes) {
+  const double world = max_anchor_error_while_swaying("world_step", 50);
+  const double tree = max_anchor_error_while_swaying("tree_step", 50);
+  EXPECT_LT(tree, 1e-4);
+  EXPECT_LE(tree, 1.1 * world);
+}
+
+// Two seconds of standing with the legs swaying, both upper-body models: the tree stepper's
+// robot moves as dWorldStep's (the same equations; rounding and the LCP's pivots differ) and
+// its force sensors read the same vertical forces. The lateral forces differ by up to about
+// 12 N: the two feet squeeze the ground between them (an internal force of the closed loop
+// through the ground, which the motion hardly shows), and from the first physics steps
+// dWorldStep leaves friction up to 20 N outside mu times the normal force on the soles'
+// corners (measured), which the tree stepper does not (tree_stepper_test).
+class TreeStep : public ::testing::TestWithParam<UpperBody> {};
+
+TEST_P(TreeStep, StandsAndSwaysAsWithWorldStep) {
+  SimSetup a = standing_setup(GetParam()), b = a;
+  b.params.stepper = "tree_step";
+  Simulation world(model(), a), tree(model(), b);
+  JointCommand c = hold();
+  double waist = 0.0, q = 0.0, force = 0.0, lateral = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    const double sway = 0.05 * std::sin(2.0 * M_PI * 0.5 * k * kControlPeriod_s);
+    c.q_des_rad[JointIndex::kRightLeg + 1] = sway;
+    c.q_des_rad[JointIndex::kLeftLeg + 1] = sway;
+    c.q_des_rad[JointIndex::kRightLeg + 5] = -sway;
+    c.q_des_rad[JointIndex::kLeftLeg + 5] = -sway;
+    const SensorFrame& fw = world.step(c);
+    const SensorFrame& ft = tree.step(c);
+    waist = std::max(waist, (world.truth().X_W_waist.translation() - tree.truth().X_W_waist.translation()).norm());
+    for (int j = 0; j < kNumJoints; ++j) q = std::max(q, std::fabs(fw.q_rad[static_cast<std::size_t>(j)] - ft.q_rad[static_cast<std::size_t>(j)]));
+    for (int f = 0; f < 2; ++f) {
+      for (int i = 0; i < 3; ++i) {
+        const double d = std::fabs(fw.ankle_ft[static_cast<std::size_t>(f)].force_n[static_cast<std::size_t>(i)] -
+                                   ft.ankle_ft[static_cast<std::size_t>(f)].force_n[static_cast<std::size_t>(i)]);
+        (i == 2 ? force : lateral) = std::max(i == 2 ? force : lateral, d);
+      }
+    }
+  }
+  std::printf("largest differences: waist %.3g m, joints %.3g rad, vertical force %.3g N, lateral %.3g N\n", waist, q,
+              force, lateral);
+  EXPECT_LT(waist, 1e-6);  // m
+  EXPECT_LT(q, 1e-6);      // rad
+  EXPECT_LT(force, 0.05);  // N, of about 290 N per foot
+  EXPECT_EQ(tree.solver_messages(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothModes, TreeStep, ::testing::Values(UpperBody::kLocked, UpperBody::kFull),
+                         [](const auto& info) { return info.param == UpperBody::kLocked ? "locked" : "full"; });
+
+class StepperWithoutGravity : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(StepperWithoutGravity, WithoutGravityOrContactTheCentreOfMassStaysStill) {
   SimSetup s = standing_setup(UpperBody::kLocked);
+  s.params.stepper = GetParam();
   s.params.gravity_m_s2 = 0.0;
   s.params.spawn_clearance_m = 0.1;  // no contact
   Simulation sim(model(), s);
@@ -464,6 +535,8 @@ TEST(Stepper, WithoutGravityOrContactTheCentreOfMassStaysStill) {
   EXPECT_LT(v_max, 1e-6);
   EXPECT_LT((sim.truth().com_m - com0).norm(), 1e-6);
 }
+
+INSTANTIATE_TEST_SUITE_P(Steppers, StepperWithoutGravity, ::testing::Values("world_step", "tree_step"));
 
 // The step-part profile (bench_sim) counts every physics step and each standing sole's four
 // contact points, and leaves the simulated motion as it is without it.
@@ -498,6 +571,17 @@ TEST(BadInput, InvalidParametersAreRejectedWithTheirKey) {
   s = standing_setup(UpperBody::kLocked);
   s.params.stepper = "euler";
   EXPECT_THROW(Simulation(model(), s), InputError);
+  // The tree stepper simulates hinges only: not the compliant foot's joints.
+  s = standing_setup(UpperBody::kLocked);
+  s.params.stepper = "tree_step";
+  s.params.foot_compliance.enabled = true;
+  try {
+    Simulation sim(model(), s);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sim.stepper = tree_step"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("sim.foot_compliance.enabled"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
