@@ -3,7 +3,7 @@
 // in half-sitting with position servos holding it: free-floating waist, the two sole boxes on a
 // ground plane (4 contact points each), a 1 ms physics step, one core, for the locked upper body
 // (6 + 12 DoFs) and the full one (6 + 30). ODE is measured exactly as bench_sim does
-// (bench/ode_standing.h: sim::Simulation, world_step); MuJoCo runs mj_step on an MJCF model
+// (bench/ode_standing.h: sim::Simulation with the default stepper); MuJoCo runs mj_step on an MJCF model
 // generated here from the parsed RobotModel. The runs of the two engines alternate, so that a
 // change of the machine's load affects both; each figure is the best of N runs of T simulated s
 // (models and worlds are built outside the timed part).
@@ -304,11 +304,12 @@ int run(double seconds, int repeats, const std::string& mjcf_dir) {
   Mode modes[] = {{sim::UpperBody::kLocked, "locked"}, {sim::UpperBody::kFull, "full"}};
   for (Mode& mode : modes) build_mujoco_model(model, mjcf_dir, mode);
 
+  const std::string stepper = sim::SimParams{}.stepper;
   std::printf(
       "bench_mujoco: standing, half-sitting, servos holding; physics step 1 ms, one core;\n"
-      "              ODE (sim::Simulation, world_step) and MuJoCo %s (mj_step, Euler) alternating,\n"
+      "              ODE (sim::Simulation, %s) and MuJoCo %s (mj_step, Euler) alternating,\n"
       "              %.1f s simulated, best of %d (load average %.2f)\n",
-      mj_versionString(), seconds, repeats, bench::load_average_1min());
+      stepper.c_str(), mj_versionString(), seconds, repeats, bench::load_average_1min());
   std::printf("%-12s %-8s %5s %14s %14s %10s %9s %s\n", "upper_body", "engine", "dofs", "best sim s/s",
               "sim s/CPU s", "waist z m", "contacts", "all runs (wall)");
   for (const Mode& mode : modes) {
@@ -317,7 +318,7 @@ int run(double seconds, int repeats, const std::string& mjcf_dir) {
     double max_joint_error_rad = 0.0;
     int warnings = 0;
     for (int r = 0; r < repeats; ++r) {
-      const bench::OdeStandingRun o = bench::ode_standing_run(model, mode.upper_body, "world_step", seconds);
+      const bench::OdeStandingRun o = bench::ode_standing_run(model, mode.upper_body, stepper, seconds);
       ode.add(o.sim_per_wall, o.sim_per_cpu, o.waist_height_m, o.contacts);
       const MujocoStandingRun u = mujoco_standing_run(m, mode.waist_body, seconds);
       mj.add(u.sim_per_wall, u.sim_per_cpu, u.waist_height_m, u.contacts);
@@ -335,8 +336,8 @@ int run(double seconds, int repeats, const std::string& mjcf_dir) {
     const char* fell = ode.fell ? (mj.fell ? "ode,mujoco" : "ode") : (mj.fell ? "mujoco" : nullptr);
     if (fell != nullptr)
       std::fprintf(stderr, "warning: the robot fell (%s, %s upper body)\n", fell, mode.name);
-    std::printf("RESULT mujoco_ratio upper_body=%s ode=%.2f mujoco=%.2f ratio=%.2f%s%s\n", mode.name,
-                ode.wall, mj.wall, ode.wall / mj.wall, fell ? " fell=" : "", fell ? fell : "");
+    std::printf("RESULT mujoco_ratio upper_body=%s stepper=%s ode=%.2f mujoco=%.2f ratio=%.2f%s%s\n", mode.name,
+                stepper.c_str(), ode.wall, mj.wall, ode.wall / mj.wall, fell ? " fell=" : "", fell ? fell : "");
   }
   std::printf("(load average at the end %.2f)\n", bench::load_average_1min());
   return 0;

@@ -1,10 +1,11 @@
 // bench_sim: simulation speed of the ODE model standing still (half-sitting posture, servos
 // holding it), in simulated seconds per wall-clock second, at a 1 ms physics step on one core,
-// for the locked and the full upper body and both ODE steppers. Best of N runs of T simulated s
+// for the locked and the full upper body and the three steppers. Best of N runs of T simulated s
 // (the world is built outside the timed part; the timed run is bench/ode_standing.h, shared with
-// bench_mujoco, which compares it with MuJoCo on the same model). Then one more run of each upper body with
-// world_step and the simulator's step-part profile on, and the cost of each part of the step
-// (servo commands, collision, contact joints, the solver, feedback, sensor sampling).
+// bench_mujoco, which compares it with MuJoCo on the same model). Then one more run of each upper
+// body with world_step and with tree_step and the simulator's step-part profile on, and the cost
+// of each part of the step (servo commands, collision, contact joints or contacts, the solver,
+// feedback, sensor sampling).
 //
 //   bench_sim [--seconds 10] [--repeats 3] [--upper-body locked|full] [--stepper world_step|tree_step|quick_step]
 //   (run from the project root or anywhere; the filters are for profiling one case with perf)
@@ -73,24 +74,26 @@ int main(int argc, char** argv) {
   }
   // The parts of the step, from one more run with the profile on (its clock reads cost a little,
   // so the speeds above come from runs without it).
-  std::printf("\nparts of the step, world_step (one profiled run of %.1f s; us per physics step):\n", seconds);
-  std::printf("%-12s %9s %9s %9s %9s %9s %9s %9s %9s\n", "upper_body", "servos", "collision", "contacts",
-              "solver", "feedback", "sampling", "total", "points");
+  std::printf("\nparts of the step (one profiled run of %.1f s each; us per physics step):\n", seconds);
+  std::printf("%-12s %-12s %9s %9s %9s %9s %9s %9s %9s %9s\n", "upper_body", "stepper", "servos", "collision",
+              "contacts", "solver", "feedback", "sampling", "total", "points");
   for (const auto& m : modes) {
     if (!only_upper_body.empty() && only_upper_body != m.name) continue;
-    if (!only_stepper.empty() && only_stepper != "world_step") continue;
-    sim::StepPartCost c;
-    bench::ode_standing_run(model, m.mode, "world_step", seconds, &c);
-    const double n = static_cast<double>(c.physics_steps);
-    const double us = 1e6 / n;
-    const double total = c.servos_s + c.collision_s + c.contact_joints_s + c.solver_s + c.feedback_s + c.sampling_s;
-    std::printf("%-12s %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.1f\n", m.name, c.servos_s * us,
-                c.collision_s * us, c.contact_joints_s * us, c.solver_s * us, c.feedback_s * us, c.sampling_s * us,
-                total * us, static_cast<double>(c.contact_points) / n);
-    std::printf("RESULT sim_parts upper_body=%s servos_us=%.2f collision_us=%.2f contact_joints_us=%.2f "
-                "solver_us=%.2f feedback_us=%.2f sampling_us=%.2f solver_share=%.3f contact_points=%.1f\n",
-                m.name, c.servos_s * us, c.collision_s * us, c.contact_joints_s * us, c.solver_s * us,
-                c.feedback_s * us, c.sampling_s * us, c.solver_s / total, static_cast<double>(c.contact_points) / n);
+    for (const char* stepper : {"world_step", "tree_step"}) {
+      if (!only_stepper.empty() && only_stepper != stepper) continue;
+      sim::StepPartCost c;
+      bench::ode_standing_run(model, m.mode, stepper, seconds, &c);
+      const double n = static_cast<double>(c.physics_steps);
+      const double us = 1e6 / n;
+      const double total = c.servos_s + c.collision_s + c.contact_joints_s + c.solver_s + c.feedback_s + c.sampling_s;
+      std::printf("%-12s %-12s %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.1f\n", m.name, stepper, c.servos_s * us,
+                  c.collision_s * us, c.contact_joints_s * us, c.solver_s * us, c.feedback_s * us, c.sampling_s * us,
+                  total * us, static_cast<double>(c.contact_points) / n);
+      std::printf("RESULT sim_parts upper_body=%s stepper=%s servos_us=%.2f collision_us=%.2f contact_joints_us=%.2f "
+                  "solver_us=%.2f feedback_us=%.2f sampling_us=%.2f solver_share=%.3f contact_points=%.1f\n",
+                  m.name, stepper, c.servos_s * us, c.collision_s * us, c.contact_joints_s * us, c.solver_s * us,
+                  c.feedback_s * us, c.sampling_s * us, c.solver_s / total, static_cast<double>(c.contact_points) / n);
+    }
   }
   std::printf("(load average at the end %.2f)\n", bench::load_average_1min());
   return 0;

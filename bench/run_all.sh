@@ -43,7 +43,7 @@ echo "| --- | --- | --- | --- |"
 # Lines: CMD=<command>\t<figure> key=value key=value ...
 awk -F'\t' 'BEGIN {
   title["sim_rtf"] = "simulation speed standing, sim s per wall s"
-  title["sim_parts"] = "cost of the parts of one physics step standing, us (world_step)"
+  title["sim_parts"] = "cost of the parts of one physics step standing, us"
   title["tick_us"] = "controller tick, us"
   title["walk_rtf"] = "flat walk closed loop, real-time factor"
   title["recorder"] = "flat walk log size (kB per simulated s) and recorder overhead (% of wall / CPU time)"

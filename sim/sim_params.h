@@ -20,6 +20,7 @@ struct ContactParams {
   double surface_layer_m = 0.0005;
   double max_correcting_vel_m_s = 0.1;
   int max_contacts_per_pair = 8;
+  std::string friction_bound = "ode";
 
   void validate() const;
 
@@ -36,6 +37,10 @@ struct ContactParams {
     v("surface_layer_m", p.surface_layer_m, {0.0, 0.01}, "penetration allowed before correction");
     v("max_correcting_vel_m_s", p.max_correcting_vel_m_s, {1e-6, 100.0}, "cap on the penetration-correcting velocity");
     v("max_contacts_per_pair", p.max_contacts_per_pair, {1, 64}, "contact points kept per geom pair");
+    v("friction_bound", p.friction_bound, params::OneOf{{"ode", "pyramid"}},
+      "ode: each friction row bounded by mu times its normal force solved without friction, as dWorldStep does "
+      "(friction can end outside mu times the final normal force); pyramid: by the final normal force (needs "
+      "sim.stepper = tree_step)");
   }
 };
 

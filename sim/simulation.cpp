@@ -110,6 +110,10 @@ void FootComplianceParams::validate() const { params::check(*this, "sim.foot_com
 
 void SimParams::validate() const {
   params::check(*this, kKeyPrefix);
+  if (contact.friction_bound == "pyramid" && stepper != "tree_step") {
+    throw InputError("sim.contact.friction_bound = pyramid: only the tree stepper solves friction that way; set "
+                     "sim.stepper = tree_step (now " + stepper + ")");
+  }
   const double n = kControlPeriod_s / physics_step_s;
   if (std::fabs(n - std::round(n)) > 1e-9) {
     std::ostringstream os;
@@ -165,7 +169,10 @@ Simulation::Simulation(const RobotModel& model, const SimSetup& setup)
       feedback.push_back(&hinge_feedback_[i]);
     }
     try {
-      tree_ = std::make_unique<TreeStepper>(world_, bodies, hinges, feedback);
+      tree_ = std::make_unique<TreeStepper>(world_, bodies, hinges, feedback,
+                                            setup_.params.contact.friction_bound == "pyramid"
+                                                ? TreeStepper::Friction::kFinalNormalForces
+                                                : TreeStepper::Friction::kFirstNormalForces);
     } catch (const std::invalid_argument& e) {
       throw InputError(std::string("sim.stepper = tree_step: the model's bodies and hinges are not a tree (") + e.what() +
                        "); use sim.stepper = world_step");

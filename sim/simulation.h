@@ -108,8 +108,12 @@ class Simulation {
   /// exceeded its torque limit (diagnostics and tests).
   std::uint64_t repeated_physics_steps() const { return repeated_steps_; }
   /// Messages ODE printed while this simulation stepped (solver warnings such as "LCP internal
-  /// error"); each also goes to stderr as ODE prints it.
-  std::uint64_t solver_messages() const { return solver_messages_; }
+  /// error"); each also goes to stderr as ODE prints it. With tree_step: the physics steps whose
+  /// LCP the tree stepper finished by projected Gauss-Seidel or whose friction bounds had not
+  /// settled (TreeStepper::lcp_fallbacks, unsettled_friction_solves), counted, not printed.
+  std::uint64_t solver_messages() const {
+    return solver_messages_ + (tree_ ? tree_->lcp_fallbacks() + tree_->unsettled_friction_solves() : 0);
+  }
   /// The largest distance, now, between a hinge's anchor as its parent body has it and as its
   /// child has it: how far the solver lets the joints come apart (the stepper's accuracy), m.
   double max_hinge_anchor_error_m() const;

@@ -45,8 +45,8 @@ void plane_space(const Eigen::Vector3d& n, Eigen::Vector3d& p, Eigen::Vector3d& 
 }  // namespace
 
 TreeStepper::TreeStepper(dWorldID world, const std::vector<dBodyID>& bodies, const std::vector<dJointID>& hinges,
-                         const std::vector<dJointFeedback*>& hinge_feedback)
-    : world_(world) {
+                         const std::vector<dJointFeedback*>& hinge_feedback, Friction friction)
+    : world_(world), friction_(friction) {
   const int nb = static_cast<int>(bodies.size());
   const int nh = static_cast<int>(hinges.size());
   if (nb == 0 || nh != nb - 1 || hinge_feedback.size() != hinges.size()) {
@@ -452,42 +452,59 @@ void TreeStepper::solve_lcp() {
   const bool warm = kind_ == previous_kind_;
   fixed_lo_.resize(static_cast<std::size_t>(m));
   fixed_hi_.resize(static_cast<std::size_t>(m));
-  for (int i = 0; i < m; ++i) {
-    const Row& r = rows_[static_cast<std::size_t>(i)];
-    const double n = r.findex < 0 || !warm ? 0.0 : std::fabs(previous_lambda_(r.findex));
-    fixed_lo_[static_cast<std::size_t>(i)] = r.findex < 0 ? r.lo : r.lo * n;
-    fixed_hi_[static_cast<std::size_t>(i)] = r.findex < 0 ? r.hi : r.hi * n;
-  }
   if (warm) {
     state_ = previous_state_;
     lambdaB_ = previous_lambda_;
   } else {
     state_.assign(static_cast<std::size_t>(m), kFree);
   }
-  // Friction bounded by mu times the normal forces of the solve before (the first time, of the
-  // last step's, or of none), until the normal forces stop changing: a box LCP with constant
-  // bounds per round, which always has a solution. (ODE's Dantzig solver stops after the first
-  // round: it bounds a friction row by the normal force it has when it reaches that row.)
-  bool settled = active_set(kFixedPasses);
-  for (int round = 0; settled; ++round) {
-    // The held rows found: solve with the friction coupled to the normal forces at once.
-    if (coupled_solution()) break;
-    double change = 0.0, scale = 1.0;
+  const auto bound_friction_by = [&](bool zero) {
     for (int i = 0; i < m; ++i) {
       const Row& r = rows_[static_cast<std::size_t>(i)];
-      if (r.findex < 0) continue;
-      const double hi = r.hi * std::fabs(lambdaB_(r.findex));
-      change = std::max(change, std::fabs(hi - fixed_hi_[static_cast<std::size_t>(i)]));
-      scale = std::max(scale, hi);
-      fixed_lo_[static_cast<std::size_t>(i)] = -hi;
-      fixed_hi_[static_cast<std::size_t>(i)] = hi;
+      const double n = r.findex < 0 || zero ? 0.0 : std::fabs(lambdaB_(r.findex));
+      fixed_lo_[static_cast<std::size_t>(i)] = r.findex < 0 ? r.lo : r.lo * n;
+      fixed_hi_[static_cast<std::size_t>(i)] = r.findex < 0 ? r.hi : r.hi * n;
     }
-    if (change <= 1e-9 * scale) break;
-    if (round == kFrictionRounds) {
-      ++unsettled_friction_;
-      break;
-    }
+  };
+  bool settled = false;
+  if (friction_ == Friction::kFirstNormalForces) {
+    // ODE's Dantzig solver: the rows without friction first (the friction rows at zero), then
+    // each friction row bounded by mu times its normal's force from that solve, fixed.
+    const std::vector<int> guess = state_;
+    bound_friction_by(true);
     settled = active_set(kFixedPasses);
+    if (settled) {
+      bound_friction_by(false);
+      for (int i = 0; i < m; ++i) {
+        if (rows_[static_cast<std::size_t>(i)].findex >= 0) state_[static_cast<std::size_t>(i)] = guess[static_cast<std::size_t>(i)];
+      }
+      settled = active_set(kFixedPasses);
+    }
+  } else {
+    // Friction bounded by mu times the normal forces of the solve before (the first time, of
+    // the last step's, or of none) until the held rows are found, then solved with the held
+    // friction rows coupled to their normal forces: a box LCP with constant bounds per round,
+    // which always has a solution.
+    bound_friction_by(!warm);
+    settled = active_set(kFixedPasses);
+    for (int round = 0; settled; ++round) {
+      if (coupled_solution()) break;
+      double change = 0.0, scale = 1.0;
+      for (int i = 0; i < m; ++i) {
+        const Row& r = rows_[static_cast<std::size_t>(i)];
+        if (r.findex < 0) continue;
+        const double hi = r.hi * std::fabs(lambdaB_(r.findex));
+        change = std::max(change, std::fabs(hi - fixed_hi_[static_cast<std::size_t>(i)]));
+        scale = std::max(scale, hi);
+      }
+      bound_friction_by(false);
+      if (change <= 1e-9 * scale) break;
+      if (round == kFrictionRounds) {
+        ++unsettled_friction_;
+        break;
+      }
+      settled = active_set(kFixedPasses);
+    }
   }
   if (!settled) {
     // Projected Gauss-Seidel from the last pass.

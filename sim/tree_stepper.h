@@ -9,8 +9,10 @@
 // dParamFMax, the stops with their ERP and CFM, the explicit motor torque against a limit), its
 // contact rows (normal with soft ERP and CFM, the surface layer and the correcting-velocity cap,
 // two friction rows bounded by mu times the normal force, ODE's friction directions), ODE's
-// implicit gyroscopic torque and its semi-implicit Euler step. Only the order of floating-point
-// operations and the LCP's pivoting differ from dWorldStep.
+// implicit gyroscopic torque and its semi-implicit Euler step, and by default ODE's way of
+// bounding friction (by the normal forces of the solve without friction). Only the order of
+// floating-point operations differs from dWorldStep; the LCP's solution is the same (a box LCP
+// with a positive definite matrix has one).
 #pragma once
 
 #include <ode/ode.h>
@@ -35,6 +37,14 @@ struct TreeContact {
 
 class TreeStepper {
  public:
+  /// How a friction row is bounded by its contact's normal force.
+  enum class Friction {
+    /// As ODE's dWorldStep: by mu times the normal force solved without friction, then fixed
+    /// (so the friction can end up outside mu times the final normal force).
+    kFirstNormalForces,
+    /// By mu times the final normal force: the friction pyramid holds.
+    kFinalNormalForces,
+  };
   /// `bodies` and `hinges` of one ODE world; every hinge joins two of the bodies (body 1 the
   /// parent, body 2 the child), every body but one (the root) is the child of exactly one hinge.
   /// The hinges' anchors and axes are read now (their parameters at every solve). The hinges are
@@ -42,7 +52,8 @@ class TreeStepper {
   /// receives what hinge i transmits, like ODE's joint feedback. Throws std::invalid_argument
   /// when the bodies and hinges are not such a tree.
   TreeStepper(dWorldID world, const std::vector<dBodyID>& bodies, const std::vector<dJointID>& hinges,
-              const std::vector<dJointFeedback*>& hinge_feedback);
+              const std::vector<dJointFeedback*>& hinge_feedback,
+              Friction friction = Friction::kFirstNormalForces);
 
   /// Builds this step's rows from the bodies' state, the force accumulators (dBodyAddForce and
   /// friends), the hinges' parameters and `contacts`, and solves for the constraint forces; fills
@@ -119,6 +130,7 @@ class TreeStepper {
   void distribute(const std::vector<TreeContact>& contacts);
 
   dWorldID world_ = nullptr;
+  Friction friction_ = Friction::kFirstNormalForces;
   std::vector<Body> bodies_;
   std::vector<Hinge> hinges_;
   std::vector<Row> rows_;

@@ -30,6 +30,8 @@ sim:
     max_correcting_vel_m_s: 0.1
     # contact points kept per geom pair  (integer in [1, 64])
     max_contacts_per_pair: 8
+    # ode: each friction row bounded by mu times its normal force solved without friction, as dWorldStep does (friction can end outside mu times the final normal force); pyramid: by the final normal force (needs sim.stepper = tree_step)  (one of ode | pyramid)
+    friction_bound: ode
   servo:  # joint position servos
     # joint velocity command per rad of position error  (1/s, [0.001, 2000])
     position_gain_1_s: 200.0

@@ -311,8 +311,9 @@ TEST(Determinism, NoiseChangesTheStreamAndTheSeedMatters) {
 // The servo rows left unbounded while within their torque limit (the fast path) must give the
 // solution of the reference formulation with every servo row bounded.
 double max_encoder_difference(double effort_scale, double amplitude_rad, int ticks, std::uint64_t* repeats,
-                              const std::string& fast_stepper = "world_step", bool airborne = false) {
-  auto setup = [&](bool always_bounded) {
+                              const std::string& fast_stepper = "world_step", bool airborne = false,
+                              bool reference_bounded = true) {
+  auto setup = [&](bool always_bounded, const std::string& stepper) {
     SimSetup s = standing_setup(UpperBody::kFull);
     if (airborne) {
       s.params.gravity_m_s2 = 0.0;
@@ -320,10 +321,10 @@ double max_encoder_difference(double effort_scale, double amplitude_rad, int tic
     }
     s.params.servo.effort_scale = effort_scale;
     s.params.servo.always_bounded = always_bounded;
-    if (!always_bounded) s.params.stepper = fast_stepper;
+    s.params.stepper = stepper;
     return s;
   };
-  Simulation ref(model(), setup(true)), fast(model(), setup(false));
+  Simulation ref(model(), setup(reference_bounded, "world_step")), fast(model(), setup(false, fast_stepper));
   JointCommand c = hold();
   double max_diff = 0.0;
   for (int k = 0; k < ticks; ++k) {
@@ -356,14 +357,20 @@ TEST(Servos, SaturatedServosAreBoundedAndMatchTheReference) {
   EXPECT_LT(diff, 1e-4);
 }
 
-// The tree stepper bounds the servos that saturate the same way (its own solve again, nothing
-// moved yet) and follows dWorldStep with every servo bounded. Off the ground (no gravity): on
-// it, the two differ where dWorldStep's friction leaves the pyramid (see TreeStep below).
-TEST(Servos, TreeStepBoundsSaturatedServosAndMatchesTheReference) {
+// The tree stepper bounds the servos that saturate the same way as world_step's fast path (its
+// own solve again, nothing moved yet) and follows it, standing and in the air; in the air (no
+// friction) it also follows dWorldStep with every servo bounded. (Standing, the fast path and
+// the all-bounded reference can differ a little: ODE bounds friction by the normal forces of
+// the solve without friction, in which a servo within its effort in the end may be saturated.)
+TEST(Servos, TreeStepBoundsSaturatedServosAsWorldStepDoes) {
+  for (const bool airborne : {false, true}) {
+    std::uint64_t repeats = 0;
+    const double diff = max_encoder_difference(0.2, 0.3, 100, &repeats, "tree_step", airborne, false);
+    EXPECT_GT(repeats, 0u);
+    EXPECT_LT(diff, 1e-9) << (airborne ? "in the air" : "standing");
+  }
   std::uint64_t repeats = 0;
-  const double diff = max_encoder_difference(0.2, 0.3, 100, &repeats, "tree_step", true);
-  EXPECT_GT(repeats, 0u);
-  EXPECT_LT(diff, 1e-9);
+  EXPECT_LT(max_encoder_difference(0.2, 0.3, 100, &repeats, "tree_step", true, true), 1e-9);
 }
 
 // HRP-2's shock absorber (sim.foot_compliance): standing still, each foot sinks onto its sole
@@ -471,12 +478,10 @@ TEST(Stepper, TreeStepHoldsTheJointsTogetherAsWorldStepDoes) {
 }
 
 // Two seconds of standing with the legs swaying, both upper-body models: the tree stepper's
-// robot moves as dWorldStep's (the same equations; rounding and the LCP's pivots differ) and
-// its force sensors read the same vertical forces. The lateral forces differ by up to about
-// 12 N: the two feet squeeze the ground between them (an internal force of the closed loop
-// through the ground, which the motion hardly shows), and from the first physics steps
-// dWorldStep leaves friction up to 20 N outside mu times the normal force on the soles'
-// corners (measured), which the tree stepper does not (tree_stepper_test).
+// robot moves as dWorldStep's (the same equations and LCP solution; the order of rounding
+// differs) and its force sensors read the same. The lateral forces agree less closely: the two
+// feet squeeze the ground between them, an internal force of the loop closed through the ground
+// that only the friction rows' small CFM determines.
 class TreeStep : public ::testing::TestWithParam<UpperBody> {};
 
 TEST_P(TreeStep, StandsAndSwaysAsWithWorldStep) {
@@ -505,9 +510,10 @@ TEST_P(TreeStep, StandsAndSwaysAsWithWorldStep) {
   }
   std::printf("largest differences: waist %.3g m, joints %.3g rad, vertical force %.3g N, lateral %.3g N\n", waist, q,
               force, lateral);
-  EXPECT_LT(waist, 1e-6);  // m
-  EXPECT_LT(q, 1e-6);      // rad
-  EXPECT_LT(force, 0.05);  // N, of about 290 N per foot
+  EXPECT_LT(waist, 1e-9);    // m
+  EXPECT_LT(q, 1e-9);        // rad
+  EXPECT_LT(force, 1e-4);    // N, of about 290 N per foot
+  EXPECT_LT(lateral, 0.05);  // N
   EXPECT_EQ(tree.solver_messages(), 0u);
 }
 
@@ -582,6 +588,17 @@ TEST(BadInput, InvalidParametersAreRejectedWithTheirKey) {
     EXPECT_NE(std::string(e.what()).find("sim.stepper = tree_step"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("sim.foot_compliance.enabled"), std::string::npos) << e.what();
   }
+  // The friction pyramid solved exactly is the tree stepper's only.
+  s = standing_setup(UpperBody::kLocked);
+  s.params.contact.friction_bound = "pyramid";
+  try {
+    Simulation sim(model(), s);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sim.contact.friction_bound = pyramid"), std::string::npos) << e.what();
+  }
+  s.params.stepper = "tree_step";
+  EXPECT_NO_THROW(Simulation(model(), s));
 }
 
 }  // namespace
