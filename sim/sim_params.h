@@ -140,7 +140,7 @@ struct SimParams {
   static constexpr const char* kKeyPrefix = "sim";
 
   double physics_step_s = 0.001;
-  std::string stepper = "world_step";
+  std::string stepper = "tree_step";
   int quick_step_iterations = 50;
   double gravity_m_s2 = 9.81;
   double spawn_clearance_m = 0.0;
@@ -163,7 +163,8 @@ struct SimParams {
   static void visit_fields(P& p, V& v) {
     v("physics_step_s", p.physics_step_s, {1e-4, 0.005}, "ODE step; the control period 0.005 s must be a whole multiple of it");
     v("stepper", p.stepper, params::OneOf{{"world_step", "tree_step", "quick_step"}},
-      "world_step (dWorldStep, Dantzig LCP), tree_step (dWorldStep's equations solved along the robot's tree, rigid foot only) or quick_step (iterative)");
+      "tree_step (dWorldStep's equations and LCP solution, solved along the robot's tree; with the compliant foot "
+      "world_step is used), world_step (dWorldStep, dense Dantzig LCP) or quick_step (iterative)");
     v("quick_step_iterations", p.quick_step_iterations, {1, 1000}, "iterations when the stepper is quick_step");
     v("gravity_m_s2", p.gravity_m_s2, {0.0, 100.0}, "magnitude of gravity, pointing -z");
     v("spawn_clearance_m", p.spawn_clearance_m, {0.0, 0.1}, "gap between the lowest sole and the terrain at spawn");

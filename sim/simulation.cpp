@@ -110,9 +110,10 @@ void FootComplianceParams::validate() const { params::check(*this, "sim.foot_com
 
 void SimParams::validate() const {
   params::check(*this, kKeyPrefix);
-  if (contact.friction_bound == "pyramid" && stepper != "tree_step") {
-    throw InputError("sim.contact.friction_bound = pyramid: only the tree stepper solves friction that way; set "
-                     "sim.stepper = tree_step (now " + stepper + ")");
+  if (contact.friction_bound == "pyramid" && (stepper != "tree_step" || foot_compliance.enabled)) {
+    throw InputError("sim.contact.friction_bound = pyramid: only the tree stepper solves friction that way; it needs "
+                     "sim.stepper = tree_step (now " + stepper + ") and the rigid foot (sim.foot_compliance.enabled = " +
+                     (foot_compliance.enabled ? "true" : "false") + ")");
   }
   const double n = kControlPeriod_s / physics_step_s;
   if (std::fabs(n - std::round(n)) > 1e-9) {
@@ -155,11 +156,9 @@ Simulation::Simulation(const RobotModel& model, const SimSetup& setup)
 
   build_bodies();
   place_initial();
-  if (setup_.params.stepper == "tree_step") {
-    if (setup_.params.foot_compliance.enabled) {
-      throw InputError("sim.stepper = tree_step: the tree stepper simulates hinges only, not the compliant foot's "
-                       "joints (sim.foot_compliance.enabled = true); use sim.stepper = world_step");
-    }
+  // The tree stepper simulates hinges: the compliant foot's joints are dWorldStep's (the same
+  // equations, so only the speed differs).
+  if (setup_.params.stepper == "tree_step" && !setup_.params.foot_compliance.enabled) {
     std::vector<dBodyID> bodies;
     for (const BodyInfo& b : bodies_) bodies.push_back(b.body);
     std::vector<dJointID> hinges;

@@ -78,7 +78,7 @@ struct SimSetup {
 };
 
 /// One simulated robot in its own ODE world. Not copyable. Independent instances may run on
-/// different threads (with the default world_step stepper; see README on quick_step).
+/// different threads (with the tree_step and world_step steppers; see README on quick_step).
 class Simulation {
  public:
   /// Builds the world: bodies, hinges with limits and servos, terrain; places the robot in its

@@ -7,8 +7,8 @@
 sim:
   # ODE step; the control period 0.005 s must be a whole multiple of it  (s, [0.0001, 0.005])
   physics_step_s: 0.001
-  # world_step (dWorldStep, Dantzig LCP), tree_step (dWorldStep's equations solved along the robot's tree, rigid foot only) or quick_step (iterative)  (one of world_step | tree_step | quick_step)
-  stepper: world_step
+  # tree_step (dWorldStep's equations and LCP solution, solved along the robot's tree; with the compliant foot world_step is used), world_step (dWorldStep, dense Dantzig LCP) or quick_step (iterative)  (one of world_step | tree_step | quick_step)
+  stepper: tree_step
   # iterations when the stepper is quick_step  (integer in [1, 1000])
   quick_step_iterations: 50
   # magnitude of gravity, pointing -z  (m/s^2, [0, 100])

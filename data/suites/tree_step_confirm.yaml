@@ -1,12 +1,17 @@
-# Issue 32: the tree stepper (sim.stepper: tree_step, dWorldStep's equations solved along the
-# robot's tree, about twice as fast locked and six times full) against dWorldStep on cases nobody
-# looked at, the rule stated before the walk. It is not bit-exact: rounding differs, and where
-# ODE's Dantzig solver leaves friction outside mu times the final normal force the tree stepper
-# keeps it inside (tests/sim/tree_stepper_test.cpp).
+# Issue 32: the tree stepper's first version (sim.stepper: tree_step, dWorldStep's equations
+# solved along the robot's tree, about twice as fast locked and six times full), which bounded
+# friction by the final normal forces (today sim.contact.friction_bound: pyramid), against
+# dWorldStep on cases nobody looked at, the rule stated before the walk. Where ODE's Dantzig
+# solver leaves friction outside mu times the final normal force, it kept it inside
+# (tests/sim/tree_stepper_test.cpp).
 # Rule: tree_step becomes the default when, paired over all cases, it loses no more walks than
 # it gains or the two-sided exact McNemar p is at least 0.05, and the same holds on each of the
 # fields, the height maps, the paper cases and the phase map; the flat walks must all walk.
 # Otherwise the default stays world_step.
+# Walked at c0601c2: 455 against 461 of 510; 25 gained, 31 lost, p = 0.50 (fields 13 / 7, height
+# maps 3 / 4, paper 3 / 13 with p = 0.021, phase map 6 / 7, flat 40 / 40 both): the paper cases
+# lose, so the default stayed world_step. These seeds are tuning seeds now; the tree stepper then
+# took dWorldStep's friction bound (data/suites/tree_step_ode_confirm.yaml).
 #   biped sweep data/suites/tree_step_confirm.yaml --out runs/sweep/tree_step_confirm && biped sweep report runs/sweep/tree_step_confirm
 name: tree_step_confirm
 seeds:
@@ -18,7 +23,7 @@ variants:
   - name: world_step
     set: {sim.stepper: world_step}
   - name: tree_step
-    set: {sim.stepper: tree_step}
+    set: {sim.stepper: tree_step, sim.contact.friction_bound: pyramid}
 cases:
   - generator: random_tiles
     name: fields

@@ -434,6 +434,18 @@ TEST(FootCompliance, ThePlateTurnsByTheTorqueOverTheStiffness) {
   }
 }
 
+// With the compliant foot the tree stepper hands the step to dWorldStep (it simulates hinges
+// only): the same readings, bit for bit.
+TEST(FootCompliance, TreeStepRunsItWithWorldStep) {
+  SimSetup a = standing_setup(UpperBody::kLocked);
+  a.params.foot_compliance.enabled = true;
+  a.params.stepper = "world_step";
+  SimSetup b = a;
+  b.params.stepper = "tree_step";
+  Simulation sa(model(), a), sb(model(), b);
+  for (int k = 0; k < 20; ++k) ASSERT_EQ(sa.step(hold()).ankle_ft[0].force_n, sb.step(hold()).ankle_ft[0].force_n);
+}
+
 // A rigid foot is as before: the same sensor readings as without the group.
 TEST(FootCompliance, OffLeavesTheRigidFoot) {
   SimSetup a = standing_setup(UpperBody::kLocked), b = a;
@@ -443,7 +455,7 @@ TEST(FootCompliance, OffLeavesTheRigidFoot) {
   for (int k = 0; k < 20; ++k) ASSERT_EQ(sa.step(hold()).ankle_ft[0].force_n, sb.step(hold()).ankle_ft[0].force_n);
 }
 
-// The stepper's accuracy (issue 32): world_step, the default, holds the hinges together to
+// The stepper's accuracy (issue 32): world_step holds the hinges together to
 // within 0.1 mm while the servos swing the legs standing, and in free fall without gravity (no
 // contact, no external force) it keeps the centre of mass still while the joints move; the
 // iterative quick_step at 20 iterations, twice as fast, lets the joints come apart far more.
@@ -577,19 +589,19 @@ TEST(BadInput, InvalidParametersAreRejectedWithTheirKey) {
   s = standing_setup(UpperBody::kLocked);
   s.params.stepper = "euler";
   EXPECT_THROW(Simulation(model(), s), InputError);
-  // The tree stepper simulates hinges only: not the compliant foot's joints.
+  // The friction pyramid solved exactly is the tree stepper's only, with the rigid foot.
   s = standing_setup(UpperBody::kLocked);
   s.params.stepper = "tree_step";
+  s.params.contact.friction_bound = "pyramid";
   s.params.foot_compliance.enabled = true;
   try {
     Simulation sim(model(), s);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("sim.stepper = tree_step"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("sim.foot_compliance.enabled"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("sim.foot_compliance.enabled = true"), std::string::npos) << e.what();
   }
-  // The friction pyramid solved exactly is the tree stepper's only.
   s = standing_setup(UpperBody::kLocked);
+  s.params.stepper = "world_step";
   s.params.contact.friction_bound = "pyramid";
   try {
     Simulation sim(model(), s);
