@@ -184,9 +184,10 @@ WalkSummary run_walk(const Scenario& scenario, const ParamSet& params, const Rob
     recorder::McapWriterOptions wo;
     wo.profile = "";
     wo.library = std::string("biped ") + BIPED_VERSION;
-    // Level 3 makes the flat walk's log 1.7 % smaller for 1.1 ms more CPU per simulated second
-    // (1.5 % of the walk's, a third of the recorder's budget): not worth it.
-    wo.zstd_level = 1;
+    // zstd's fast mode -3: the flat walk's log 247.5 kB per simulated s against 233.6 at level 1,
+    // for 0.4 ms less CPU per simulated second (bench_log_size); with the tree stepper that is
+    // 1.5 % of the walk's time.
+    wo.zstd_level = -3;
     log = std::make_unique<recorder::McapWriter>(wo);
     log->open(options.log_path);
     const recorder::MessageSpec specs[] = {sensors_spec(), command_spec(), telemetry_spec(),

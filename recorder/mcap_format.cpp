@@ -3,45 +3,18 @@
 #include <array>
 #include <cstring>
 
+#include <zlib.h>
+
 #include "base/input_error.h"
 
 namespace biped::recorder::mcap {
 
 const std::uint8_t kMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
 
-namespace {
-// Slicing-by-8 tables: kTables[0] is the classic byte table; kTables[k][i] is the CRC of byte i
-// followed by k zero bytes, so eight input bytes are folded per step.
-using CrcTables = std::array<std::array<std::uint32_t, 256>, 8>;
-CrcTables make_crc_tables() {
-  CrcTables t{};
-  for (std::uint32_t i = 0; i < 256; ++i) {
-    std::uint32_t c = i;
-    for (int k = 0; k < 8; ++k) c = (c & 1u) ? (0xEDB88320u ^ (c >> 1)) : (c >> 1);
-    t[0][i] = c;
-  }
-  for (std::size_t k = 1; k < 8; ++k) {
-    for (std::size_t i = 0; i < 256; ++i) t[k][i] = t[0][t[k - 1][i] & 0xFFu] ^ (t[k - 1][i] >> 8);
-  }
-  return t;
-}
-}  // namespace
-
 std::uint32_t crc32_update(std::uint32_t crc, const void* data, std::size_t size) {
-  static const CrcTables kT = make_crc_tables();  // constant, not state
-  const auto* p = static_cast<const std::uint8_t*>(data);
-  std::uint32_t c = crc ^ 0xFFFFFFFFu;
-  while (size >= 8) {
-    // Little-endian assembly of the next 8 bytes (independent of the host's byte order).
-    const std::uint32_t lo = c ^ (static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
-                                  static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24);
-    c = kT[7][lo & 0xFFu] ^ kT[6][(lo >> 8) & 0xFFu] ^ kT[5][(lo >> 16) & 0xFFu] ^ kT[4][lo >> 24] ^
-        kT[3][p[4]] ^ kT[2][p[5]] ^ kT[1][p[6]] ^ kT[0][p[7]];
-    p += 8;
-    size -= 8;
-  }
-  for (std::size_t i = 0; i < size; ++i) c = kT[0][(c ^ p[i]) & 0xFFu] ^ (c >> 8);
-  return c ^ 0xFFFFFFFFu;
+  // zlib's CRC-32 is MCAP's (the IEEE polynomial, reflected, initial and final XOR 0xFFFFFFFF)
+  // and about twice as fast as a slicing-by-16 table: crc32_z continues a running CRC.
+  return static_cast<std::uint32_t>(crc32_z(crc, static_cast<const Bytef*>(data), size));
 }
 
 void ByteWriter::le(std::uint64_t v, int n) {

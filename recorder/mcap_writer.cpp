@@ -24,9 +24,9 @@ void McapWriterOptions::validate() const {
     throw InputError("McapWriterOptions.chunk_duration_ns = " + std::to_string(chunk_duration_ns) +
                      " (allowed [1, 3600e9])");
   }
-  if (zstd_level < 1 || zstd_level > 19) {
+  if (zstd_level < -7 || zstd_level > 19) {
     throw InputError("McapWriterOptions.zstd_level = " + std::to_string(zstd_level) +
-                     " (allowed [1, 19])");
+                     " (allowed [-7, 19]: negative levels are zstd's fast modes)");
   }
 }
 

@@ -23,7 +23,7 @@ struct McapWriterOptions {
   /// flushes the chunk first [1, 3600 s]: a chunk spans less than this much log time, which
   /// bounds what a killed process loses.
   std::uint64_t chunk_duration_ns = 500000000;
-  /// zstd compression level [1, 19].
+  /// zstd compression level [-7, 19] (negative: zstd's fast modes).
   int zstd_level = 3;
   /// Written to the Header record.
   std::string profile;

@@ -10,7 +10,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 packages=(
   build-essential cmake pkg-config git ca-certificates python3
   libeigen3-dev libode-dev liburdfdom-dev liburdfdom-tools libyaml-cpp-dev libcli11-dev
-  nlohmann-json3-dev libzstd-dev libgtest-dev libgmock-dev libbenchmark-dev libopencv-dev
+  nlohmann-json3-dev libzstd-dev zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev libopencv-dev
   libceres-dev liborocos-kdl-dev libkdl-parser-dev libtinyxml2-dev
   slurm-wlm munge
 )

@@ -42,6 +42,10 @@ TEST(McapWriter, OptionsValidateNameTheField) {
   o = McapWriterOptions{};
   o.zstd_level = 40;
   EXPECT_THROW(o.validate(), InputError);
+  o.zstd_level = -8;
+  EXPECT_THROW(o.validate(), InputError);
+  o.zstd_level = -3;  // zstd's fast mode, what biped walk writes
+  EXPECT_NO_THROW(o.validate());
 }
 
 TEST(McapWriter, RoundTripEveryMessageBitForBit) {

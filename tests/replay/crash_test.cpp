@@ -42,9 +42,11 @@ double last_progress_time(const std::string& text) {
   return end == text.c_str() + p + 4 ? -1.0 : t;
 }
 
-void drain(int fd, std::string* text, int timeout_ms) {
+// Reads what the child printed, until nothing comes for timeout_ms or after max_reads reads (the
+// walk prints faster than it can be drained to its end: the poll loop reads a little at a time).
+void drain(int fd, std::string* text, int timeout_ms, int max_reads = 1 << 30) {
   pollfd pfd{fd, POLLIN, 0};
-  while (::poll(&pfd, 1, timeout_ms) > 0) {
+  for (int reads = 0; reads < max_reads && ::poll(&pfd, 1, timeout_ms) > 0; ++reads) {
     char buf[4096];
     const ssize_t n = ::read(fd, buf, sizeof buf);
     if (n <= 0) break;  // EIO once the child's side is closed
@@ -74,7 +76,7 @@ TEST(CrashSafety, WalkKilledHalfwayIsRecoveredIntoALogTheReferenceReaderAccepts)
   fs::create_directories(dir);
   const std::string log = dir + "/walk.mcap";
   const std::string scenario = std::string(BIPED_SOURCE_DIR) + "/data/scenarios/flat.yaml";
-  constexpr double kDuration_s = 8.0;
+  constexpr double kDuration_s = 16.0;
   constexpr double kKillAt_s = 4.0;
 
   // A pseudo-terminal for the child's stderr (so that it prints its progress).
@@ -95,7 +97,7 @@ TEST(CrashSafety, WalkKilledHalfwayIsRecoveredIntoALogTheReferenceReaderAccepts)
     ::dup2(devnull, STDOUT_FILENO);
     ::close(master);
     ::execl(biped.c_str(), biped.c_str(), "walk", "--scenario", scenario.c_str(), "--out", dir.c_str(), "--set",
-            "walk.steps=6", "--set", "duration_s=8", "--no-plots", static_cast<char*>(nullptr));
+            "walk.steps=6", "--set", "duration_s=16", "--no-plots", static_cast<char*>(nullptr));
     ::_exit(127);
   }
 
@@ -105,7 +107,7 @@ TEST(CrashSafety, WalkKilledHalfwayIsRecoveredIntoALogTheReferenceReaderAccepts)
   bool killed = false;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(40);
   while (std::chrono::steady_clock::now() < deadline) {
-    drain(master, &progress, 5);
+    drain(master, &progress, 5, 1);
     std::error_code ec;
     size = fs::file_size(log, ec);
     if (ec) size = 0;
