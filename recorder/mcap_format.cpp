@@ -18,7 +18,9 @@ std::uint32_t crc32_update(std::uint32_t crc, const void* data, std::size_t size
 }
 
 void ByteWriter::le(std::uint64_t v, int n) {
-  for (int i = 0; i < n; ++i) out_->push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+  std::uint8_t b[8];
+  for (int i = 0; i < n; ++i) b[i] = static_cast<std::uint8_t>(v >> (8 * i));
+  out_->insert(out_->end(), b, b + n);
 }
 
 void ByteWriter::raw(const void* data, std::size_t size) {
