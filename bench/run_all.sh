@@ -32,7 +32,7 @@ run bench_controller --repeats 3
 run bench_replay --repeats 3
 # The flat walk's log written again with other zstd levels (what the recorder's options would give).
 "$build_dir/app/biped" walk --scenario data/scenarios/flat.yaml --out "$build_dir/bench-flat" --no-plots >/dev/null
-run bench_log_size "$build_dir/bench-flat/walk.mcap" --levels 1,3,19 --repeats 3
+run bench_log_size "$build_dir/bench-flat/walk.mcap" --levels -3,1,3,19 --repeats 3
 run bench_sweep --suite data/suites/smoke.yaml --jobs 2
 run bench_tune --repeats 3
 ((quick)) || run bench_memory
