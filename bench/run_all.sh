@@ -2,7 +2,7 @@
 # Builds the benchmarks (Release, into ${BIPED_BUILD_DIR:-build}) and runs them all, then prints
 # a Markdown table of the figures with the command that produced each.
 #   bash bench/run_all.sh            # everything (bench_memory alone takes a few minutes)
-#   bash bench/run_all.sh --quick    # without bench_memory
+#   bash bench/run_all.sh --quick    # without bench_memory and the 200-field sweep
 # Every program prints its own detailed table too, kept in ${BIPED_BUILD_DIR:-build}/bench-NAME.txt.
 # The figures depend on the machine's load: the load average is printed with each.
 set -euo pipefail
@@ -34,6 +34,8 @@ run bench_replay --repeats 3
 "$build_dir/app/biped" walk --scenario data/scenarios/flat.yaml --out "$build_dir/bench-flat" --no-plots >/dev/null
 run bench_log_size "$build_dir/bench-flat/walk.mcap" --levels -3,1,3,19 --repeats 3
 run bench_sweep --suite data/suites/smoke.yaml --jobs 2
+# The 200-field sweep of issue 32 (about 4 minutes; left out by --quick).
+((quick)) || run bench_sweep --suite data/suites/bench_fields.yaml --jobs 2
 run bench_tune --repeats 3
 ((quick)) || run bench_memory
 

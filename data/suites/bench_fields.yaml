@@ -1,0 +1,12 @@
+# Sweep throughput on 200 random tile fields (the tuning seeds of fields.yaml, the method only):
+# what bench_sweep measures for issue 32 (a sweep within 1.1x of its walks' CPU time / cores).
+#   build/bench/bench_sweep --suite data/suites/bench_fields.yaml --jobs 2
+name: bench_fields
+seeds:
+  tuning: [101, 300]
+variants:
+  - name: method
+cases:
+  - generator: random_tiles
+    name: fields
+    seeds: tuning
