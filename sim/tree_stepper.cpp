@@ -528,6 +528,42 @@ void TreeStepper::solve_lcp() {
   previous_lambda_ = lambdaB_;
 }
 
+int TreeStepper::assemble_free_rows(bool couple_friction) {
+  // The free rows' equations S_FF l_F = b_F - S_FH l_H, the held rows at their values (their
+  // bounds); with couple_friction, a held friction row at +-mu times its normal's force joins
+  // its normal's column when that normal is free.
+  const int m = static_cast<int>(rows_.size());
+  index_.resize(static_cast<std::size_t>(m));
+  int nf = 0;
+  for (int i = 0; i < m; ++i) index_[static_cast<std::size_t>(i)] = state_[static_cast<std::size_t>(i)] == kFree ? nf++ : -1;
+  K_.setZero(nf, nf);
+  k_rhs_.resize(nf);
+  for (int i = 0; i < m; ++i) {
+    const int a = index_[static_cast<std::size_t>(i)];
+    if (a < 0) continue;
+    double r = bB_(i);
+    for (int j = 0; j < m; ++j) {
+      const int c = index_[static_cast<std::size_t>(j)];
+      const Row& rj = rows_[static_cast<std::size_t>(j)];
+      if (c >= 0) {
+        K_(a, c) += S_(i, j);
+      } else if (!couple_friction || rj.findex < 0) {
+        r -= S_(i, j) * lambdaB_(j);
+      } else {
+        const double factor = state_[static_cast<std::size_t>(j)] == kAtHi ? rj.hi : rj.lo;
+        const int n = index_[static_cast<std::size_t>(rj.findex)];
+        if (n >= 0) {
+          K_(a, n) += S_(i, j) * factor;
+        } else {
+          r -= S_(i, j) * factor * std::fabs(lambdaB_(rj.findex));
+        }
+      }
+    }
+    k_rhs_(a) = r;
+  }
+  return nf;
+}
+
 bool TreeStepper::coupled_solution() {
   // The held friction rows at +-mu times their normal's force (not a fixed bound): with the
   // rows' states from the last box LCP, one linear system; its solution is the LCP's with the
@@ -540,33 +576,8 @@ bool TreeStepper::coupled_solution() {
     const Row& r = rows_[static_cast<std::size_t>(i)];
     return state_[static_cast<std::size_t>(i)] == kAtHi ? r.hi : r.lo;
   };
-  int nf = 0;
-  for (int i = 0; i < m; ++i) index_[static_cast<std::size_t>(i)] = state_[static_cast<std::size_t>(i)] == kFree ? nf++ : -1;
+  const int nf = assemble_free_rows(true);
   if (nf == 0) return true;
-  K_.setZero(nf, nf);
-  k_rhs_.resize(nf);
-  for (int i = 0; i < m; ++i) {
-    const int a = index_[static_cast<std::size_t>(i)];
-    if (a < 0) continue;
-    double r = bB_(i);
-    for (int j = 0; j < m; ++j) {
-      const int c = index_[static_cast<std::size_t>(j)];
-      if (c >= 0) {
-        K_(a, c) += S_(i, j);
-      } else if (!coupled(j)) {
-        r -= S_(i, j) * lambdaB_(j);
-      } else {
-        const int f = rows_[static_cast<std::size_t>(j)].findex;
-        const int n = index_[static_cast<std::size_t>(f)];
-        if (n >= 0) {
-          K_(a, n) += S_(i, j) * factor(j);
-        } else {
-          r -= S_(i, j) * factor(j) * std::fabs(lambdaB_(f));
-        }
-      }
-    }
-    k_rhs_(a) = r;
-  }
   k_x_ = K_.partialPivLu().solve(k_rhs_);
   if (!k_x_.allFinite()) return false;
   trial_ = lambdaB_;
@@ -619,24 +630,7 @@ bool TreeStepper::active_set(int max_passes) {
   const double tol_w = 1e-9 * (1.0 + bB_.cwiseAbs().maxCoeff());
   for (int pass = 1; pass <= max_passes; ++pass) {
     ++last_passes_;
-    int nf = 0;
-    for (int i = 0; i < m; ++i) index_[static_cast<std::size_t>(i)] = state_[static_cast<std::size_t>(i)] == kFree ? nf++ : -1;
-    K_.resize(nf, nf);
-    k_rhs_.resize(nf);
-    for (int i = 0; i < m; ++i) {
-      const int a = index_[static_cast<std::size_t>(i)];
-      if (a < 0) continue;
-      double r = bB_(i);
-      for (int j = 0; j < m; ++j) {
-        const int c = index_[static_cast<std::size_t>(j)];
-        if (c >= 0) {
-          K_(a, c) = S_(i, j);
-        } else {
-          r -= S_(i, j) * lambdaB_(j);
-        }
-      }
-      k_rhs_(a) = r;
-    }
+    const int nf = assemble_free_rows(false);
     if (nf > 0) {
       k_x_ = K_.llt().solve(k_rhs_);
       if (!k_x_.allFinite()) return false;

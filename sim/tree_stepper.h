@@ -127,6 +127,8 @@ class TreeStepper {
   /// their normal's force as unknowns: true (and lambdaB_ set) when that solution keeps every
   /// row's conditions.
   bool coupled_solution();
+  /// index_, K_ and k_rhs_ for the rows free in state_ (see the definition); returns their count.
+  int assemble_free_rows(bool couple_friction);
   void distribute(const std::vector<TreeContact>& contacts);
 
   dWorldID world_ = nullptr;
