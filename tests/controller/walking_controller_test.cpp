@@ -124,7 +124,9 @@ TEST(WalkingController, TheContactEstimateUsesTheCalibratedFootMassWhenGiven) {
     const Telemetry tb = fitted.step(frame).telemetry;
     lifted = lifted || ta.phase == static_cast<int>(WalkPhase::kSingleSupport);
     for (std::size_t i = 0; i < ta.admittance_m.size(); ++i) {
-      if (!lifted) ASSERT_EQ(ta.admittance_m[i], tb.admittance_m[i]) << "tick " << k;
+      if (!lifted) {
+        ASSERT_EQ(ta.admittance_m[i], tb.admittance_m[i]) << "tick " << k;
+      }
       largest = std::max(largest, std::fabs(ta.admittance_m[i] - tb.admittance_m[i]));
     }
     sim.step(a.command);
