@@ -35,7 +35,7 @@ run bench_replay --repeats 3
 run bench_log_size "$build_dir/bench-flat/walk.mcap" --levels -3,1,3,19 --repeats 3
 run bench_sweep --suite data/suites/smoke.yaml --jobs 2
 # The 200-field sweep of issue 32 (about 4 minutes; left out by --quick).
-((quick)) || run bench_sweep --suite data/suites/bench_fields.yaml --jobs 2
+((quick)) || run bench_sweep --suite data/suites/throughput_fields.yaml --jobs 2
 run bench_tune --repeats 3
 ((quick)) || run bench_memory
 
