@@ -123,7 +123,6 @@ TreeStepper::TreeStepper(dWorldID world, const std::vector<dBodyID>& bodies, con
 }
 
 void TreeStepper::solve(double step_s, const std::vector<TreeContact>& contacts) {
-  step_s_ = step_s;
   build_rows(step_s, contacts);
   factor();
   schur();
@@ -403,7 +402,8 @@ void TreeStepper::schur() {
     }
   }
   const std::size_t nc = contact_bodies_.size();
-  std::vector<Vec6> u(nc);
+  std::vector<Vec6>& u = contact_row_response_;
+  u.resize(nc);
   for (int l = 0; l < m; ++l) {
     const Row& rl = rows_[static_cast<std::size_t>(l)];
     if (rl.contact < 0) continue;
@@ -470,7 +470,8 @@ void TreeStepper::solve_lcp() {
   if (friction_ == Friction::kFirstNormalForces) {
     // ODE's Dantzig solver: the rows without friction first (the friction rows at zero), then
     // each friction row bounded by mu times its normal's force from that solve, fixed.
-    const std::vector<int> guess = state_;
+    std::vector<int>& guess = guess_;
+    guess = state_;
     bound_friction_by(true);
     settled = active_set(kFixedPasses);
     if (settled) {
@@ -701,8 +702,8 @@ void TreeStepper::distribute(const std::vector<TreeContact>& contacts) {
   for (Body& b : bodies_) b.fc.setZero();
   for (std::size_t h = 0; h < hinges_.size(); ++h) {
     Hinge& hg = hinges_[h];
-    hg.lambda = rhs_[nb + h];
-    Vec6 f1 = hg.J1.transpose() * hg.lambda, f2 = hg.J2.transpose() * hg.lambda;
+    const Vec6& lambda = rhs_[nb + h];
+    Vec6 f1 = hg.J1.transpose() * lambda, f2 = hg.J2.transpose() * lambda;
     if (hg.bounded_row >= 0) {
       const Row& r = rows_[static_cast<std::size_t>(hg.bounded_row)];
       f1 += r.J1 * lambdaB_(hg.bounded_row);

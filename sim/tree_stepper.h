@@ -101,7 +101,6 @@ class TreeStepper {
     Mat6 J1 = Mat6::Zero(), J2 = Mat6::Zero();  ///< rows x (linear, angular)
     Vec6 b = Vec6::Zero();                      ///< the LCP's right-hand side per row
     Vec6 cfm_h = Vec6::Zero();                  ///< cfm / h per row (1 for the unused row)
-    Vec6 lambda = Vec6::Zero();
     int bounded_row = -1;                       ///< index of its motor / limit row among the bounded rows
   };
   /// A row with bounds: a contact row or a hinge's motor / limit row.
@@ -146,7 +145,8 @@ class TreeStepper {
   std::vector<std::vector<Vec6>> unit_solutions_;  ///< per contact body: 6 solves, body parts
   std::vector<int> contact_bodies_;                 ///< bodies with contacts this step
   std::vector<int> contact_body_slot_;              ///< body -> slot in contact_bodies_, -1
-  std::vector<std::vector<Vec6>> row_solutions_;    ///< per bounded hinge row: body parts
+  std::vector<Vec6> contact_row_response_;          ///< per contact body: one contact row's P J^T there
+  std::vector<int> guess_;                          ///< the states the LCP started from
   Eigen::MatrixXd S_;
   Eigen::VectorXd bB_, lambdaB_, w_;
   std::vector<int> state_, next_state_, previous_state_, index_;
@@ -158,7 +158,6 @@ class TreeStepper {
   int last_passes_ = 0;
   std::uint64_t fallbacks_ = 0;
   std::uint64_t unsettled_friction_ = 0;
-  double step_s_ = 0.0;
 };
 
 }  // namespace biped::sim

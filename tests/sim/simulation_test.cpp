@@ -577,15 +577,20 @@ TEST(StepPartCost, CountsEveryPhysicsStepAndDoesNotChangeTheMotion) {
   EXPECT_GT(c.sampling_s, 0.0);
 }
 
+// The InputError a simulation built from `s` throws ("" when it builds).
+std::string construction_error(const SimSetup& s) {
+  try {
+    Simulation sim(model(), s);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(BadInput, InvalidParametersAreRejectedWithTheirKey) {
   SimSetup s = standing_setup(UpperBody::kLocked);
   s.params.physics_step_s = 0.003;  // 5 ms is not a multiple
-  try {
-    Simulation sim(model(), s);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("sim.physics_step_s"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(construction_error(s).find("sim.physics_step_s"), std::string::npos) << construction_error(s);
   s = standing_setup(UpperBody::kLocked);
   s.params.stepper = "euler";
   EXPECT_THROW(Simulation(model(), s), InputError);
@@ -594,23 +599,13 @@ TEST(BadInput, InvalidParametersAreRejectedWithTheirKey) {
   s.params.stepper = "tree_step";
   s.params.contact.friction_bound = "pyramid";
   s.params.foot_compliance.enabled = true;
-  try {
-    Simulation sim(model(), s);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("sim.foot_compliance.enabled = true"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(construction_error(s).find("sim.foot_compliance.enabled = true"), std::string::npos) << construction_error(s);
   s = standing_setup(UpperBody::kLocked);
   s.params.stepper = "world_step";
   s.params.contact.friction_bound = "pyramid";
-  try {
-    Simulation sim(model(), s);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("sim.contact.friction_bound = pyramid"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(construction_error(s).find("sim.contact.friction_bound = pyramid"), std::string::npos) << construction_error(s);
   s.params.stepper = "tree_step";
-  EXPECT_NO_THROW(Simulation(model(), s));
+  EXPECT_EQ(construction_error(s), "");
 }
 
 }  // namespace
