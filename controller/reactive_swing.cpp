@@ -241,6 +241,16 @@ void ReactiveSwing::horizontal_released(const Tick& k, int axis, double value, c
     retreat_behind_contact(axis, k.t_s, schedule, r);
     return;
   }
+  const HorizontalMode other = swing_.horizontal_mode(1 - axis);
+  if (rp.swing_replan && rl.enabled && (other == HorizontalMode::kStopping || other == HorizontalMode::kStopped)) {
+    // The other axis still holds the foot: this one tracks its target again (eq. (14)), but the
+    // foot is not free yet: no landing delay, and the deadline still applies to the other axis.
+    const Eigen::Vector3d target = swing_.on_horizontal_release(axis, k.t_s);
+    schedule.landing_footprint().sole_m.head<2>() = target.head<2>();
+    r.replan = true;
+    events.add(EventKind::kHorizontalRelease, k.foot, axis, value, command_m_, swing_.target_m());
+    return;
+  }
   if (rp.swing_replan) {
     // The landing comes later by the time the foot was held (at most release_delay_max_s), so
     // that it has passed what it hit before it comes down; then eq. (14): new landing target

@@ -5,7 +5,8 @@
 // speed limit (eq. (14)), a vertical contact ends the single support (eq. (15)) and sizes the next
 // double support (eq. (16)): key component 2, landing position and timing updated at once. The
 // additions beyond the paper are their own groups: ReleaseParams (release deadline and retreat,
-// release delay and capture shift) and ClearanceParams (landing height from the feet, rise to
+// release delay and capture shift, all applying when the last held axis of a foot is released)
+// and ClearanceParams (landing height from the feet, rise to
 // the stance height, obstacle memory).
 #pragma once
 

@@ -31,8 +31,9 @@ class SwingRig {
  public:
   explicit SwingRig(const ReactiveParams& rp = ReactiveParams{},
                     const Eigen::Vector3d& right_start = Eigen::Vector3d(0.0, -0.105, 0.0),
-                    double stance_z_m = 0.0, const ClearanceParams& clearance = ClearanceParams{})
-      : reactive(rp, ReleaseParams{}, clearance, SwingParams{}, hrp2_geometry(), kG, kComHeight_m) {
+                    double stance_z_m = 0.0, const ClearanceParams& clearance = ClearanceParams{},
+                    const ReleaseParams& release = ReleaseParams{})
+      : reactive(rp, release, clearance, SwingParams{}, hrp2_geometry(), kG, kComHeight_m) {
     WalkPlanParams w;
     w.enabled = true;
     w.steps = 2;
@@ -204,6 +205,48 @@ TEST(ReactiveSwing, AReleaseFarFromTheLandingRetargetsTheFootAndDelaysTheLanding
   EXPECT_NEAR(rig.schedule.planned_landing_s() - landing_before, to_ticks(held) * kDt, 1e-12);
   EXPECT_NEAR(rig.reactive.swing().planned_landing_s(), rig.schedule.planned_landing_s(), 1e-12);
   EXPECT_NEAR(rig.schedule.landing_footprint().sole_m.y(), planned_target.y(), 1e-12);
+}
+
+// Held on both axes, the foot is free only when both are released: the first release retargets
+// its own axis, the landing keeps its time (no delay for an axis' release while the other still
+// holds the foot); the second is the foot's release and delays the landing by its held time.
+TEST(ReactiveSwing, TheFootIsReleasedWhenItsLastHeldAxisIs) {
+  ReleaseParams release;
+  release.min_time_to_landing_s = 0.1;  // time for both releases before the deadline
+  SwingRig rig(ReactiveParams{}, Eigen::Vector3d(0.0, -0.105, 0.0), 0.0, ClearanceParams{}, release);
+  rig.until_airborne();
+  // The obstacle's face pushes the sole back and sideways: both axes are stopped.
+  const Eigen::Vector3d push(-60.0, 60.0, 0.0);
+  for (int k = 0; k < 30 && !(rig.reactive.swing().horizontal_mode(0) != HorizontalMode::kTracking &&
+                              rig.reactive.swing().horizontal_mode(1) != HorizontalMode::kTracking);
+       ++k) {
+    rig.step(push);
+  }
+  ASSERT_NE(rig.reactive.swing().horizontal_mode(0), HorizontalMode::kTracking);
+  ASSERT_NE(rig.reactive.swing().horizontal_mode(1), HorizontalMode::kTracking);
+  const double landing_before = rig.schedule.planned_landing_s();
+  // The sideways push ends: y is released and tracks again, x still holds the foot, and the
+  // landing keeps its time.
+  for (int k = 0; k < 60 && rig.reactive.swing().horizontal_mode(1) != HorizontalMode::kTracking; ++k) {
+    rig.step(kObstacle);
+  }
+  ASSERT_EQ(rig.reactive.swing().horizontal_mode(1), HorizontalMode::kTracking);
+  const Event* y_release = rig.log.find(EventKind::kHorizontalRelease);
+  ASSERT_NE(y_release, nullptr);
+  EXPECT_EQ(y_release->axis, 1);
+  EXPECT_EQ(rig.reactive.swing_mode(), FootMode::kHeld);
+  EXPECT_EQ(rig.schedule.planned_landing_s(), landing_before);
+  // Then x: the foot's release, the landing later (by the time x was held, at most 0.1 s).
+  for (int k = 0; k < 60 && rig.reactive.swing_mode() == FootMode::kHeld; ++k) {
+    rig.step(Eigen::Vector3d::Zero());
+  }
+  ASSERT_EQ(rig.reactive.swing_mode(), FootMode::kSwing);
+  const Event* x_release = rig.log.find(EventKind::kHorizontalRelease);
+  ASSERT_NE(x_release, nullptr);
+  EXPECT_EQ(x_release->axis, 0);
+  ASSERT_GT(landing_before - (rig.t() - kDt), release.min_time_to_landing_s);
+  EXPECT_GT(rig.schedule.planned_landing_s(), landing_before);
+  EXPECT_LE(rig.schedule.planned_landing_s() - landing_before, 0.1 + 1e-12);
 }
 
 TEST(ReactiveSwing, AReleaseWithTheCogDriftingOutwardMovesTheLandingOutward) {
