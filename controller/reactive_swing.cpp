@@ -164,7 +164,7 @@ Reaction ReactiveSwing::react(const ReactiveInput& in, WalkSchedule& schedule, c
           horizontal_released(k, axis, e.value, in, schedule, r, events);
         }
       } else if (e.kind == ContactEventKind::kDetected && rp.update_timing && !rp.observe_only) {
-        vertical_detected(k, in, schedule, r, events);
+        if (!retreat_on_held_contact(k, in, schedule, r)) vertical_detected(k, in, schedule, r, events);
       }
     }
   }
@@ -190,6 +190,25 @@ void ReactiveSwing::retreat_at_deadline(const Tick& k, WalkSchedule& schedule, R
   }
 }
 
+bool ReactiveSwing::retreat_on_held_contact(const Tick& k, const ReactiveInput& in, WalkSchedule& schedule, Reaction& r) {
+  // Held with its toe against an obstacle's face and coming down, the sole feels the face's
+  // friction (or its top edge) as a vertical contact: it is not standing on anything. It backs
+  // off behind where it touched and keeps descending to the ground in front of the obstacle.
+  const ReleaseParams& rl = release_;
+  if (!(params_.swing_replan && rl.enabled && rl.retreat_on_held_contact && !retreating_)) return false;
+  const double z = in.estimate->sole_m[static_cast<std::size_t>(k.foot)].z();
+  bool retreated = false;
+  for (int axis = 0; axis < 2; ++axis) {
+    const HorizontalMode m = swing_.horizontal_mode(axis);
+    if (m != HorizontalMode::kStopping && m != HorizontalMode::kStopped) continue;
+    if (z < axis_contact_[static_cast<std::size_t>(axis)].height_m + kAirborneClearance_m) continue;
+    retreat_behind_contact(axis, k.t_s, schedule, r);
+    retreated = true;
+  }
+  retreating_ = retreating_ || retreated;
+  return retreated;
+}
+
 void ReactiveSwing::retreat_behind_contact(int axis, double t_s, WalkSchedule& schedule, Reaction& r) {
   // The swing axis tracks again, toward retreat_m behind where the foot touched (it lands in
   // front of what stopped it); the pattern generator gets the new landing at once.
@@ -209,6 +228,7 @@ void ReactiveSwing::horizontal_detected(const Tick& k, int axis, double value, c
   AxisContact& c = axis_contact_[static_cast<std::size_t>(axis)];
   // Where the sole really was when it touched (the encoders' view), and which way it was going.
   c.position_m = in.estimate->sole_m[static_cast<std::size_t>(f)][axis];
+  c.height_m = in.estimate->sole_m[static_cast<std::size_t>(f)].z();
   c.time_s = k.t_s;
   record_.collided = true;
   c.direction = swing_.target_m()[axis] >= command_m_[axis] ? 1.0 : -1.0;

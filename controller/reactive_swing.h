@@ -128,6 +128,7 @@ class ReactiveSwing {
     double position_m = 0.0;   ///< sole x or y when it was detected
     double direction = 0.0;    ///< +1 / -1: the way the sole moved on that axis
     double time_s = 0.0;
+    double height_m = 0.0;     ///< sole z when it was detected
   };
   struct Tick {  // what the handlers of one foot's events share
     int foot = -1;
@@ -141,6 +142,9 @@ class ReactiveSwing {
   Eigen::Vector3d contact_force(int foot, const Wrench& w, bool swinging) const;
   void retreat_at_deadline(const Tick& k, WalkSchedule& schedule, Reaction& r);
   void retreat_behind_contact(int axis, double t_s, WalkSchedule& schedule, Reaction& r);
+  /// A vertical contact of a held foot above where it was stopped: the held axes retreat
+  /// (ReleaseParams::retreat_on_held_contact). True when it did (the contact is not a landing).
+  bool retreat_on_held_contact(const Tick& k, const ReactiveInput& in, WalkSchedule& schedule, Reaction& r);
   void horizontal_detected(const Tick& k, int axis, double value, const ReactiveInput& in, WalkSchedule& schedule,
                            Reaction& r, const EventSink& events);
   void horizontal_released(const Tick& k, int axis, double value, const ReactiveInput& in, WalkSchedule& schedule,

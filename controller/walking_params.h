@@ -185,6 +185,7 @@ struct ReleaseParams {
   bool enabled = true;
   double min_time_to_landing_s = 0.3;
   bool retreat_at_deadline = true;
+  bool retreat_on_held_contact = false;
   double retreat_m = 0.02;
   double delay_max_s = 0.1;
   double capture_gain = 0.3;
@@ -201,6 +202,9 @@ struct ReleaseParams {
       "a release later than this before the planned landing is not acted on: the foot lands where it stopped");
     v("retreat_at_deadline", p.retreat_at_deadline,
       "from then on a foot still held retreats at once and lands in front of the obstacle; false: it waits");
+    v("retreat_on_held_contact", p.retreat_on_held_contact,
+      "a vertical contact while a held foot is above where it was stopped is not a landing (the obstacle's face "
+      "holds the toe): the foot retreats and lands in front of it; false: it lands there");
     v("retreat_m", p.retreat_m, {0.0, 0.2}, "a foot not released lands this far behind where it touched");
     v("delay_max_s", p.delay_max_s, {0.0, 1.0},
       "on a release the landing comes later by the time the foot was held, at most this (needs update_timing)");

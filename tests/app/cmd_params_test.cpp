@@ -36,7 +36,7 @@ void expect_has(const std::string& text, std::initializer_list<const char*> need
 TEST(ParamsCommand, ListsEveryKeyWithItsDefaultUnitAllowedValuesAndDoc) {
   const Result r = run("params");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(lines(r.output), 1u + 109u + 27u);  // a header, the controller's keys, the simulator's
+  EXPECT_EQ(lines(r.output), 1u + 110u + 27u);  // a header, the controller's keys, the simulator's
   expect_has(r.output, {"controller.com_height_m", "0.79", "[0.5, 0.9]",
                         "COG height above the stance soles while walking",
                         "controller.off_plan.damping_nms_rad", "N m s/rad",

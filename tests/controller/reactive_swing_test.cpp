@@ -295,6 +295,45 @@ TEST(ReactiveSwing, AVerticalContactInTheDescentLandsTheFootAndEndsTheSingleSupp
   EXPECT_EQ(rig.schedule.next()->ticks, 120);
 }
 
+// retreat_on_held_contact: held against an obstacle and coming down, the foot feels a vertical
+// force above where it was stopped (the face's friction on its toe): not a landing; it retreats
+// behind where it touched and keeps descending, and lands when it meets the ground later. Without
+// the switch the same force lands it there.
+TEST(ReactiveSwing, AHeldFootsVerticalContactAboveWhereItWasStoppedIsNotALanding) {
+  ReleaseParams release;
+  release.retreat_on_held_contact = true;
+  SwingRig rig(ReactiveParams{}, Eigen::Vector3d(0.0, -0.105, 0.0), 0.0, ClearanceParams{}, release);
+  rig.until_airborne();
+  double touched_x = 0.0;
+  for (int k = 0; k < 30 && rig.reactive.swing_mode() != FootMode::kHeld; ++k) {
+    touched_x = rig.reactive.command_m().x();
+    rig.step(kObstacle);
+  }
+  ASSERT_EQ(rig.reactive.swing_mode(), FootMode::kHeld);
+  const double touched_z = rig.est.sole_m[kRight].z();
+  while (rig.reactive.swing().vertical_phase() == VerticalPhase::kLift) rig.step(kObstacle);
+  ASSERT_EQ(rig.reactive.swing_mode(), FootMode::kHeld);  // before the deadline
+  ASSERT_GT(rig.reactive.command_m().z(), touched_z + 0.01);
+  const Eigen::Vector3d face(-60.0, 0.0, 100.0);  // the face pushes back and, by friction, up
+  for (int k = 0; k < 10; ++k) EXPECT_LT(rig.step(face).landed_foot, 0) << k;
+  EXPECT_EQ(rig.reactive.swing_mode(), FootMode::kSwing);  // retreating, no longer held
+  EXPECT_DOUBLE_EQ(rig.reactive.swing().target_m().x(), touched_x - release.retreat_m);
+  EXPECT_DOUBLE_EQ(rig.schedule.landing_footprint().sole_m.x(), touched_x - release.retreat_m);
+  // Off the face, then on the ground: a landing.
+  for (int k = 0; k < 10; ++k) rig.step(Eigen::Vector3d::Zero());
+  Reaction r;
+  for (int k = 0; k < 10 && r.landed_foot < 0; ++k) r = rig.step(Eigen::Vector3d(0.0, 0.0, 100.0));
+  EXPECT_EQ(r.landed_foot, kRight);
+
+  SwingRig lands;  // the switch off
+  lands.until_airborne();
+  for (int k = 0; k < 30 && lands.reactive.swing_mode() != FootMode::kHeld; ++k) lands.step(kObstacle);
+  while (lands.reactive.swing().vertical_phase() == VerticalPhase::kLift) lands.step(kObstacle);
+  Reaction r_off;
+  for (int k = 0; k < 10 && r_off.landed_foot < 0; ++k) r_off = lands.step(face);
+  EXPECT_EQ(r_off.landed_foot, kRight);
+}
+
 TEST(ReactiveSwing, AVerticalForceCountsOnlyOnceTheFootComesDown) {
   SwingRig rig;
   rig.until_airborne();
