@@ -148,6 +148,16 @@ const std::vector<ParamMigration>& param_migrations() {
            {"controller.clearance.slid_off_m", "0",
             "a foot lifting off below where it touched down rises as any other (the slid-off rise is gone)"},
        }},
+      {8,
+       "controller.release.retreat_on_held_contact: a vertical contact while a held foot is above where it was "
+       "stopped retreats instead of landing (confirmed on fresh cases: data/suites/held_contact_retreat_confirm.yaml); "
+       "older builds landed there",
+       {
+           {"controller.release.retreat_on_held_contact", "false"},
+       },
+       {},
+       {},
+       {}},
   };
   return steps;
 }

@@ -19,7 +19,7 @@ namespace biped::app {
 /// how its build read it: a key added whose default changes what the controller does, a
 /// default changed, a key renamed or removed, a value whose meaning changes. A key added with a
 /// default that keeps the older behaviour needs no step: a log without it gets the default.
-inline constexpr int kParamSchemaVersion = 8;
+inline constexpr int kParamSchemaVersion = 9;
 
 /// A key a version added (or whose default it changed): a log of an older version without it
 /// gets `value`, the setting that reproduces what the older builds did.

@@ -185,7 +185,7 @@ struct ReleaseParams {
   bool enabled = true;
   double min_time_to_landing_s = 0.3;
   bool retreat_at_deadline = true;
-  bool retreat_on_held_contact = false;
+  bool retreat_on_held_contact = true;
   double retreat_m = 0.02;
   double delay_max_s = 0.1;
   double capture_gain = 0.3;

@@ -162,7 +162,7 @@ controller:
     # from then on a foot still held retreats at once and lands in front of the obstacle; false: it waits
     retreat_at_deadline: true
     # a vertical contact while a held foot is above where it was stopped is not a landing (the obstacle's face holds the toe): the foot retreats and lands in front of it; false: it lands there
-    retreat_on_held_contact: false
+    retreat_on_held_contact: true
     # a foot not released lands this far behind where it touched  (m, [0, 0.2])
     retreat_m: 0.02
     # on a release the landing comes later by the time the foot was held, at most this (needs update_timing)  (s, [0, 1])

@@ -229,6 +229,14 @@ TEST(MigrateParams, ALogFromBeforeTheRetreatAtTheReleaseDeadlineWaits) {
   EXPECT_TRUE(c.now.release.retreat_at_deadline);
 }
 
+// A log from before the retreat on a held foot's vertical contact replays with the foot landing
+// where that contact came.
+TEST(MigrateParams, ALogFromBeforeTheRetreatOnAHeldContactLandsThere) {
+  const ThenAndNow c = replayed_without({"controller.release.retreat_on_held_contact"});
+  EXPECT_FALSE(c.then.release.retreat_on_held_contact);
+  EXPECT_TRUE(c.now.release.retreat_on_held_contact);
+}
+
 // A log from before the landing height from the feet and the tilted sole's softer damping
 // replays with the plan's landing height and without the tilt test.
 TEST(MigrateParams, ALogFromBeforeTheFeetHeightAndTheTiltTestGetsNeither) {

@@ -300,8 +300,8 @@ TEST(ReactiveSwing, AVerticalContactInTheDescentLandsTheFootAndEndsTheSingleSupp
 // behind where it touched and keeps descending, and lands when it meets the ground later. Without
 // the switch the same force lands it there.
 TEST(ReactiveSwing, AHeldFootsVerticalContactAboveWhereItWasStoppedIsNotALanding) {
-  ReleaseParams release;
-  release.retreat_on_held_contact = true;
+  const ReleaseParams release;  // the default: retreat_on_held_contact
+  ASSERT_TRUE(release.retreat_on_held_contact);
   SwingRig rig(ReactiveParams{}, Eigen::Vector3d(0.0, -0.105, 0.0), 0.0, ClearanceParams{}, release);
   rig.until_airborne();
   double touched_x = 0.0;
@@ -325,7 +325,9 @@ TEST(ReactiveSwing, AHeldFootsVerticalContactAboveWhereItWasStoppedIsNotALanding
   for (int k = 0; k < 10 && r.landed_foot < 0; ++k) r = rig.step(Eigen::Vector3d(0.0, 0.0, 100.0));
   EXPECT_EQ(r.landed_foot, kRight);
 
-  SwingRig lands;  // the switch off
+  ReleaseParams off;
+  off.retreat_on_held_contact = false;
+  SwingRig lands(ReactiveParams{}, Eigen::Vector3d(0.0, -0.105, 0.0), 0.0, ClearanceParams{}, off);
   lands.until_airborne();
   for (int k = 0; k < 30 && lands.reactive.swing_mode() != FootMode::kHeld; ++k) lands.step(kObstacle);
   while (lands.reactive.swing().vertical_phase() == VerticalPhase::kLift) lands.step(kObstacle);
