@@ -52,8 +52,7 @@ ReactiveSwing::ReactiveSwing(const ReactiveParams& params, const ReleaseParams& 
 FootMode ReactiveSwing::swing_mode() const {
   if (mode_ != FootMode::kSwing) return mode_;
   for (int axis = 0; axis < 2; ++axis) {
-    const HorizontalMode m = swing_.horizontal_mode(axis);
-    if (m == HorizontalMode::kStopping || m == HorizontalMode::kStopped) return FootMode::kHeld;
+    if (axis_held(axis)) return FootMode::kHeld;
   }
   return FootMode::kSwing;
 }
@@ -183,8 +182,7 @@ void ReactiveSwing::retreat_at_deadline(const Tick& k, WalkSchedule& schedule, R
     return;
   }
   for (int axis = 0; axis < 2; ++axis) {
-    const HorizontalMode m = swing_.horizontal_mode(axis);
-    if (m != HorizontalMode::kStopping && m != HorizontalMode::kStopped) continue;
+    if (!axis_held(axis)) continue;
     retreating_ = true;
     retreat_behind_contact(axis, k.t_s, schedule, r);
   }
@@ -199,8 +197,7 @@ bool ReactiveSwing::retreat_on_held_contact(const Tick& k, const ReactiveInput& 
   const double z = in.estimate->sole_m[static_cast<std::size_t>(k.foot)].z();
   bool retreated = false;
   for (int axis = 0; axis < 2; ++axis) {
-    const HorizontalMode m = swing_.horizontal_mode(axis);
-    if (m != HorizontalMode::kStopping && m != HorizontalMode::kStopped) continue;
+    if (!axis_held(axis)) continue;
     if (z < axis_contact_[static_cast<std::size_t>(axis)].height_m + kAirborneClearance_m) continue;
     retreat_behind_contact(axis, k.t_s, schedule, r);
     retreated = true;
@@ -261,8 +258,7 @@ void ReactiveSwing::horizontal_released(const Tick& k, int axis, double value, c
     retreat_behind_contact(axis, k.t_s, schedule, r);
     return;
   }
-  const HorizontalMode other = swing_.horizontal_mode(1 - axis);
-  if (rp.swing_replan && rl.enabled && (other == HorizontalMode::kStopping || other == HorizontalMode::kStopped)) {
+  if (rp.swing_replan && rl.enabled && axis_held(1 - axis)) {
     // The other axis still holds the foot: this one tracks its target again (eq. (14)), but the
     // foot is not free yet: no landing delay, and the deadline still applies to the other axis.
     const Eigen::Vector3d target = swing_.on_horizontal_release(axis, k.t_s);

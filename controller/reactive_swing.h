@@ -137,6 +137,11 @@ class ReactiveSwing {
     Eigen::Vector3d contact_n = Eigen::Vector3d::Zero();
   };
 
+  /// Horizontal axis 0 or 1 of the swing is stopping or stopped by a collision.
+  bool axis_held(int axis) const {
+    const HorizontalMode m = swing_.horizontal_mode(axis);
+    return m == HorizontalMode::kStopping || m == HorizontalMode::kStopped;
+  }
   /// Contact force on the foot: the reading minus what the foot's own weight and acceleration
   /// below the sensor account for (reading = contact + m (g - a)).
   Eigen::Vector3d contact_force(int foot, const Wrench& w, bool swinging) const;
