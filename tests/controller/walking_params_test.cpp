@@ -82,7 +82,7 @@ TEST(WalkingParams, EveryParameterIsDeclaredOnceWithADoc) {
     EXPECT_EQ(e.key.rfind("controller.", 0), 0u) << e.key;
     if (!e.group) ++fields;
   }
-  EXPECT_EQ(fields, 109u);  // 99; since the additions became groups, `additions` and 5 `enabled`; the eq. (16) rules; observe_only; attitude.ideal gone; two additions removed (schema 4); the foot model (2); pattern.replan_from; clearance.slid_off_m (gone in schema 8); reactive.sensor_foot_mass_kg
+  EXPECT_EQ(fields, 110u);  // 99; since the additions became groups, `additions` and 5 `enabled`; the eq. (16) rules; observe_only; attitude.ideal gone; two additions removed (schema 4); the foot model (2); pattern.replan_from; clearance.slid_off_m (gone in schema 8); reactive.sensor_foot_mass_kg; release.retreat_on_held_contact
   EXPECT_TRUE(keys.count("controller.off_plan.damping_nms_rad"));
   EXPECT_TRUE(keys.count("controller.stabilizer"));
   // Not parameters (set by the code that builds the parts): not declared.
