@@ -529,6 +529,11 @@ void TreeStepper::solve_lcp() {
   previous_lambda_ = lambdaB_;
 }
 
+double TreeStepper::held_friction_factor(int i) const {
+  const Row& r = rows_[static_cast<std::size_t>(i)];
+  return state_[static_cast<std::size_t>(i)] == kAtHi ? r.hi : r.lo;
+}
+
 int TreeStepper::assemble_free_rows(bool couple_friction) {
   // The free rows' equations S_FF l_F = b_F - S_FH l_H, the held rows at their values (their
   // bounds); with couple_friction, a held friction row at +-mu times its normal's force joins
@@ -551,7 +556,7 @@ int TreeStepper::assemble_free_rows(bool couple_friction) {
       } else if (!couple_friction || rj.findex < 0) {
         r -= S_(i, j) * lambdaB_(j);
       } else {
-        const double factor = state_[static_cast<std::size_t>(j)] == kAtHi ? rj.hi : rj.lo;
+        const double factor = held_friction_factor(j);
         const int n = index_[static_cast<std::size_t>(rj.findex)];
         if (n >= 0) {
           K_(a, n) += S_(i, j) * factor;
@@ -571,12 +576,6 @@ bool TreeStepper::coupled_solution() {
   // friction coupled to the normal forces if every row then keeps its state's conditions.
   const int m = static_cast<int>(rows_.size());
   const auto coupled = [&](int i) { return rows_[static_cast<std::size_t>(i)].findex >= 0; };
-  // A held friction row's value per unit of its normal's force (0 when the normal is held: its
-  // force is then a constant, 0 for a contact).
-  const auto factor = [&](int i) {
-    const Row& r = rows_[static_cast<std::size_t>(i)];
-    return state_[static_cast<std::size_t>(i)] == kAtHi ? r.hi : r.lo;
-  };
   const int nf = assemble_free_rows(true);
   if (nf == 0) return true;
   k_x_ = K_.partialPivLu().solve(k_rhs_);
@@ -588,7 +587,7 @@ bool TreeStepper::coupled_solution() {
   }
   for (int i = 0; i < m; ++i) {
     if (index_[static_cast<std::size_t>(i)] < 0 && coupled(i)) {
-      trial_(i) = factor(i) * std::fabs(trial_(rows_[static_cast<std::size_t>(i)].findex));
+      trial_(i) = held_friction_factor(i) * std::fabs(trial_(rows_[static_cast<std::size_t>(i)].findex));
     }
   }
   w_.noalias() = S_ * trial_ - bB_;

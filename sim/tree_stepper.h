@@ -126,6 +126,9 @@ class TreeStepper {
   /// their normal's force as unknowns: true (and lambdaB_ set) when that solution keeps every
   /// row's conditions.
   bool coupled_solution();
+  /// A held friction row's value per unit of its normal's force: its upper or lower bound
+  /// factor (mu), by its state.
+  double held_friction_factor(int i) const;
   /// index_, K_ and k_rhs_ for the rows free in state_ (see the definition); returns their count.
   int assemble_free_rows(bool couple_friction);
   void distribute(const std::vector<TreeContact>& contacts);
